@@ -1,0 +1,255 @@
+"""Small immutable 3-D math types used by SDF poses and by Revolve's API.
+
+`Vector3`, `Quaternion` and `Pose` keep Revolve's names (`pyrevolve.SDF.math`) and
+behave as values: they compare equal by components and can be hashed. Rotations follow
+SDFormat: a pose's roll/pitch/yaw is the extrinsic X-Y-Z rotation Rz(yaw)·Ry(pitch)·Rx(roll).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Pose", "Quaternion", "Vector3"]
+
+
+@dataclass(frozen=True, slots=True)
+class Vector3:
+    """A 3-D vector (metres, or a direction)."""
+
+    x: float = 0.0
+    y: float = 0.0
+    z: float = 0.0
+
+    @classmethod
+    def of(cls, values: Iterable[float]) -> Vector3:
+        """Build from any 3-element iterable (list, tuple, numpy array)."""
+        x, y, z = (float(v) for v in values)
+        return cls(x, y, z)
+
+    def __iter__(self) -> Iterator[float]:
+        yield self.x
+        yield self.y
+        yield self.z
+
+    def __getitem__(self, index: int) -> float:
+        return (self.x, self.y, self.z)[index]
+
+    def __len__(self) -> int:
+        return 3
+
+    def __add__(self, other: Vector3) -> Vector3:
+        return Vector3(self.x + other.x, self.y + other.y, self.z + other.z)
+
+    def __sub__(self, other: Vector3) -> Vector3:
+        return Vector3(self.x - other.x, self.y - other.y, self.z - other.z)
+
+    def __neg__(self) -> Vector3:
+        return Vector3(-self.x, -self.y, -self.z)
+
+    def __mul__(self, scalar: float) -> Vector3:
+        return Vector3(self.x * scalar, self.y * scalar, self.z * scalar)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, scalar: float) -> Vector3:
+        return Vector3(self.x / scalar, self.y / scalar, self.z / scalar)
+
+    def dot(self, other: Vector3) -> float:
+        return self.x * other.x + self.y * other.y + self.z * other.z
+
+    def cross(self, other: Vector3) -> Vector3:
+        return Vector3(
+            self.y * other.z - self.z * other.y,
+            self.z * other.x - self.x * other.z,
+            self.x * other.y - self.y * other.x,
+        )
+
+    def norm(self) -> float:
+        return math.sqrt(self.dot(self))
+
+    def normalized(self) -> Vector3:
+        n = self.norm()
+        if n == 0.0:
+            raise ValueError("cannot normalize a zero vector")
+        return self / n
+
+    def to_array(self) -> np.ndarray:
+        return np.array([self.x, self.y, self.z])
+
+
+@dataclass(frozen=True, slots=True)
+class Quaternion:
+    """A rotation quaternion ``w + xi + yj + zk`` (Hamilton convention, like MuJoCo)."""
+
+    w: float = 1.0
+    x: float = 0.0
+    y: float = 0.0
+    z: float = 0.0
+
+    @classmethod
+    def of(cls, wxyz: Iterable[float]) -> Quaternion:
+        w, x, y, z = (float(v) for v in wxyz)
+        return cls(w, x, y, z)
+
+    @classmethod
+    def from_rpy(cls, roll: float, pitch: float, yaw: float) -> Quaternion:
+        """The SDF/URDF rotation Rz(yaw)·Ry(pitch)·Rx(roll)."""
+        cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+        cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+        cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+        return cls(
+            cr * cp * cy + sr * sp * sy,
+            sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy,
+        )
+
+    @classmethod
+    def from_angle_axis(cls, angle: float, axis: Vector3) -> Quaternion:
+        a = axis.normalized()
+        s = math.sin(angle / 2)
+        return cls(math.cos(angle / 2), a.x * s, a.y * s, a.z * s)
+
+    @classmethod
+    def from_matrix(cls, matrix: np.ndarray) -> Quaternion:
+        """From a 3×3 rotation matrix (Shepperd's method)."""
+        m = np.asarray(matrix, dtype=float)
+        trace = m[0, 0] + m[1, 1] + m[2, 2]
+        if trace > 0:
+            s = 2.0 * math.sqrt(trace + 1.0)
+            q = (0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s)
+        elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+            s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
+            q = ((m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s)
+        elif m[1, 1] > m[2, 2]:
+            s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
+            q = ((m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s)
+        else:
+            s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
+            q = ((m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s)
+        return cls(*q).normalized()
+
+    @property
+    def real(self) -> float:
+        """Revolve's name for the scalar part."""
+        return self.w
+
+    def __iter__(self) -> Iterator[float]:
+        yield self.w
+        yield self.x
+        yield self.y
+        yield self.z
+
+    def __mul__(self, other: Quaternion) -> Quaternion:
+        w1, x1, y1, z1 = self
+        w2, x2, y2, z2 = other
+        return Quaternion(
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        )
+
+    def conjugate(self) -> Quaternion:
+        return Quaternion(self.w, -self.x, -self.y, -self.z)
+
+    def norm(self) -> float:
+        return math.sqrt(self.w**2 + self.x**2 + self.y**2 + self.z**2)
+
+    def normalized(self) -> Quaternion:
+        n = self.norm()
+        if n == 0.0:
+            raise ValueError("cannot normalize a zero quaternion")
+        return Quaternion(self.w / n, self.x / n, self.y / n, self.z / n)
+
+    def rotate(self, v: Vector3) -> Vector3:
+        """Rotate a vector by this (unit) quaternion."""
+        qv = Vector3(self.x, self.y, self.z)
+        t = qv.cross(v) * 2.0
+        return v + t * self.w + qv.cross(t)
+
+    def get_rpy(self) -> tuple[float, float, float]:
+        """Roll, pitch, yaw such that ``from_rpy(*q.get_rpy())`` equals ``q``.
+
+        Pitch and yaw come from the rotation matrix; roll is then taken from the rotation that
+        remains, so the three stay consistent at and near pitch = ±90° (gimbal lock), where roll
+        and yaw are not separately determined.
+        """
+        q = self.normalized()
+        w, x, y, z = q
+        r00 = 1.0 - 2.0 * (y * y + z * z)
+        r10 = 2.0 * (x * y + w * z)
+        r20 = 2.0 * (x * z - w * y)
+        r21 = 2.0 * (y * z + w * x)
+        r22 = 1.0 - 2.0 * (x * x + y * y)
+        pitch = math.atan2(-r20, math.hypot(r21, r22))
+        # at gimbal lock r10 and r00 are rounding noise: put the whole turn into roll instead
+        yaw = math.atan2(r10, r00) if math.hypot(r10, r00) > 1e-14 else 0.0
+        rest = Quaternion.from_rpy(0.0, pitch, yaw).conjugate() * q  # = Rx(roll)
+        if rest.w < 0.0:
+            rest = Quaternion(-rest.w, -rest.x, -rest.y, -rest.z)
+        roll = 2.0 * math.atan2(rest.x, rest.w)
+        return roll, pitch, yaw
+
+    def to_matrix(self) -> np.ndarray:
+        w, x, y, z = self
+        return np.array(
+            [
+                [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+            ]
+        )
+
+    def to_array(self) -> np.ndarray:
+        return np.array([self.w, self.x, self.y, self.z])
+
+    def is_close(self, other: Quaternion, tol: float = 1e-9) -> bool:
+        """True if both describe the same rotation (q and −q are the same), to about ``tol``
+        radians: the distance between the unit quaternions is half the angle between them."""
+        a, b = self.normalized(), other.normalized()
+        diff = math.sqrt(sum((p - r) ** 2 for p, r in zip(a, b, strict=True)))
+        flipped = math.sqrt(sum((p + r) ** 2 for p, r in zip(a, b, strict=True)))
+        return min(diff, flipped) <= tol
+
+
+@dataclass(frozen=True, slots=True)
+class Pose:
+    """A rigid transform: rotate by `rotation`, then translate by `position`.
+
+    ``a * b`` composes transforms, so ``X_WB = X_WA * X_AB``.
+    """
+
+    position: Vector3 = Vector3()
+    rotation: Quaternion = Quaternion()
+
+    @classmethod
+    def from_xyz_rpy(cls, x=0.0, y=0.0, z=0.0, roll=0.0, pitch=0.0, yaw=0.0) -> Pose:  # noqa: ANN001
+        return cls(Vector3(x, y, z), Quaternion.from_rpy(roll, pitch, yaw))
+
+    @property
+    def rpy(self) -> tuple[float, float, float]:
+        return self.rotation.get_rpy()
+
+    def __mul__(self, other: Pose) -> Pose:
+        return Pose(
+            self.position + self.rotation.rotate(other.position),
+            (self.rotation * other.rotation).normalized(),
+        )
+
+    def inverse(self) -> Pose:
+        inv = self.rotation.conjugate()
+        return Pose(-inv.rotate(self.position), inv)
+
+    def transform(self, point: Vector3) -> Vector3:
+        """Map a point from this pose's frame into the parent frame."""
+        return self.position + self.rotation.rotate(point)
+
+    def is_close(self, other: Pose, tol: float = 1e-9) -> bool:
+        return (self.position - other.position).norm() <= tol and self.rotation.is_close(
+            other.rotation, tol
+        )

@@ -1,0 +1,101 @@
+"""Finding files: the model search path, ``model://`` URIs and ``model.config`` versions.
+
+The search path is, in order: the paths a caller passes (``model_path=``, the CLI's
+``--model-path``), then ``GAZEBO_MODEL_PATH``, ``SDF_PATH`` and ``GZ_SIM_RESOURCE_PATH``
+(colon-separated), as Gazebo users already set them.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from pathlib import Path
+
+from lxml import etree
+
+from ..errors import SDFError
+
+__all__ = ["PARSER_VERSION", "ModelPath", "best_model_file"]
+
+PARSER_VERSION = (1, 11)
+_ENV_VARS = ("GAZEBO_MODEL_PATH", "SDF_PATH", "GZ_SIM_RESOURCE_PATH")
+
+
+def _version_tuple(text: str) -> tuple[int, int]:
+    major, _, minor = text.strip().partition(".")
+    return int(major), int(minor or 0)
+
+
+class ModelPath:
+    """An ordered list of folders searched for ``model://NAME``."""
+
+    def __init__(self, paths: Iterable[str | os.PathLike[str]] = (), *, use_env: bool = True):
+        entries: list[Path] = [Path(p) for p in paths]
+        if use_env:
+            for var in _ENV_VARS:
+                entries.extend(Path(p) for p in os.environ.get(var, "").split(os.pathsep) if p)
+        seen: set[Path] = set()
+        self.paths: tuple[Path, ...] = tuple(
+            p for p in (e.expanduser().absolute() for e in entries) if not (p in seen or seen.add(p))
+        )
+
+    def extended(self, paths: Iterable[str | os.PathLike[str]]) -> ModelPath:
+        """A new search path with ``paths`` searched first."""
+        out = ModelPath(use_env=False)
+        out.paths = ModelPath([*paths, *self.paths], use_env=False).paths
+        return out
+
+    def find_model(self, name: str) -> Path:
+        """The folder of model ``name``; the error lists every folder searched."""
+        for base in self.paths:
+            candidate = base / name
+            if candidate.is_dir():
+                return candidate
+        searched = ", ".join(str(p) for p in self.paths) or "(empty: pass --model-path or set GAZEBO_MODEL_PATH)"
+        raise SDFError(f"model://{name} not found on the model path; searched: {searched}")
+
+    def resolve(self, uri: str, base_dir: Path | None = None) -> Path:
+        """A ``model://``, ``file://``, absolute or relative URI as a local path (may not exist)."""
+        if uri.startswith("model://"):
+            name, _, rest = uri[len("model://") :].partition("/")
+            folder = self.find_model(name)
+            return folder / rest if rest else folder
+        if uri.startswith("file://"):
+            uri = uri[len("file://") :]
+        path = Path(uri).expanduser()
+        if not path.is_absolute() and base_dir is not None:
+            path = base_dir / path
+        return path
+
+
+def best_model_file(folder: Path) -> Path:
+    """The SDF file of a model folder: the ``model.config`` entry with the highest version the
+    parser supports (as libsdformat's ``getBestSupportedModelVersion``), else ``model.sdf``."""
+    config = folder / "model.config"
+    if not config.is_file():
+        config = folder / "manifest.xml"
+    if config.is_file():
+        try:
+            root = etree.parse(str(config)).getroot()
+        except etree.XMLSyntaxError as exc:
+            raise SDFError(f"{config}:{exc.lineno}: malformed model.config: {exc.msg}") from None
+        best: tuple[tuple[int, int], str] | None = None
+        for entry in root.iter("sdf"):
+            text = (entry.text or "").strip()
+            if not text:
+                continue
+            try:
+                version = _version_tuple(entry.get("version", "0.0"))
+            except ValueError:
+                version = (0, 0)
+            if version <= PARSER_VERSION and (best is None or version > best[0]):
+                best = (version, text)
+        if best is not None:
+            path = folder / best[1]
+            if not path.is_file():
+                raise SDFError(f"{config}: lists {best[1]}, which does not exist")
+            return path
+    fallback = folder / "model.sdf"
+    if fallback.is_file():
+        return fallback
+    raise SDFError(f"{folder}: no model.config entry and no model.sdf")

@@ -1,0 +1,27 @@
+"""Exceptions and warnings that users see: one clear line each, never a traceback in the CLI."""
+
+from __future__ import annotations
+
+
+class RevolveError(Exception):
+    """A problem with the user's input or request; its message is a complete sentence."""
+
+
+class SDFError(RevolveError, ValueError):
+    """Malformed or unsupported SDF, or a file/URI that cannot be found."""
+
+
+class SimulationError(RevolveError):
+    """A request the simulation cannot carry out (duplicate name, unknown model, bad model)."""
+
+
+class RenderingUnavailable(RevolveError):
+    """Headless rendering or the viewer cannot run on this machine."""
+
+
+class SDFWarning(UserWarning):
+    """Something in an SDF file was ignored or replaced by a default."""
+
+
+class InstabilityWarning(UserWarning):
+    """The physics went unstable (NaN or MuJoCo's divergence warnings)."""

@@ -1,0 +1,706 @@
+"""The one compiler from the SDF object model to a MuJoCo `MjSpec`.
+
+Mapping (`reference/sdf.md` §3.11, §5 and DESIGN.md "Facts"):
+
+* every link is a body named ``model::link`` (nested: ``model::nested::link``); a joint is a
+  MuJoCo joint named ``model::joint``; geoms are ``model::link::collision``;
+* a non-static model's root links get a free joint; static models (and links of static
+  nested models) are welded to the world; fixed joints (and revolute/prismatic joints with
+  lower == upper) weld by nesting the child body without a joint, so masses stay exact;
+* universal and revolute2 become two hinges; a screw is a hinge plus a slide coupled by a
+  joint equality; a gearbox is a joint equality between the two hinges it couples; joints that
+  close a loop in the joint graph become connect/weld equality constraints;
+* limits, damping, friction (frictionloss), springs map across; ``<gravity>false`` links get
+  gravity compensation;
+* collisions: links of one model never collide unless ``self_collide``; the SDF bitmasks map
+  to contype/conaffinity; friction combines by Gazebo's min rule through geom priorities (a
+  lower μ wins), negative μ means "infinite"; the solver uses elliptic friction cones, which
+  keep μ ≥ 10 contacts stable;
+* visual geoms are group 1 and never collide; collision geoms are group 3 (hidden) and the only
+  ones counted for ``<inertial auto="true">``.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ..errors import SDFError, SDFWarning
+from ..SDF import elements as E
+from ..SDF.frames import MODEL_FRAME, model_frame_graph
+from ..SDF.math import Pose, Quaternion, Vector3
+from ..SDF.resolver import ModelPath
+from .meshes import load_mesh
+
+__all__ = [
+    "COLLISION_GROUP",
+    "INFINITE_FRICTION",
+    "VISUAL_GROUP",
+    "CompiledModel",
+    "add_light",
+    "add_model",
+    "assign_friction_priorities",
+    "new_spec",
+    "remove_model",
+]
+
+VISUAL_GROUP = 1
+COLLISION_GROUP = 3
+INFINITE_FRICTION = 1e3  # what a negative (Gazebo: infinite) μ becomes
+DEFAULT_RGBA = (0.7, 0.7, 0.7, 1.0)
+_GAZEBO_COLOURS = {
+    "black": (0.1, 0.1, 0.1), "blue": (0.1, 0.1, 0.9), "green": (0.1, 0.8, 0.1),
+    "red": (0.9, 0.1, 0.1), "white": (0.95, 0.95, 0.95), "grey": (0.6, 0.6, 0.6),
+    "gray": (0.6, 0.6, 0.6), "darkgrey": (0.35, 0.35, 0.35), "lightgrey": (0.8, 0.8, 0.8),
+    "yellow": (0.9, 0.9, 0.1), "orange": (1.0, 0.5, 0.05), "purple": (0.6, 0.1, 0.7),
+    "turquoise": (0.1, 0.8, 0.8), "wood": (0.6, 0.45, 0.3), "greytransparent": (0.5, 0.5, 0.5),
+    "darkyellow": (0.7, 0.7, 0.0), "gold": (0.85, 0.65, 0.1), "skyblue": (0.5, 0.7, 0.95),
+    "zincyellow": (0.9, 0.85, 0.2), "indigo": (0.3, 0.0, 0.5), "bricks": (0.6, 0.3, 0.2),
+    "residential": (0.75, 0.7, 0.65), "road": (0.3, 0.3, 0.3),
+}
+
+
+@dataclass
+class CompiledModel:
+    """What one SDF model put into a spec, so it can be found, queried and removed."""
+
+    name: str
+    model: E.Model
+    pose: Pose
+    root_bodies: list[str] = field(default_factory=list)
+    bodies: dict[str, str] = field(default_factory=dict)  # scoped link -> MuJoCo body
+    joints: dict[str, list[str]] = field(default_factory=dict)  # scoped joint -> MuJoCo joints
+    equalities: list[str] = field(default_factory=list)
+    excludes: list[str] = field(default_factory=list)
+    meshes: list[str] = field(default_factory=list)
+    lights: list[str] = field(default_factory=list)
+    canonical_body: str = ""
+    canonical_to_model: Pose = field(default_factory=Pose)  # X_canonical^-1 * X_model
+    plugins: list[tuple[str, E.Plugin]] = field(default_factory=list)  # (scope, plugin)
+    initial_positions: dict[str, float] = field(default_factory=dict)  # MuJoCo joint -> q0
+
+
+def new_spec(*, timestep: float = 0.001, gravity: Vector3 = Vector3(0, 0, -9.8),
+             scene: E.Scene | None = None) -> mujoco.MjSpec:
+    """An empty spec with the options every Revolve world uses."""
+    spec = mujoco.MjSpec()
+    spec.modelname = "revolve_world"
+    spec.compiler.degree = False
+    spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_AUTO
+    spec.compiler.inertiagrouprange = [COLLISION_GROUP, COLLISION_GROUP]
+    spec.compiler.autolimits = False
+    spec.option.timestep = timestep
+    spec.option.gravity = list(gravity)
+    spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    spec.visual.global_.offwidth = 1920
+    spec.visual.global_.offheight = 1080
+    if scene is not None:
+        spec.visual.headlight.ambient = [0.5 * c for c in scene.ambient[:3]]
+        spec.visual.headlight.diffuse = [0.3, 0.3, 0.3]
+    return spec
+
+
+# --- geometry ------------------------------------------------------------------------------------
+
+
+def _quat_between(a: Vector3, b: Vector3) -> Quaternion:
+    """The shortest rotation taking direction ``a`` onto ``b``."""
+    a, b = a.normalized(), b.normalized()
+    d = a.dot(b)
+    if d > 1 - 1e-12:
+        return Quaternion()
+    if d < -1 + 1e-12:
+        axis = a.cross(Vector3(1, 0, 0))
+        if axis.norm() < 1e-6:
+            axis = a.cross(Vector3(0, 1, 0))
+        return Quaternion.from_angle_axis(math.pi, axis)
+    c = a.cross(b)
+    return Quaternion(1 + d, c.x, c.y, c.z).normalized()
+
+
+def _set_pose(element: object, pose: Pose) -> None:
+    element.pos = list(pose.position)  # type: ignore[attr-defined]
+    element.quat = list(pose.rotation.normalized())  # type: ignore[attr-defined]
+
+
+class _Builder:
+    """Adds one top-level SDF model to a spec."""
+
+    def __init__(self, spec: mujoco.MjSpec, model: E.Model, pose: Pose, model_path: ModelPath):
+        self.spec = spec
+        self.model = model
+        self.model_path = model_path
+        self.prefix = f"{model.name}::"
+        self.record = CompiledModel(model.name, model, pose)
+        self.frames = model_frame_graph(model)
+        self.x_wm = pose
+        self.links: dict[str, tuple[E.Link, E.Model, bool]] = {}  # scoped -> (link, owner, static)
+        self.joints: list[tuple[str, str, E.Joint]] = []  # (scoped name, scope prefix, joint)
+        self._collect(model, "", model.static)
+        self.geom_names: set[str] = set()
+
+    # --- collecting the scoped links and joints ------------------------------------------------
+    def _collect(self, model: E.Model, scope: str, static: bool) -> None:
+        for link in model.links:
+            self.links[scope + link.name] = (link, model, static)
+        for joint in model.joints:
+            self.joints.append((scope + joint.name, scope, joint))
+        for nested in model.models:
+            self._collect(nested, f"{scope}{nested.name}::", static or nested.static)
+        for plugin in model.plugins:
+            self.record.plugins.append((scope, plugin))
+
+    def _scoped_link(self, scope: str, name: str, joint: str) -> str:
+        if name == "world":
+            return "world"
+        for candidate in (scope + name, name):
+            if candidate in self.links:
+                return candidate
+        raise SDFError(f"model '{self.model.name}': joint '{joint}' refers to unknown link '{name}'")
+
+    def pose_in_model(self, scoped: str, kind: str = "link") -> Pose:
+        """Pose in the model frame of the link (or ``kind``: joint, frame) named ``scoped``."""
+        return self.frames.resolve(self.frames.key(kind, scoped))
+
+    def body_name(self, scoped: str) -> str:
+        return self.prefix + scoped
+
+    # --- the kinematic tree -------------------------------------------------------------------
+    def build(self) -> CompiledModel:
+        tree_joints: dict[str, list[tuple[str, str, E.Joint]]] = {}  # parent -> edges
+        has_parent: set[str] = set()
+        gearboxes = []
+        for scoped, scope, joint in self.joints:
+            parent = self._scoped_link(scope, joint.parent, scoped)
+            child = self._scoped_link(scope, joint.child, scoped)
+            if child == "world":
+                raise SDFError(f"model '{self.model.name}': joint '{scoped}' has 'world' as child")
+            if joint.type == "gearbox":
+                gearboxes.append((scoped, scope, joint, parent, child))
+                continue
+            if self.links[child][2] and (parent == "world" or self.links[parent][2]):
+                continue  # both ends static: nothing moves
+            tree_joints.setdefault(parent, []).append((scoped, child, joint))
+            has_parent.add(child)
+
+        placed: dict[str, mujoco.MjsBody] = {}
+        loops: list[tuple[str, str, str, E.Joint]] = []
+
+        def place_subtree(root: str) -> None:
+            queue = [root]
+            while queue:
+                parent = queue.pop(0)
+                for scoped, child, joint in tree_joints.get(parent, []):
+                    if child in placed:
+                        loops.append((scoped, parent, child, joint))
+                        continue
+                    parent_body = self.spec.worldbody if parent == "world" else placed[parent]
+                    placed[child] = self._add_body(child, parent, parent_body)
+                    self._add_joint(scoped, joint, child, placed[child])
+                    queue.append(child)
+
+        place_subtree("world")
+        for name, (link, _owner, static) in self.links.items():
+            if name in placed:
+                continue
+            if static or name not in has_parent:
+                placed[name] = self._add_body(name, "world", self.spec.worldbody)
+                if not static:
+                    self._make_free(name, link, placed[name])
+                place_subtree(name)
+        for name, (link, _owner, _static) in self.links.items():  # directed cycles only
+            if name not in placed:
+                placed[name] = self._add_body(name, "world", self.spec.worldbody)
+                self._make_free(name, link, placed[name])
+                place_subtree(name)
+
+        for scoped, parent, child, joint in loops:
+            self._add_loop_closure(scoped, parent, child, joint)
+        for gearbox in gearboxes:
+            self._add_gearbox(*gearbox)
+        self._add_self_collision_excludes()
+        self._set_canonical()
+        return self.record
+
+    def _add_body(self, scoped: str, parent: str, parent_body: mujoco.MjsBody) -> mujoco.MjsBody:
+        link, owner, static = self.links[scoped]
+        x_w_child = self.x_wm * self.pose_in_model(scoped)
+        x_w_parent = Pose() if parent == "world" else self.x_wm * self.pose_in_model(parent)
+        body = parent_body.add_body(name=self.body_name(scoped))
+        _set_pose(body, x_w_parent.inverse() * x_w_child)
+        if parent == "world":
+            self.record.root_bodies.append(body.name)
+        self.record.bodies[scoped] = body.name
+        self._set_inertial(body, link, scoped)
+        if not link.gravity:
+            body.gravcomp = 1.0
+        if link.velocity_decay_linear or link.velocity_decay_angular:
+            warnings.warn(f"model '{self.model.name}' link '{scoped}': <velocity_decay> is not "
+                          f"modelled in MuJoCo; ignored", SDFWarning, stacklevel=2)
+        for collision in link.collisions:
+            self._add_collision(body, scoped, link, collision, static)
+        for visual in link.visuals:
+            self._add_visual(body, scoped, visual, owner)
+        for light in link.lights:
+            self.record.lights.append(add_light(body, light, f"{self.body_name(scoped)}::"))
+        return body
+
+    def _set_inertial(self, body: mujoco.MjsBody, link: E.Link, scoped: str) -> None:
+        inertial = link.inertial
+        if inertial.auto:
+            if not link.collisions:
+                raise SDFError(f"model '{self.model.name}' link '{scoped}': <inertial auto> "
+                               f"needs at least one collision")
+            return  # MuJoCo computes it from the collision geoms (their density is set)
+        body.explicitinertial = True
+        body.mass = inertial.mass
+        body.fullinertia, note = _balanced_inertia(inertial.inertia)
+        if note and not self.links[scoped][2]:
+            warnings.warn(f"model '{self.model.name}' link '{scoped}': inertia violates the "
+                          f"triangle inequality; {note}", SDFWarning, stacklevel=3)
+        _set_pose_inertial(body, inertial.pose.transform)
+
+    def _make_free(self, scoped: str, link: E.Link, body: mujoco.MjsBody) -> None:
+        if link.kinematic:
+            body.mocap = True  # moved by the user, not by forces
+            return
+        body.add_freejoint(name=f"{self.body_name(scoped)}::__free__")
+
+    # --- joints -------------------------------------------------------------------------------
+    def _axis_in_child(self, scoped_joint: str, scope: str, axis: E.JointAxis, child: str) -> np.ndarray:
+        x_m_child = self.pose_in_model(child)
+        if axis.expressed_in in ("", scoped_joint.rpartition("::")[2]):
+            frame = self.pose_in_model(scoped_joint, "joint")
+        elif axis.expressed_in == MODEL_FRAME:
+            frame = self.pose_in_model(scope[:-2]) if scope else Pose()
+        else:
+            name = scope + axis.expressed_in
+            if name not in self.frames:
+                raise SDFError(f"model '{self.model.name}' joint '{scoped_joint}': axis "
+                               f"expressed_in unknown frame '{axis.expressed_in}'")
+            frame = self.pose_in_model(name)
+        direction = frame.rotation.rotate(axis.xyz.normalized())
+        local = x_m_child.rotation.conjugate().rotate(direction)
+        return local.to_array()
+
+    def _joint_pos_in_child(self, scoped_joint: str, child: str) -> list[float]:
+        x_cj = self.pose_in_model(child).inverse() * self.pose_in_model(scoped_joint, "joint")
+        return list(x_cj.position)
+
+    def _add_joint(self, scoped: str, joint: E.Joint, child: str, body: mujoco.MjsBody) -> None:
+        scope = scoped[: len(scoped) - len(joint.name)]
+        name = self.prefix + scoped
+        pos = self._joint_pos_in_child(scoped, child)
+        kind = joint.type
+        axis = joint.axis or E.JointAxis()
+        if kind in ("revolute", "prismatic") and axis.limited and axis.lower == axis.upper:
+            kind = "fixed"  # a zero range is a weld (e.g. simple_arm_gripper's wrist joint)
+        if kind == "fixed":
+            self.record.joints[scoped] = []
+            return
+        if kind == "ball":
+            j = body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_BALL, pos=pos)
+            if joint.axis is not None:
+                j.damping = [axis.damping, 0.0, 0.0]
+                j.frictionloss = axis.friction
+            self.record.joints[scoped] = [name]
+            return
+        if kind in ("revolute", "continuous", "prismatic"):
+            jtype = mujoco.mjtJoint.mjJNT_SLIDE if kind == "prismatic" else mujoco.mjtJoint.mjJNT_HINGE
+            j = body.add_joint(name=name, type=jtype, pos=pos,
+                               axis=self._axis_in_child(scoped, scope, axis, child))
+            self._apply_axis(j, axis, limited=kind != "continuous")
+            self.record.joints[scoped] = [name]
+            if axis.initial_position:
+                self.record.initial_positions[name] = axis.initial_position
+            return
+        if kind in ("universal", "revolute2"):
+            axis1, axis2 = self._two_axes(scoped, joint)
+            j1 = body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos,
+                                axis=self._axis_in_child(scoped, scope, axis1, child))
+            self._apply_axis(j1, axis1, limited=True)
+            j2 = body.add_joint(name=f"{name}::axis2", type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos,
+                                axis=self._axis_in_child(scoped, scope, axis2, child))
+            self._apply_axis(j2, axis2, limited=True)
+            self.record.joints[scoped] = [name, f"{name}::axis2"]
+            return
+        if kind == "screw":
+            direction = self._axis_in_child(scoped, scope, axis, child)
+            hinge = body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos, axis=direction)
+            self._apply_axis(hinge, axis, limited=True)
+            slide = body.add_joint(name=f"{name}::slide", type=mujoco.mjtJoint.mjJNT_SLIDE, pos=pos,
+                                   axis=direction)
+            if joint.thread_pitch == 0:
+                raise SDFError(f"model '{self.model.name}' joint '{scoped}': thread_pitch is zero")
+            # x = screw_thread_pitch·θ/2π with screw_thread_pitch = −2π/thread_pitch (libsdformat)
+            eq = self.spec.add_equality(name=f"{name}::screw", type=mujoco.mjtEq.mjEQ_JOINT,
+                                        objtype=mujoco.mjtObj.mjOBJ_JOINT,
+                                        name1=slide.name, name2=hinge.name)
+            eq.data[:5] = [0.0, -1.0 / joint.thread_pitch, 0.0, 0.0, 0.0]
+            self.record.equalities.append(eq.name)
+            self.record.joints[scoped] = [name, slide.name]
+            return
+        raise SDFError(f"model '{self.model.name}' joint '{scoped}': joint type '{kind}' "
+                       f"is not supported")
+
+    def _two_axes(self, scoped: str, joint: E.Joint) -> tuple[E.JointAxis, E.JointAxis]:
+        if joint.axis is None and joint.axis2 is None:
+            warnings.warn(f"model '{self.model.name}' joint '{scoped}': {joint.type} joint has no "
+                          f"axes; using the joint frame's x and y axes", SDFWarning, stacklevel=3)
+            return E.JointAxis(xyz=Vector3(1, 0, 0)), E.JointAxis(xyz=Vector3(0, 1, 0))
+        axis1 = joint.axis or E.JointAxis()
+        if joint.axis2 is not None:
+            return axis1, joint.axis2
+        perpendicular = axis1.xyz.cross(Vector3(0, 0, 1))
+        if perpendicular.norm() < 1e-6:
+            perpendicular = axis1.xyz.cross(Vector3(1, 0, 0))
+        warnings.warn(f"model '{self.model.name}' joint '{scoped}': {joint.type} joint has no "
+                      f"<axis2>; using {tuple(round(v, 6) for v in perpendicular.normalized())}",
+                      SDFWarning, stacklevel=3)
+        return axis1, E.JointAxis(xyz=perpendicular.normalized(), expressed_in=axis1.expressed_in)
+
+    @staticmethod
+    def _apply_axis(j: mujoco.MjsJoint, axis: E.JointAxis, *, limited: bool) -> None:
+        if limited and axis.limited:
+            j.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+            j.range = [axis.lower, axis.upper]
+        else:
+            j.limited = mujoco.mjtLimited.mjLIMITED_FALSE
+        j.damping = [axis.damping, 0.0, 0.0]
+        j.frictionloss = axis.friction
+        j.stiffness = [axis.spring_stiffness, 0.0, 0.0]
+        j.springref = axis.spring_reference
+        if 0 < axis.effort < math.inf:
+            j.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            j.actfrcrange = [-axis.effort, axis.effort]
+
+    def _add_loop_closure(self, scoped: str, parent: str, child: str, joint: E.Joint) -> None:
+        """A joint whose child is already in the tree: an equality constraint instead."""
+        name = self.prefix + scoped
+        body1 = self.body_name(child)
+        body2 = "world" if parent == "world" else self.body_name(parent)
+        pos = self._joint_pos_in_child(scoped, child)
+        kind = joint.type
+        if kind in ("prismatic", "screw"):
+            raise SDFError(f"model '{self.model.name}' joint '{scoped}': a {kind} joint that closes "
+                           f"a kinematic loop is not supported")
+        anchors = [pos]
+        if kind == "fixed":
+            eq = self.spec.add_equality(name=name, type=mujoco.mjtEq.mjEQ_WELD,
+                                        objtype=mujoco.mjtObj.mjOBJ_BODY, name1=body1, name2=body2)
+            eq.data[:3] = pos
+            self.record.equalities.append(eq.name)
+            self.record.joints[scoped] = []
+            return
+        if kind in ("revolute", "continuous"):
+            axis = self._axis_in_child(scoped, scoped[: len(scoped) - len(joint.name)],
+                                       joint.axis or E.JointAxis(), child)
+            anchors.append(list(np.asarray(pos) + 0.1 * axis))
+        for k, anchor in enumerate(anchors):
+            eq = self.spec.add_equality(name=f"{name}::loop{k}", type=mujoco.mjtEq.mjEQ_CONNECT,
+                                        objtype=mujoco.mjtObj.mjOBJ_BODY, name1=body1, name2=body2)
+            eq.data[:3] = anchor
+            self.record.equalities.append(eq.name)
+        self.record.joints[scoped] = []
+
+    def _add_gearbox(self, scoped: str, scope: str, joint: E.Joint, parent: str, child: str) -> None:
+        reference = self._scoped_link(scope, joint.gearbox_reference_body, scoped)
+
+        def joint_between(a: str, b: str) -> str:
+            for other, other_scope, j in self.joints:
+                ends = {self._scoped_link(other_scope, j.parent, other),
+                        self._scoped_link(other_scope, j.child, other)}
+                if ends == {a, b} and self.record.joints.get(other):
+                    return self.record.joints[other][0]
+            raise SDFError(f"model '{self.model.name}' gearbox '{scoped}': no revolute joint "
+                           f"between '{a}' and '{b}'")
+
+        input_joint = joint_between(reference, parent)
+        output_joint = joint_between(reference, child)
+        eq = self.spec.add_equality(name=self.prefix + scoped, type=mujoco.mjtEq.mjEQ_JOINT,
+                                    objtype=mujoco.mjtObj.mjOBJ_JOINT,
+                                    name1=output_joint, name2=input_joint)
+        eq.data[:5] = [0.0, -joint.gearbox_ratio, 0.0, 0.0, 0.0]
+        self.record.equalities.append(eq.name)
+        self.record.joints[scoped] = []
+
+    # --- geoms --------------------------------------------------------------------------------
+    def _geom_name(self, scoped_link: str, name: str, kind: str) -> str:
+        base = f"{self.body_name(scoped_link)}::{name}"
+        if base in self.geom_names:
+            base = f"{self.body_name(scoped_link)}::{kind}::{name}"
+        self.geom_names.add(base)
+        return base
+
+    def _add_collision(self, body: mujoco.MjsBody, scoped: str, link: E.Link,
+                       collision: E.Collision, static: bool) -> None:
+        name = self._geom_name(scoped, collision.name, "collision")
+        geom = self._add_shape(body, name, collision.geometry, collision.pose.transform,
+                               scoped, collision=True)
+        if geom is None:
+            return
+        geom.group = COLLISION_GROUP
+        geom.rgba = [0.5, 0.5, 0.5, 0.0]
+        s = collision.surface
+        mu = INFINITE_FRICTION if s.mu < 0 else s.mu
+        geom.friction = [mu, 0.005, 0.0001]
+        if s.collide_without_contact:
+            geom.contype = 0
+            geom.conaffinity = 0
+        else:
+            geom.contype = s.category_bitmask
+            geom.conaffinity = s.collide_bitmask
+        solref = _soft_contact_solref(s.kp, s.kd, link.inertial.mass, self.spec.option.timestep)
+        if solref is not None and not static:
+            geom.solref = solref
+        if link.inertial.auto:
+            geom.density = link.inertial.density
+        if s.restitution > 0:
+            warnings.warn(f"model '{self.model.name}' collision '{scoped}::{collision.name}': "
+                          f"<bounce> is not modelled; contacts are inelastic", SDFWarning, stacklevel=2)
+
+    def _add_visual(self, body: mujoco.MjsBody, scoped: str, visual: E.Visual, owner: E.Model) -> None:
+        name = self._geom_name(scoped, visual.name, "visual")
+        geom = self._add_shape(body, name, visual.geometry, visual.pose.transform, scoped,
+                               collision=False)
+        if geom is None:
+            return
+        geom.group = VISUAL_GROUP
+        geom.contype = 0
+        geom.conaffinity = 0
+        geom.density = 0
+        rgba = list(_visual_rgba(visual.material))
+        rgba[3] *= 1.0 - visual.transparency
+        geom.rgba = rgba
+
+    def _add_shape(self, body: mujoco.MjsBody, name: str, geometry: E.Geometry, pose: Pose,
+                   scoped: str, *, collision: bool) -> mujoco.MjsGeom | None:
+        T = mujoco.mjtGeom
+        where = f"model '{self.model.name}' link '{scoped}' {'collision' if collision else 'visual'} '{name.rpartition('::')[2]}'"
+        if isinstance(geometry, E.EmptyGeometry):
+            return None
+        if isinstance(geometry, E.Box):
+            geom = body.add_geom(name=name, type=T.mjGEOM_BOX, size=[v / 2 for v in geometry.size])
+        elif isinstance(geometry, E.Sphere):
+            geom = body.add_geom(name=name, type=T.mjGEOM_SPHERE, size=[geometry.radius, 0, 0])
+        elif isinstance(geometry, E.Cylinder):
+            geom = body.add_geom(name=name, type=T.mjGEOM_CYLINDER,
+                                 size=[geometry.radius, geometry.length / 2, 0])
+        elif isinstance(geometry, E.Capsule):
+            geom = body.add_geom(name=name, type=T.mjGEOM_CAPSULE,
+                                 size=[geometry.radius, geometry.length / 2, 0])
+        elif isinstance(geometry, E.Ellipsoid):
+            geom = body.add_geom(name=name, type=T.mjGEOM_ELLIPSOID, size=list(geometry.radii))
+        elif isinstance(geometry, E.Plane):
+            half = [geometry.size[0] / 2, geometry.size[1] / 2, 1.0] if not collision else [0, 0, 1.0]
+            geom = body.add_geom(name=name, type=T.mjGEOM_PLANE, size=half)
+            pose = pose * Pose(rotation=_quat_between(Vector3(0, 0, 1), geometry.normal))
+        elif isinstance(geometry, E.Cone):
+            mesh = self.spec.add_mesh(name=f"{name}::mesh")
+            mesh.make_cone(nedge=48, radius=0.0)  # unit base radius at z=-1, apex at z=+1
+            mesh.scale = [geometry.radius, geometry.radius, geometry.length / 2]
+            self.record.meshes.append(mesh.name)
+            geom = body.add_geom(name=name, type=T.mjGEOM_MESH, meshname=mesh.name)
+        elif isinstance(geometry, E.Mesh | E.Polyline):
+            vertices, faces = self._mesh_data(geometry, where, collision)
+            if vertices is None:
+                return None
+            mesh = self.spec.add_mesh(name=f"{name}::mesh")
+            mesh.uservert = vertices.ravel().tolist()
+            mesh.userface = faces.ravel().tolist()
+            if not collision:
+                mesh.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
+            self.record.meshes.append(mesh.name)
+            geom = body.add_geom(name=name, type=T.mjGEOM_MESH, meshname=mesh.name)
+        elif isinstance(geometry, E.Heightmap):
+            raise SDFError(f"{where}: <heightmap> geometry is not supported yet; use a mesh")
+        else:  # pragma: no cover - the parser only produces the types above
+            raise SDFError(f"{where}: unsupported geometry {type(geometry).__name__}")
+        _set_pose(geom, pose)
+        return geom
+
+    def _mesh_data(self, geometry: E.Mesh | E.Polyline, where: str,
+                   collision: bool) -> tuple[np.ndarray | None, np.ndarray | None]:
+        if isinstance(geometry, E.Polyline):
+            import trimesh
+            from shapely.geometry import Polygon
+
+            parts = [trimesh.creation.extrude_polygon(Polygon(outline), geometry.height)
+                     for outline in geometry.outlines]
+            mesh = trimesh.util.concatenate(parts)
+            return np.asarray(mesh.vertices), np.asarray(mesh.faces)
+        base = Path(self.model.source_dir) if self.model.source_dir else None
+        try:
+            path = self.model_path.resolve(geometry.uri, base)
+            data = load_mesh(path, scale=tuple(geometry.scale), submesh=geometry.submesh,
+                             center=geometry.center)
+        except (SDFError, FileNotFoundError, OSError) as exc:
+            if collision:
+                raise SDFError(f"{where}: mesh {geometry.uri}: {exc}") from None
+            warnings.warn(f"{where}: visual mesh {geometry.uri} not loaded ({exc}); the visual "
+                          f"is skipped", SDFWarning, stacklevel=3)
+            return None, None
+        return data.vertices, data.faces
+
+    # --- collisions between links of this model -------------------------------------------------
+    def _add_self_collision_excludes(self) -> None:
+        bodies = list(self.record.bodies.items())
+        collide = {}
+        for scoped, _body in bodies:
+            link, owner, _static = self.links[scoped]
+            collide[scoped] = link.self_collide or owner.self_collide or self.model.self_collide
+        for i, (a, body_a) in enumerate(bodies):
+            for b, body_b in bodies[i + 1 :]:
+                if collide[a] or collide[b]:
+                    continue
+                if not (self.links[a][0].collisions and self.links[b][0].collisions):
+                    continue
+                ex = self.spec.add_exclude(name=f"{body_a}|{body_b}", bodyname1=body_a, bodyname2=body_b)
+                self.record.excludes.append(ex.name)
+
+    def _set_canonical(self) -> None:
+        def canonical(model: E.Model, scope: str) -> str | None:
+            if model.canonical_link:
+                return scope + model.canonical_link
+            if model.links:
+                return scope + model.links[0].name
+            for nested in model.models:
+                found = canonical(nested, f"{scope}{nested.name}::")
+                if found:
+                    return found
+            return None
+
+        scoped = canonical(self.model, "")
+        if scoped is None or scoped not in self.record.bodies:
+            return
+        self.record.canonical_body = self.record.bodies[scoped]
+        self.record.canonical_to_model = self.pose_in_model(scoped).inverse()
+
+
+def _set_pose_inertial(body: mujoco.MjsBody, pose: Pose) -> None:
+    body.ipos = list(pose.position)
+    body.iquat = list(pose.rotation.normalized())
+
+
+def _soft_contact_solref(kp: float, kd: float, mass: float, timestep: float) -> list[float] | None:
+    """MuJoCo's direct (−stiffness, −damping) solref for a Gazebo contact kp (N/m), kd (N·s/m).
+
+    MuJoCo's reference acceleration is per unit mass, so both are divided by the link's mass.
+    Contacts too stiff to integrate at this timestep (natural period under 2 steps, e.g.
+    Gazebo's default kp = 1e12) return None: they are rigid, which MuJoCo's default models.
+    """
+    mass = max(mass, 1e-9)
+    if kp <= 0 or 1.0 / math.sqrt(kp / mass) < 2 * timestep:
+        return None
+    return [-kp / mass, -max(kd, 0.0) / mass]
+
+
+def _balanced_inertia(inertia: E.Inertia) -> tuple[list[float], str | None]:
+    """The inertia as MuJoCo's fullinertia; a tensor whose principal moments break the
+    triangle inequality (A + B ≥ C, which ODE tolerates and MuJoCo rejects) gets its largest
+    moment lowered to the sum of the other two. Returns the tensor and a note if changed."""
+    i = inertia
+    tensor = np.array([[i.ixx, i.ixy, i.ixz], [i.ixy, i.iyy, i.iyz], [i.ixz, i.iyz, i.izz]])
+    moments, axes = np.linalg.eigh(tensor)
+    if moments[0] + moments[1] >= moments[2] * (1 - 1e-9):
+        return [i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz], None
+    fixed = moments.copy()
+    fixed[2] = fixed[0] + fixed[1]
+    t = axes @ np.diag(fixed) @ axes.T
+    note = f"largest principal moment {moments[2]:.6g} lowered to {fixed[2]:.6g}"
+    return [t[0, 0], t[1, 1], t[2, 2], t[0, 1], t[0, 2], t[1, 2]], note
+
+
+def _visual_rgba(material: E.Material | None) -> tuple[float, float, float, float]:
+    if material is None:
+        return DEFAULT_RGBA
+    black = (0.0, 0.0, 0.0)
+    if tuple(material.diffuse[:3]) != black:
+        return material.diffuse
+    if tuple(material.ambient[:3]) != black:
+        return material.ambient
+    if material.script_name:
+        key = material.script_name.rpartition("/")[2].lower()
+        if key in _GAZEBO_COLOURS:
+            return (*_GAZEBO_COLOURS[key], 1.0)
+    if tuple(material.emissive[:3]) != black:
+        return material.emissive
+    return DEFAULT_RGBA
+
+
+def add_light(parent: mujoco.MjsBody, light: E.Light, prefix: str) -> str:
+    """Add an SDF light to a body (the world body for world lights); returns its name."""
+    pose = light.pose.transform
+    ml = parent.add_light(name=f"{prefix}{light.name or 'light'}")
+    ml.type = {
+        "directional": mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+        "spot": mujoco.mjtLightType.mjLIGHT_SPOT,
+        "point": mujoco.mjtLightType.mjLIGHT_POINT,
+    }[light.type]
+    ml.pos = list(pose.position)
+    ml.dir = list(pose.rotation.rotate(light.direction.normalized()))
+    ml.castshadow = light.cast_shadows
+    ml.diffuse = list(light.diffuse[:3])
+    ml.specular = list(light.specular[:3])
+    ml.attenuation = [light.attenuation_constant, light.attenuation_linear,
+                      light.attenuation_quadratic]
+    ml.range = light.attenuation_range
+    if light.type == "spot" and light.spot_outer_angle > 0:
+        ml.cutoff = math.degrees(light.spot_outer_angle)
+        ml.exponent = max(light.spot_falloff, 0.0)
+    return ml.name
+
+
+def add_model(spec: mujoco.MjSpec, model: E.Model, *, pose: Pose | None = None,
+              model_path: ModelPath | None = None) -> CompiledModel:
+    """Add ``model`` (at ``pose`` in the world, default its own pose) to ``spec``.
+
+    Raises `SDFError` for models that cannot be simulated. On error the spec may hold a part of
+    the model: callers remove it with `remove_model` using ``partial_record``.
+    """
+    builder = _Builder(spec, model, pose if pose is not None else model.pose.transform,
+                       model_path or ModelPath())
+    try:
+        return builder.build()
+    except Exception:
+        remove_model(spec, builder.record)
+        raise
+
+
+def remove_model(spec: mujoco.MjSpec, record: CompiledModel) -> None:
+    """Delete everything ``record`` added to ``spec``."""
+    for name in record.equalities:
+        element = spec.equality(name)
+        if element is not None:
+            spec.delete(element)
+    for name in record.excludes:
+        element = spec.exclude(name)
+        if element is not None:
+            spec.delete(element)
+    for name in record.root_bodies:
+        element = spec.body(name)
+        if element is not None:
+            spec.delete(element)
+    for name in record.meshes:
+        element = spec.mesh(name)
+        if element is not None:
+            spec.delete(element)
+
+
+def assign_friction_priorities(spec: mujoco.MjSpec) -> None:
+    """Make contacts use the smaller μ of the two geoms (Gazebo's rule; MuJoCo's is the max).
+
+    A geom with a smaller sliding friction gets a higher priority, and MuJoCo uses the
+    higher-priority geom's friction for the pair.
+    """
+    geoms = [g for g in spec.geoms if g.group == COLLISION_GROUP]
+    values = sorted({float(g.friction[0]) for g in geoms}, reverse=True)
+    rank = {v: i for i, v in enumerate(values)}
+    for g in geoms:
+        g.priority = rank[float(g.friction[0])]

@@ -1,0 +1,527 @@
+"""The embedded, synchronous simulation world: load SDF, insert and delete models, step, query.
+
+Everything else (the simulator server, evaluators, the CLI) wraps this class. Models are
+inserted into the live `MjSpec` and the world is recompiled with ``spec.recompile``, which keeps
+the state of every other model bitwise. Simulated time is the only clock.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time as wallclock
+import warnings
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ..errors import InstabilityWarning, RevolveError, SDFError, SimulationError
+from ..SDF import elements as E
+from ..SDF.math import Pose, Quaternion, Vector3
+from ..SDF.parser import load_model, load_world, parse_string
+from ..SDF.resolver import ModelPath
+from .compiler import (
+    CompiledModel,
+    add_light,
+    add_model,
+    assign_friction_priorities,
+    new_spec,
+    remove_model,
+)
+
+__all__ = ["DEFAULT_WORLD_SDF", "Contact", "Instability", "World"]
+
+DEFAULT_WORLD_SDF = """<sdf version="1.6">
+  <world name="default">
+    <light name="sun" type="directional">
+      <cast_shadows>true</cast_shadows>
+      <pose>0 0 10 0 0 0</pose>
+      <diffuse>0.8 0.8 0.8 1</diffuse>
+      <specular>0.2 0.2 0.2 1</specular>
+      <attenuation><range>1000</range><constant>0.9</constant><linear>0.01</linear>
+        <quadratic>0.001</quadratic></attenuation>
+      <direction>-0.5 0.1 -0.9</direction>
+    </light>
+    <model name="ground_plane">
+      <static>true</static>
+      <link name="link">
+        <collision name="collision">
+          <geometry><plane><normal>0 0 1</normal><size>100 100</size></plane></geometry>
+          <surface><friction><ode><mu>100</mu><mu2>50</mu2></ode></friction></surface>
+        </collision>
+        <visual name="visual">
+          <cast_shadows>false</cast_shadows>
+          <geometry><plane><normal>0 0 1</normal><size>100 100</size></plane></geometry>
+          <material><diffuse>0.7 0.7 0.7 1</diffuse></material>
+        </visual>
+      </link>
+    </model>
+  </world>
+</sdf>"""
+
+ModelSource = E.Model | str | os.PathLike[str] | bytes
+_DIVERGENCE = (
+    mujoco.mjtWarning.mjWARN_BADQPOS,
+    mujoco.mjtWarning.mjWARN_BADQVEL,
+    mujoco.mjtWarning.mjWARN_BADQACC,
+)
+_CAPACITY = (mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One contact point between two links, in world coordinates."""
+
+    model1: str
+    link1: str
+    model2: str
+    link2: str
+    position: Vector3
+    normal: Vector3  # from the first to the second geom
+    normal_force: float  # newtons, ≥ 0
+    depth: float  # penetration in metres (positive = overlapping)
+
+
+@dataclass(frozen=True)
+class Instability:
+    """A divergence the world detected and recovered from."""
+
+    time: float
+    kind: str
+    models: tuple[str, ...]
+
+    def __str__(self) -> str:
+        who = ", ".join(self.models) or "the world"
+        return f"t={self.time:.3f} s: {self.kind} in {who}; its state was reset"
+
+
+class _Callback:
+    def __init__(self, fn: Callable[[World], None], period: float, next_time: float):
+        self.fn, self.period, self.next_time = fn, period, next_time
+
+
+class World:
+    """A MuJoCo world built from SDF.
+
+    ``World()`` starts with a ground plane and a sun; ``World("file.world")`` loads a world.
+    ``model_path`` is searched for ``model://`` URIs before ``GAZEBO_MODEL_PATH``.
+    ``timestep`` overrides the world's ``max_step_size``.
+    """
+
+    def __init__(self, world_file: str | os.PathLike[str] | E.World | None = None, *,
+                 model_path: Iterable[str | os.PathLike[str]] = (),
+                 timestep: float | None = None):
+        self.model_path = ModelPath(model_path)
+        if world_file is None:
+            sdf_world = parse_string(DEFAULT_WORLD_SDF).worlds[0]
+        elif isinstance(world_file, E.World):
+            sdf_world = world_file
+        else:
+            path = Path(world_file)
+            sdf_world = load_world(path, model_path=self.model_path.extended([path.parent]))
+        if timestep is not None and not timestep > 0:
+            raise SimulationError(f"timestep must be positive, got {timestep}")
+        self.sdf = sdf_world
+        self.timestep = timestep or sdf_world.physics.max_step_size
+        self.real_time_factor = sdf_world.physics.real_time_factor
+        self.spec = new_spec(timestep=self.timestep, gravity=sdf_world.gravity, scene=sdf_world.scene)
+        self.spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
+        for light in sdf_world.lights:
+            add_light(self.spec.worldbody, light, "")
+        self._records: dict[str, CompiledModel] = {}
+        for model in sdf_world.models:
+            if model.name in self._records:
+                raise SDFError(f"world '{sdf_world.name}': duplicate model name '{model.name}'")
+            self._records[model.name] = add_model(self.spec, model, model_path=self.model_path)
+        assign_friction_priorities(self.spec)
+        try:
+            self.model: mujoco.MjModel = self.spec.compile()
+        except ValueError as exc:
+            raise SimulationError(f"world '{sdf_world.name}' does not compile: {exc}") from None
+        self.data = mujoco.MjData(self.model)
+        self.paused = False
+        self.instabilities: list[Instability] = []
+        self._callbacks: list[_Callback] = []
+        self._renderer = None
+        self._reindex()
+        for record in self._records.values():
+            self._apply_initial_positions(record)
+        mujoco.mj_forward(self.model, self.data)
+        self._warning_counts = self._read_warnings()
+
+    # --- structure --------------------------------------------------------------------------------
+    def model_names(self) -> list[str]:
+        """Names of the models in the world, in insertion order."""
+        return list(self._records)
+
+    def record(self, name: str) -> CompiledModel:
+        """How model ``name`` was compiled (its bodies, joints, plugins...)."""
+        try:
+            return self._records[name]
+        except KeyError:
+            raise SimulationError(f"no model named '{name}' in the world "
+                                  f"(models: {', '.join(self._records) or 'none'})") from None
+
+    def insert_model(self, source: ModelSource, pose: Pose | Vector3 | None = None, *,
+                     name: str | None = None) -> str:
+        """Insert a model (object, SDF text, file or ``model://NAME``); returns its name.
+
+        ``pose`` replaces the model's own pose. The state of every other model is kept bitwise.
+        A model that fails to parse or compile raises and leaves the world as it was.
+        """
+        model = source if isinstance(source, E.Model) else load_model(source, model_path=self.model_path)
+        if name:
+            model = replace(model, name=name)
+        if model.name in self._records:
+            raise SimulationError(f"a model named '{model.name}' is already in the world")
+        if "::" in model.name or not model.name:
+            raise SimulationError(f"invalid model name '{model.name}'")
+        placement = None
+        if pose is not None:
+            placement = Pose(pose) if isinstance(pose, Vector3) else pose
+        record = add_model(self.spec, model, pose=placement, model_path=self.model_path)
+        try:
+            self._recompile()
+        except Exception:
+            remove_model(self.spec, record)
+            assign_friction_priorities(self.spec)
+            raise
+        self._records[model.name] = record
+        self._reindex()
+        self._apply_initial_positions(record)
+        mujoco.mj_forward(self.model, self.data)
+        return model.name
+
+    def delete_model(self, name: str) -> None:
+        """Remove a model; the others keep their state."""
+        record = self.record(name)
+        remove_model(self.spec, record)
+        del self._records[name]
+        self._recompile()
+        self._reindex()
+        mujoco.mj_forward(self.model, self.data)
+
+    def _recompile(self) -> None:
+        assign_friction_priorities(self.spec)
+        try:
+            model, data = self.spec.recompile(self.model, self.data)
+        except ValueError as exc:
+            raise SimulationError(f"model does not compile: {exc}") from None
+        self.model, self.data = model, data
+
+    def _reindex(self) -> None:
+        """Map MuJoCo ids back to SDF names after each (re)compile."""
+        m = self.model
+        self._body_owner: dict[int, tuple[str, str]] = {}
+        self._model_dofs: dict[str, np.ndarray] = {}
+        self._model_qpos: dict[str, np.ndarray] = {}
+        dof_owner = np.full(m.nv, -1)
+        names = list(self._records)
+        for index, (model_name, record) in enumerate(self._records.items()):
+            dofs, qpos = [], []
+            for scoped, body_name in record.bodies.items():
+                bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, body_name)
+                self._body_owner[bid] = (model_name, scoped)
+                for j in range(m.body_jntadr[bid], m.body_jntadr[bid] + m.body_jntnum[bid]):
+                    width_q, width_v = _joint_widths(m.jnt_type[j])
+                    qpos.extend(range(m.jnt_qposadr[j], m.jnt_qposadr[j] + width_q))
+                    dofs.extend(range(m.jnt_dofadr[j], m.jnt_dofadr[j] + width_v))
+            self._model_dofs[model_name] = np.array(dofs, dtype=int)
+            self._model_qpos[model_name] = np.array(qpos, dtype=int)
+            dof_owner[dofs] = index
+        self._dof_owner = [names[i] if i >= 0 else "" for i in dof_owner]
+        self._renderer_stale = True
+
+    def _apply_initial_positions(self, record: CompiledModel) -> None:
+        for joint, q0 in record.initial_positions.items():
+            self.data.joint(joint).qpos[0] = q0
+
+    # --- time ---------------------------------------------------------------------------------
+    @property
+    def time(self) -> float:
+        """Simulated time in seconds."""
+        return float(self.data.time)
+
+    def pause(self) -> None:
+        """Stop `run_for` from advancing time (`step` still advances, like Gazebo's step)."""
+        self.paused = True
+
+    def resume(self) -> None:
+        self.paused = False
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` physics steps, running due callbacks (controllers, video frames)."""
+        if n < 0:
+            raise SimulationError(f"cannot step a negative number of steps ({n})")
+        remaining = n
+        while remaining > 0:
+            chunk = min(remaining, self._steps_to_next_callback(), 1000)
+            mujoco.mj_step(self.model, self.data, nstep=chunk)
+            remaining -= chunk
+            self._check_stability()
+            self._run_due_callbacks()
+
+    def run_for(self, seconds: float, *, realtime: bool = False) -> int:
+        """Advance ``seconds`` of simulated time; returns the number of steps taken.
+
+        While paused nothing happens (returns 0). With ``realtime`` the call sleeps so that
+        simulated time follows wall-clock time scaled by the world's real-time factor.
+        """
+        if self.paused:
+            return 0
+        if seconds < 0 or not math.isfinite(seconds):
+            raise SimulationError(f"cannot run for {seconds} s")
+        n = round(seconds / self.model.opt.timestep)
+        if not realtime:
+            self.step(n)
+            return n
+        start_wall, start_sim = wallclock.perf_counter(), self.time
+        factor = self.real_time_factor or 1.0
+        batch = max(1, round(0.01 / self.model.opt.timestep))  # sync every 10 ms simulated
+        done = 0
+        while done < n:
+            k = min(batch, n - done)
+            self.step(k)
+            done += k
+            ahead = (self.time - start_sim) / factor - (wallclock.perf_counter() - start_wall)
+            if ahead > 0:
+                wallclock.sleep(ahead)
+        return n
+
+    def add_callback(self, fn: Callable[[World], None], period: float) -> Callable[[], None]:
+        """Call ``fn(world)`` every ``period`` seconds of simulated time, from now on.
+
+        Returns a function that removes the callback. Controllers and video recorders use this.
+        """
+        if not period > 0:
+            raise SimulationError(f"callback period must be positive, got {period}")
+        callback = _Callback(fn, period, self.time + period)
+        self._callbacks.append(callback)
+        return lambda: self._callbacks.remove(callback) if callback in self._callbacks else None
+
+    def _steps_to_next_callback(self) -> int:
+        if not self._callbacks:
+            return 1 << 30
+        dt = self.model.opt.timestep
+        nearest = min(c.next_time for c in self._callbacks)
+        return max(1, math.ceil((nearest - self.data.time) / dt - 1e-9))
+
+    def _run_due_callbacks(self) -> None:
+        now = self.data.time + 0.5 * self.model.opt.timestep
+        for callback in list(self._callbacks):
+            if callback.next_time <= now:
+                callback.next_time += callback.period * max(1, math.floor((now - callback.next_time) / callback.period) + 1)
+                callback.fn(self)
+
+    def reset(self, *, time: bool = True, models: bool = True) -> None:
+        """Revolve's reset: ``models`` puts every model back where it was inserted (at rest),
+        ``time`` sets the clock to zero (``rall`` = both)."""
+        saved_time = self.data.time
+        if models:
+            mujoco.mj_resetData(self.model, self.data)
+            for record in self._records.values():
+                self._apply_initial_positions(record)
+            self.data.time = saved_time
+        if time:
+            self.data.time = 0.0
+            for callback in self._callbacks:
+                callback.next_time = callback.period
+        mujoco.mj_forward(self.model, self.data)
+
+    # --- stability ----------------------------------------------------------------------------------
+    def _read_warnings(self) -> list[int]:
+        return [int(w.number) for w in self.data.warning]
+
+    def _check_stability(self) -> None:
+        counts = self._read_warnings()
+        if counts == self._warning_counts:
+            return
+        previous, self._warning_counts = self._warning_counts, counts
+        for kind in _CAPACITY:
+            if counts[kind] > previous[kind]:
+                warnings.warn(f"t={self.time:.3f} s: MuJoCo {kind.name} (too many contacts or "
+                              f"constraints); some were dropped", InstabilityWarning, stacklevel=3)
+        diverged = [k for k in _DIVERGENCE if counts[k] > previous[k]]
+        bad = ~np.isfinite(self.data.qvel) | ~np.isfinite(self.data.qacc)
+        if not diverged and not bad.any() and np.isfinite(self.data.qpos).all():
+            return
+        culprits = sorted({self._dof_owner[i] for i in np.flatnonzero(bad) if self._dof_owner[i]})
+        for kind in diverged:
+            info = int(self.data.warning[kind].lastinfo)
+            if kind != mujoco.mjtWarning.mjWARN_BADQPOS and 0 <= info < len(self._dof_owner):
+                owner = self._dof_owner[info]
+                if owner and owner not in culprits:
+                    culprits.append(owner)
+        kind_text = "/".join(k.name.removeprefix("mjWARN_") for k in diverged) or "NaN state"
+        event = Instability(self.time, f"physics diverged ({kind_text})", tuple(culprits))
+        self.instabilities.append(event)
+        warnings.warn(str(event), InstabilityWarning, stacklevel=3)
+        self._reset_models(culprits or list(self._records))
+
+    def _reset_models(self, names: list[str]) -> None:
+        """Put the named models back at their inserted pose, at rest; others keep their state."""
+        m, d = self.model, self.data
+        for name in names:
+            qpos, dofs = self._model_qpos[name], self._model_dofs[name]
+            d.qpos[qpos] = m.qpos0[qpos]
+            d.qvel[dofs] = 0.0
+            d.qacc_warmstart[dofs] = 0.0
+            self._apply_initial_positions(self._records[name])
+        bad = ~np.isfinite(d.qpos)
+        if bad.any():  # anything else poisoned: start over
+            mujoco.mj_resetData(m, d)
+        d.qacc[:] = 0.0
+        mujoco.mj_forward(m, d)
+
+    @property
+    def stable(self) -> bool:
+        return not self.instabilities
+
+    # --- queries ----------------------------------------------------------------------------------
+    def _body_id(self, model: str, link: str) -> int:
+        record = self.record(model)
+        try:
+            body = record.bodies[link]
+        except KeyError:
+            raise SimulationError(f"model '{model}' has no link '{link}' "
+                                  f"(links: {', '.join(record.bodies)})") from None
+        return mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, body)
+
+    def link_pose(self, model: str, link: str) -> Pose:
+        """World pose of a link frame."""
+        bid = self._body_id(model, link)
+        return Pose(Vector3.of(self.data.xpos[bid]), Quaternion.of(self.data.xquat[bid]))
+
+    def model_pose(self, name: str) -> Pose:
+        """World pose of the model frame (it moves with the canonical link)."""
+        record = self.record(name)
+        if not record.canonical_body:
+            return record.pose
+        bid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, record.canonical_body)
+        x_wc = Pose(Vector3.of(self.data.xpos[bid]), Quaternion.of(self.data.xquat[bid]))
+        return x_wc * record.canonical_to_model
+
+    def link_velocity(self, model: str, link: str) -> tuple[Vector3, Vector3]:
+        """(linear, angular) velocity of a link frame origin, in world coordinates."""
+        bid = self._body_id(model, link)
+        out = np.zeros(6)
+        mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_BODY, bid, out, 0)
+        return Vector3.of(out[3:]), Vector3.of(out[:3])
+
+    def model_velocity(self, name: str) -> tuple[Vector3, Vector3]:
+        """(linear, angular) velocity of the model's canonical link."""
+        record = self.record(name)
+        if not record.canonical_body:
+            return Vector3(), Vector3()
+        scoped = next(s for s, b in record.bodies.items() if b == record.canonical_body)
+        return self.link_velocity(name, scoped)
+
+    def joint_position(self, model: str, joint: str) -> np.ndarray:
+        """Position(s) of an SDF joint (two values for universal/revolute2/screw)."""
+        names = self.record(model).joints.get(joint)
+        if names is None:
+            raise SimulationError(f"model '{model}' has no joint '{joint}'")
+        return np.array([self.data.joint(n).qpos[0] for n in names])
+
+    def contacts(self, model: str | None = None) -> list[Contact]:
+        """Active contacts (optionally only those touching ``model``)."""
+        m, d = self.model, self.data
+        out: list[Contact] = []
+        force = np.zeros(6)
+        for i in range(d.ncon):
+            c = d.contact[i]
+            a = self._body_owner.get(int(m.geom_bodyid[c.geom1]), ("", ""))
+            b = self._body_owner.get(int(m.geom_bodyid[c.geom2]), ("", ""))
+            if model is not None and model not in (a[0], b[0]):
+                continue
+            mujoco.mj_contactForce(m, d, i, force)
+            out.append(Contact(a[0], a[1], b[0], b[1], Vector3.of(c.pos), Vector3.of(c.frame[:3]),
+                               float(force[0]), float(-c.dist)))
+        return out
+
+    def total_mass(self, name: str) -> float:
+        """Mass of a model as simulated."""
+        record = self.record(name)
+        return float(sum(self.model.body_mass[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, b)]
+                         for b in record.bodies.values()))
+
+    def to_sdf(self) -> E.World:
+        """The world as SDF with every model at its current pose (a snapshot)."""
+        models = []
+        for name, record in self._records.items():
+            models.append(replace(record.model, name=name, pose=E.FramedPose.of(self.model_pose(name))))
+        return replace(self.sdf, models=tuple(models))
+
+    def summary(self) -> list[dict[str, object]]:
+        """Per model: name, final pose (x, y, z, roll, pitch, yaw), mass and stability."""
+        rows = []
+        for name in self._records:
+            pose = self.model_pose(name)
+            unstable = [str(e) for e in self.instabilities if name in e.models or not e.models]
+            rows.append({
+                "name": name,
+                "position": tuple(pose.position),
+                "rpy": pose.rotation.get_rpy(),
+                "mass": self.total_mass(name),
+                "stable": not unstable,
+                "events": unstable,
+            })
+        return rows
+
+    # --- rendering ----------------------------------------------------------------------------------
+    def render(self, width: int = 640, height: int = 480, *, camera: str | int | None = None,
+               shadows: bool = True) -> np.ndarray:
+        """An RGB image (H, W, 3) of the current state, rendered headless."""
+        from .render import FrameRenderer
+
+        if self._renderer is None or (self._renderer.width, self._renderer.height,
+                                      self._renderer.shadows) != (width, height, shadows):
+            if self._renderer is not None:
+                self._renderer.close()
+            self._renderer = FrameRenderer(width, height, shadows=shadows)
+        return self._renderer.render(self.model, self.data, camera)
+
+    def record_video(self, path: str | os.PathLike[str], *, fps: int = 30, width: int = 640,
+                     height: int = 480, camera: str | int | None = None) -> Callable[[], int]:
+        """Start writing an MP4 of the simulation (one frame per 1/fps simulated seconds).
+
+        Returns ``stop()``, which finishes the file and returns the number of frames written.
+        """
+        from .render import VideoRecorder
+
+        recorder = VideoRecorder(path, fps=fps, width=width, height=height)
+        recorder.add_frame(self.model, self.data, camera)
+        remove = self.add_callback(lambda w: recorder.add_frame(w.model, w.data, camera), 1.0 / fps)
+
+        def stop() -> int:
+            remove()
+            recorder.close()
+            return recorder.frames_written
+
+        return stop
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _joint_widths(jtype: int) -> tuple[int, int]:
+    if jtype == mujoco.mjtJoint.mjJNT_FREE:
+        return 7, 6
+    if jtype == mujoco.mjtJoint.mjJNT_BALL:
+        return 4, 3
+    return 1, 1
+
+
+# Re-exported so `except RevolveError` catches everything a World raises.
+_ = RevolveError
