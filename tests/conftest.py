@@ -1,9 +1,11 @@
-"""Fixtures shared by the whole test suite."""
+"""Shared test setup. Importing pyrevolve first lets it pick a headless OpenGL backend
+(MUJOCO_GL=egl/osmesa) before any test module imports mujoco."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import pyrevolve  # noqa: F401  (must precede `import mujoco`)
 import pytest
 
 CORPUS = Path(__file__).parent / "data" / "sdf_models"
@@ -11,5 +13,5 @@ CORPUS = Path(__file__).parent / "data" / "sdf_models"
 
 @pytest.fixture
 def corpus() -> Path:
-    """The SDF model corpus: models in ``<name>/``, worlds in ``worlds/``."""
+    """The SDF model corpus (a model path: ``model://NAME`` resolves to ``CORPUS/NAME``)."""
     return CORPUS

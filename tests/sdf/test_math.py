@@ -64,8 +64,12 @@ def test_get_rpy_round_trip(rpy: tuple[float, float, float]) -> None:
 
 
 def test_get_rpy_returns_the_angles_themselves_away_from_gimbal_lock() -> None:
-    assert Quaternion.from_rpy(0.1, -0.2, 0.3).get_rpy() == pytest.approx((0.1, -0.2, 0.3), abs=1e-12)
-    assert Quaternion.from_rpy(0.0, 1.5707, 0.0).get_rpy() == pytest.approx((0, 1.5707, 0), abs=1e-9)
+    assert Quaternion.from_rpy(0.1, -0.2, 0.3).get_rpy() == pytest.approx(
+        (0.1, -0.2, 0.3), abs=1e-12
+    )
+    assert Quaternion.from_rpy(0.0, 1.5707, 0.0).get_rpy() == pytest.approx(
+        (0, 1.5707, 0), abs=1e-9
+    )
 
 
 def test_get_rpy_of_unnormalised_quaternion() -> None:
@@ -87,11 +91,13 @@ def test_rotate_known_values() -> None:
         Vector3(0, 1, 0)
     )
     np.testing.assert_allclose(
-        Quaternion.from_rpy(0, math.pi / 2, 0).rotate(Vector3(1, 0, 0)).to_array(), [0, 0, -1],
+        Quaternion.from_rpy(0, math.pi / 2, 0).rotate(Vector3(1, 0, 0)).to_array(),
+        [0, 0, -1],
         atol=1e-15,
     )
     np.testing.assert_allclose(
-        Quaternion.from_rpy(math.pi / 2, 0, 0).rotate(Vector3(0, 1, 0)).to_array(), [0, 0, 1],
+        Quaternion.from_rpy(math.pi / 2, 0, 0).rotate(Vector3(0, 1, 0)).to_array(),
+        [0, 0, 1],
         atol=1e-15,
     )
 
@@ -181,3 +187,21 @@ def test_framed_pose_of_pose_round_trips() -> None:
     assert framed.transform.is_close(pose, 1e-12)
     assert FramedPose.of(Vector3(1, 2, 3)).values == (1, 2, 3, 0, 0, 0)
     assert FramedPose.of(None) == FramedPose()
+
+
+def test_get_rpy_at_gimbal_lock_is_canonical() -> None:
+    s = math.sqrt(0.5)
+    assert Quaternion(s, 0, s, 0).get_rpy() == pytest.approx((0, math.pi / 2, 0), abs=1e-15)
+    assert Quaternion(s, 0, -s, 0).get_rpy() == pytest.approx((0, -math.pi / 2, 0), abs=1e-15)
+    # roll and yaw are not separately determined there; only yaw - roll is (for +90°)
+    roll, pitch, yaw = Quaternion.from_rpy(0.3, math.pi / 2, 0.2).get_rpy()
+    assert pitch == pytest.approx(math.pi / 2)
+    assert yaw - roll == pytest.approx(0.2 - 0.3)
+
+
+@pytest.mark.parametrize("angle", [1e-10, 1e-6, 2e-3, 0.5, 3.0])
+def test_is_close_tolerance_is_the_rotation_angle(angle: float) -> None:
+    a = Quaternion.from_rpy(0.2, -0.1, 0.4)
+    b = a * Quaternion.from_angle_axis(angle, Vector3(1, 2, 3))
+    assert a.is_close(b, angle * 1.001)
+    assert not a.is_close(b, angle * 0.999)

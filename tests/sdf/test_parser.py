@@ -106,7 +106,9 @@ def test_joint_limit_defaults_per_version() -> None:
 
 
 def test_collide_bitmask_default_per_version() -> None:
-    collision = '<link name="l"><collision name="c"><geometry><sphere/></geometry></collision></link>'
+    collision = (
+        '<link name="l"><collision name="c"><geometry><sphere/></geometry></collision></link>'
+    )
     assert one_model("1.4", collision).link("l").collisions[0].surface.collide_bitmask == 1
     assert one_model("1.5", collision).link("l").collisions[0].surface.collide_bitmask == 0xFFFF
     hexed = collision.replace(
@@ -137,7 +139,7 @@ def test_sun_light(corpus: Path) -> None:
     assert sun.attenuation_range == 1000.0
 
 
-# --- version normalisation ------------------------------------------------------------------------
+# --- version normalisation -----------------------------------------------------------------------
 
 
 def test_1_4_axis_is_in_the_model_frame() -> None:
@@ -178,9 +180,13 @@ def test_corpus_axes(corpus: Path) -> None:
 
 
 def test_1_5_pose_frame_is_read_as_relative_to() -> None:
-    model = one_model("1.5", '<link name="a"/><link name="b"><pose frame="a">1 2 3 0 0 0</pose></link>')
+    model = one_model(
+        "1.5", '<link name="a"/><link name="b"><pose frame="a">1 2 3 0 0 0</pose></link>'
+    )
     assert model.link("b").pose == E.FramedPose(1, 2, 3, relative_to="a")
-    model = one_model("1.7", '<link name="a"/><link name="b"><pose relative_to="a">1 0 0 0 0 0</pose></link>')
+    model = one_model(
+        "1.7", '<link name="a"/><link name="b"><pose relative_to="a">1 0 0 0 0 0</pose></link>'
+    )
     assert model.link("b").pose.relative_to == "a"
     empty = one_model("1.7", '<link name="a"><pose relative_to="__model__"/></link>')
     assert empty.link("a").pose == E.FramedPose(relative_to="__model__")
@@ -190,8 +196,9 @@ def test_pose_rotation_formats() -> None:
     degrees = one_model("1.9", '<link name="a"><pose degrees="true">0 0 0 90 0 0</pose></link>')
     assert degrees.link("a").pose.roll == pytest.approx(math.pi / 2)
     s = math.sqrt(0.5)
-    quat = one_model("1.9", f'<link name="a"><pose rotation_format="quat_xyzw">1 2 3 0 {s} 0 {s}'
-                            "</pose></link>")
+    quat = one_model(
+        "1.9", f'<link name="a"><pose rotation_format="quat_xyzw">1 2 3 0 {s} 0 {s}</pose></link>'
+    )
     pose = quat.link("a").pose
     assert pose.values == pytest.approx((1, 2, 3, 0, math.pi / 2, 0), abs=1e-12)
 
@@ -201,10 +208,13 @@ def test_pose_rotation_formats() -> None:
 
 def test_mud_world_include_overrides(corpus: Path) -> None:
     world = parse_file(corpus / "worlds" / "mud.world", model_path=[corpus]).worlds[0]
-    pendulums = {m.name: m for m in world.models if m.source_uri.endswith("double_pendulum_with_base")}
+    pendulums = {
+        m.name: m for m in world.models if m.source_uri.endswith("double_pendulum_with_base")
+    }
     assert set(pendulums) == {"pendulum_thick_mud", "pendulum_thin_mud", "pendulum_no_mud"}
-    assert [pendulums[n].pose.x for n in ("pendulum_thick_mud", "pendulum_thin_mud",
-                                           "pendulum_no_mud")] == [-2.0, 0.0, 2.0]
+    assert [
+        pendulums[n].pose.x for n in ("pendulum_thick_mud", "pendulum_thin_mud", "pendulum_no_mud")
+    ] == [-2.0, 0.0, 2.0]
     # the include pose replaces the model's own pose; everything else is the same model
     original = parse_file(corpus / "double_pendulum_with_base").models[0]
     assert pendulums["pendulum_no_mud"].links == original.links
@@ -217,16 +227,39 @@ def test_mud_world_include_overrides(corpus: Path) -> None:
 def test_include_name_pose_static_override(tmp_path: Path, corpus: Path) -> None:
     original = parse_file(corpus / "wood_cube_10cm").models[0]
     assert not original.static
-    world = parse_string("""<sdf version="1.6"><world name="w"><include>
+    world = parse_string(
+        """<sdf version="1.6"><world name="w"><include>
         <uri>model://wood_cube_10cm</uri><name>cube2</name><static>true</static>
         <pose>1 2 3 0 0 0.5</pose>
         <plugin name="extra" filename="libextra.so"/>
-        </include></world></sdf>""", model_path=[corpus]).worlds[0]
+        </include></world></sdf>""",
+        model_path=[corpus],
+    ).worlds[0]
     cube = world.model("cube2")
     assert cube.static and cube.pose == E.FramedPose(1, 2, 3, 0, 0, 0.5)
     assert cube.links == original.links
     assert cube.plugins[-1].name == "extra"
     assert cube.source_uri == "model://wood_cube_10cm"
+
+
+def test_include_pose_replaces_rather_than_composes(tmp_path: Path) -> None:
+    folder = tmp_path / "posed"
+    folder.mkdir()
+    (folder / "model.config").write_text(
+        '<model><name>posed</name><sdf version="1.6">model.sdf</sdf></model>'
+    )
+    (folder / "model.sdf").write_text(
+        model_sdf("1.6", '<pose>5 5 5 0 0 1</pose><link name="l"/>').replace('"m"', '"posed"')
+    )
+    world = parse_string(
+        """<sdf version="1.6"><world name="w">
+        <include><uri>model://posed</uri><pose>1 0 0 0 0 0</pose></include>
+        <include><uri>model://posed</uri><name>own</name></include>
+        </world></sdf>""",
+        model_path=[tmp_path],
+    ).worlds[0]
+    assert world.model("posed").pose == E.FramedPose(1, 0, 0)
+    assert world.model("own").pose == E.FramedPose(5, 5, 5, 0, 0, 1)  # no override: its own
 
 
 def test_sun_include_is_a_world_light(corpus: Path) -> None:
@@ -282,6 +315,16 @@ def test_model_config_picks_highest_supported_version(tmp_path: Path, corpus: Pa
     assert load_model(folder).links[0].name == "six"
 
 
+def test_load_model_and_world_need_exactly_one(corpus: Path) -> None:
+    world_file = corpus / "worlds" / "mud.world"
+    with pytest.raises(
+        SDFError, match=rf"{re.escape(str(world_file))}: expected exactly one <model>"
+    ):
+        load_model(world_file, model_path=[corpus])
+    with pytest.raises(SDFError, match=r"^SDF text: expected exactly one <world>, found 0"):
+        load_world(model_sdf("1.6", '<link name="l"/>'))
+
+
 def test_parse_accepts_text_path_and_uri(corpus: Path) -> None:
     by_text = parse((corpus / "table" / "model.sdf").read_text(), model_path=[corpus])
     by_path = parse(corpus / "table" / "model.sdf")
@@ -289,12 +332,14 @@ def test_parse_accepts_text_path_and_uri(corpus: Path) -> None:
     assert by_text.models == by_path.models == by_uri.models
 
 
-# --- bad input -------------------------------------------------------------------------------------
+# --- bad input -----------------------------------------------------------------------------------
 
 
 def test_malformed_xml_reports_line_and_column(tmp_path: Path) -> None:
     path = tmp_path / "bad.sdf"
-    path.write_text('<sdf version="1.6">\n  <model name="m">\n    <link name="l">\n  </model>\n</sdf>')
+    path.write_text(
+        '<sdf version="1.6">\n  <model name="m">\n    <link name="l">\n  </model>\n</sdf>'
+    )
     with pytest.raises(SDFError, match=r"malformed XML") as info:
         parse_file(path)
     assert re.search(rf"{re.escape(str(path))}:4:\d+: ", str(info.value))
@@ -325,8 +370,11 @@ def test_known_elements_do_not_warn(corpus: Path) -> None:
 
 
 def test_invalid_number_names_element_and_line() -> None:
-    text = model_sdf("1.6", '\n<link name="l">\n<collision name="c"><geometry><sphere>\n'
-                            "<radius>abc</radius></sphere></geometry></collision></link>")
+    text = model_sdf(
+        "1.6",
+        '\n<link name="l">\n<collision name="c"><geometry><sphere>\n'
+        "<radius>abc</radius></sphere></geometry></collision></link>",
+    )
     with pytest.raises(SDFError) as info:
         parse_string(text, source="robot.sdf")
     message = str(info.value)
@@ -353,8 +401,9 @@ def test_missing_file(tmp_path: Path) -> None:
         parse(str(missing))
 
 
-def test_missing_model_uri_lists_searched_paths(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
-                                                corpus: Path) -> None:
+def test_missing_model_uri_lists_searched_paths(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, corpus: Path
+) -> None:
     for var in ("GAZEBO_MODEL_PATH", "SDF_PATH", "GZ_SIM_RESOURCE_PATH"):
         monkeypatch.delenv(var, raising=False)
     text = '<sdf version="1.6"><world name="w"><include><uri>model://nope</uri></include></world></sdf>'
@@ -372,7 +421,10 @@ def test_duplicate_link_names() -> None:
 
 
 def test_unsupported_image_geometry() -> None:
-    body = '<link name="l"><visual name="v"><geometry><image><uri>x.png</uri></image></geometry></visual></link>'
+    body = (
+        '<link name="l"><visual name="v"><geometry><image><uri>x.png</uri></image></geometry>'
+        "</visual></link>"
+    )
     with pytest.raises(SDFError, match=r"geometry/image.*geometry <image> is not supported"):
         one_model("1.6", body)
 
@@ -390,11 +442,11 @@ def test_invalid_boolean_attribute_is_an_sdf_error() -> None:
 
 
 def test_other_bad_values() -> None:
-    with pytest.raises(SDFError, match="joint limit lower 2.0 > upper 1.0"):
+    with pytest.raises(SDFError, match=r"joint limit lower 2\.0 > upper 1\.0"):
         axis_of("1.6", "<axis><limit><lower>2</lower><upper>1</upper></limit></axis>")
     with pytest.raises(SDFError, match="joint axis must not be zero"):
         axis_of("1.6", "<axis><xyz>0 0 0</xyz></axis>")
-    with pytest.raises(SDFError, match="SDF version 1.3 is not supported"):
+    with pytest.raises(SDFError, match=r"SDF version 1\.3 is not supported"):
         parse_string('<sdf version="1.3"/>')
     with pytest.raises(SDFError, match="expected <sdf>"):
         parse_string("<model/>")
@@ -403,13 +455,19 @@ def test_other_bad_values() -> None:
     with pytest.raises(SDFError, match="at least one link"):
         one_model("1.7", "")
     with pytest.raises(SDFError, match="box size must be positive"):
-        one_model("1.6", '<link name="l"><collision name="c"><geometry><box><size>1 0 1</size>'
-                         "</box></geometry></collision></link>")
+        one_model(
+            "1.6",
+            '<link name="l"><collision name="c"><geometry><box><size>1 0 1</size>'
+            "</box></geometry></collision></link>",
+        )
 
 
 def test_frame_cycle_and_unknown_relative_to() -> None:
-    cycle = one_model("1.7", '<link name="a"><pose relative_to="b"/></link>'
-                             '<link name="b"><pose relative_to="a"/></link>')
+    cycle = one_model(
+        "1.7",
+        '<link name="a"><pose relative_to="b"/></link>'
+        '<link name="b"><pose relative_to="a"/></link>',
+    )
     with pytest.raises(SDFError, match=r"cycle: (a -> b -> a|b -> a -> b)"):
         resolve_model_frames(cycle)
     unknown = one_model("1.7", '<link name="a"><pose relative_to="nowhere"/></link>')

@@ -43,7 +43,11 @@ def test_corpus_is_complete() -> None:
     assert len(SUPPORTED) == 42
     assert len(TOO_OLD) == 16
     assert {p.name for p in CORPUS.glob("worlds/*")} == {
-        "box_plane_low_friction_test.world", "mud.world", "shapes.sdf", "simple_arm.world"}
+        "box_plane_low_friction_test.world",
+        "mud.world",
+        "shapes.sdf",
+        "simple_arm.world",
+    }
 
 
 @pytest.mark.parametrize("path", SUPPORTED, ids=lambda p: f"{p.parent.name}/{p.name}")
@@ -73,13 +77,18 @@ def test_pre_1_4_files_are_rejected(path: Path) -> None:
 def test_shapes_world_needs_1_11(corpus: Path) -> None:
     world = parse_file(corpus / "worlds" / "shapes.sdf").worlds[0]
     assert written_version(write(world)) == (1, 11)
-    assert any(isinstance(c.geometry, E.Cone) for _, link in world.model("cone").all_links()
-               for c in link.collisions)
+    assert any(
+        isinstance(c.geometry, E.Cone)
+        for _, link in world.model("cone").all_links()
+        for c in link.collisions
+    )
 
 
 def test_version_follows_features() -> None:
-    def model_with(geometry: E.Geometry, inertial: E.Inertial = E.Inertial()) -> E.Model:
-        link = E.Link("l", inertial=inertial, collisions=(E.Collision("c", geometry),))
+    def model_with(geometry: E.Geometry, inertial: E.Inertial | None = None) -> E.Model:
+        link = E.Link(
+            "l", inertial=inertial or E.Inertial(), collisions=(E.Collision("c", geometry),)
+        )
         return E.Model("m", links=(link,))
 
     assert written_version(write(model_with(E.Box()))) == (1, 7)
@@ -116,16 +125,25 @@ def test_limits_are_always_written(version: str) -> None:
     axis_el = to_xml(model).find("model/joint/axis")
     assert [c.tag for c in axis_el.find("limit")] == ["lower", "upper", "effort", "velocity"]
     assert [c.tag for c in axis_el.find("dynamics")] == [
-        "damping", "friction", "spring_reference", "spring_stiffness"]
+        "damping",
+        "friction",
+        "spring_reference",
+        "spring_stiffness",
+    ]
     assert parse_string(write(model)).models[0] == model
 
 
 def test_poses_and_axes_carry_their_frames() -> None:
     link = E.Link("l", pose=E.FramedPose(1, 0, 0, relative_to="f"))
     other = E.Link("k", pose=E.FramedPose(relative_to="l"))  # identity, but relative to l
-    joint = E.Joint("j", "revolute", "l", "k",
-                    axis=E.JointAxis(xyz=Vector3(1, 0, 0), expressed_in="__model__"),
-                    axis2=E.JointAxis())
+    joint = E.Joint(
+        "j",
+        "revolute",
+        "l",
+        "k",
+        axis=E.JointAxis(xyz=Vector3(1, 0, 0), expressed_in="__model__"),
+        axis2=E.JointAxis(),
+    )
     frame = E.Frame("f", attached_to="l", pose=E.FramedPose(0, 0, 1))
     model = E.Model("m", links=(link, other), joints=(joint,), frames=(frame,))
     root = to_xml(model)
@@ -148,35 +166,73 @@ def test_defaults_are_left_out() -> None:
 
 
 def test_everything_non_default_round_trips() -> None:
-    surface = E.Surface(mu=0.5, mu2=-1.0, torsional=0.3, restitution=0.2, bounce_threshold=3.0,
-                        kp=1e5, kd=100.0, max_vel=0.1, min_depth=0.001, soft_cfm=0.01,
-                        soft_erp=0.3, collide_without_contact=True, collide_bitmask=1,
-                        category_bitmask=0xAB)
-    material = E.Material(ambient=(0.1, 0.2, 0.3, 1.0), diffuse=(1.0, 0.0, 0.0, 0.5),
-                          specular=(0.1, 0.1, 0.1, 1.0), emissive=(0.0, 0.0, 1.0, 1.0),
-                          script_name="Gazebo/Grey",
-                          script_uris=("file://media/materials/scripts/gazebo.material",
-                                       "model://x/materials/scripts"),
-                          lighting=False)
-    link_light = E.Light("lamp", "spot", E.FramedPose(0, 0, 0.1), True, (0.5, 0.5, 0.5, 1.0),
-                         (0.2, 0.2, 0.2, 1.0), 20.0, 0.5, 0.1, 0.01, Vector3(0, 1, -1), 0.1,
-                         0.5, 1.0, 2.0)
-    sensor = E.Sensor("s", "contact", E.FramedPose(0, 0, 1),
-                      '<sensor name="s" type="contact"><pose>0 0 1 0 0 0</pose>'
-                      "<contact><collision>c</collision></contact></sensor>")
+    surface = E.Surface(
+        mu=0.5,
+        mu2=-1.0,
+        torsional=0.3,
+        restitution=0.2,
+        bounce_threshold=3.0,
+        kp=1e5,
+        kd=100.0,
+        max_vel=0.1,
+        min_depth=0.001,
+        soft_cfm=0.01,
+        soft_erp=0.3,
+        collide_without_contact=True,
+        collide_bitmask=1,
+        category_bitmask=0xAB,
+    )
+    material = E.Material(
+        ambient=(0.1, 0.2, 0.3, 1.0),
+        diffuse=(1.0, 0.0, 0.0, 0.5),
+        specular=(0.1, 0.1, 0.1, 1.0),
+        emissive=(0.0, 0.0, 1.0, 1.0),
+        script_name="Gazebo/Grey",
+        script_uris=(
+            "file://media/materials/scripts/gazebo.material",
+            "model://x/materials/scripts",
+        ),
+        lighting=False,
+    )
+    link_light = E.Light(
+        "lamp",
+        "spot",
+        E.FramedPose(0, 0, 0.1),
+        True,
+        (0.5, 0.5, 0.5, 1.0),
+        (0.2, 0.2, 0.2, 1.0),
+        20.0,
+        0.5,
+        0.1,
+        0.01,
+        Vector3(0, 1, -1),
+        0.1,
+        0.5,
+        1.0,
+        2.0,
+    )
+    sensor = E.Sensor(
+        "s",
+        "contact",
+        E.FramedPose(0, 0, 1),
+        '<sensor name="s" type="contact"><pose>0 0 1 0 0 0</pose>'
+        "<contact><collision>c</collision></contact></sensor>",
+    )
     link = E.Link(
         "base",
         pose=E.FramedPose(0, 0, 0.5, 0.1, 0.2, 0.3),
-        inertial=E.Inertial(2.0, E.FramedPose(0.1, 0, 0), E.Inertia(0.1, 0.2, 0.3, 0.01,
-                                                                    -0.02, 0.03)),
+        inertial=E.Inertial(
+            2.0, E.FramedPose(0.1, 0, 0), E.Inertia(0.1, 0.2, 0.3, 0.01, -0.02, 0.03)
+        ),
         collisions=(
             E.Collision("box", E.Box(Vector3(1, 2, 3)), E.FramedPose(0, 0, 1), surface, 5, 0.5),
             E.Collision("plane", E.Plane(Vector3(0, 1, 1), (3.0, 4.0))),
             E.Collision("mesh", E.Mesh("model://m/meshes/a.dae", Vector3(2, 2, 2), "sub", True)),
             E.Collision("centered", E.Mesh("a.stl", submesh=None, center=True)),
             E.Collision("hm", E.Heightmap("model://m/h.png", Vector3(10, 10, 2), Vector3(1, 0, 0))),
-            E.Collision("poly", E.Polyline((((0, 0), (1, 0), (1, 1)), ((2, 2), (3, 2), (3, 3))),
-                                           0.25)),
+            E.Collision(
+                "poly", E.Polyline((((0, 0), (1, 0), (1, 1)), ((2, 2), (3, 2), (3, 3))), 0.25)
+            ),
             E.Collision("empty", E.EmptyGeometry()),
         ),
         visuals=(
@@ -186,33 +242,66 @@ def test_everything_non_default_round_trips() -> None:
         ),
         sensors=(sensor,),
         lights=(link_light,),
-        gravity=False, kinematic=True, self_collide=True, must_be_base_link=True,
-        velocity_decay_linear=0.01, velocity_decay_angular=0.02,
+        gravity=False,
+        kinematic=True,
+        self_collide=True,
+        must_be_base_link=True,
+        velocity_decay_linear=0.01,
+        velocity_decay_angular=0.02,
     )
     arm = E.Link("arm")
     joints = (
-        E.Joint("hinge", "revolute", "base", "arm", E.FramedPose(0, 0, 1, relative_to="base"),
-                E.JointAxis(Vector3(0, 1, 0), "__model__", -1.0, 1.0, 10.0, 2.0, 0.1, 0.2, 0.3,
-                            4.0, 0.5)),
-        E.Joint("screw", "screw", "world", "base", thread_pitch=-31.4,
-                axis=E.JointAxis(), axis2=E.JointAxis(Vector3(1, 0, 0))),
-        E.Joint("gear", "gearbox", "base", "arm", gearbox_ratio=-5.0,
-                gearbox_reference_body="base"),
+        E.Joint(
+            "hinge",
+            "revolute",
+            "base",
+            "arm",
+            E.FramedPose(0, 0, 1, relative_to="base"),
+            E.JointAxis(
+                Vector3(0, 1, 0), "__model__", -1.0, 1.0, 10.0, 2.0, 0.1, 0.2, 0.3, 4.0, 0.5
+            ),
+        ),
+        E.Joint(
+            "screw",
+            "screw",
+            "world",
+            "base",
+            thread_pitch=-31.4,
+            axis=E.JointAxis(),
+            axis2=E.JointAxis(Vector3(1, 0, 0)),
+        ),
+        E.Joint(
+            "gear", "gearbox", "base", "arm", gearbox_ratio=-5.0, gearbox_reference_body="base"
+        ),
     )
-    plugin = E.Plugin("p", "libp.so", '<plugin name="p" filename="libp.so"><a x="1">t</a>'
-                                      "<b/></plugin>")
+    plugin = E.Plugin(
+        "p", "libp.so", '<plugin name="p" filename="libp.so"><a x="1">t</a><b/></plugin>'
+    )
     inner = E.Model("inner", E.FramedPose(1, 0, 0), links=(E.Link("l"),))
-    model = E.Model("robot", E.FramedPose(0, 0, 0.2, relative_to="spot"), static=True,
-                    self_collide=True, allow_auto_disable=False, enable_wind=True,
-                    canonical_link="base", links=(link, arm), joints=joints, models=(inner,),
-                    frames=(E.Frame("tip", "arm", E.FramedPose(0, 0, 1)),), plugins=(plugin,))
+    model = E.Model(
+        "robot",
+        E.FramedPose(0, 0, 0.2, relative_to="spot"),
+        static=True,
+        self_collide=True,
+        allow_auto_disable=False,
+        enable_wind=True,
+        canonical_link="base",
+        links=(link, arm),
+        joints=joints,
+        models=(inner,),
+        frames=(E.Frame("tip", "arm", E.FramedPose(0, 0, 1)),),
+        plugins=(plugin,),
+    )
     sun = E.Light("sun", "directional", E.FramedPose(0, 0, 10), cast_shadows=True)
     world = E.World(
         "w",
         E.Physics("fast", "bullet", 0.002, 2.0, 500.0, 50),
-        Vector3(0, 0, -10), Vector3(1, 2, 3),
+        Vector3(0, 0, -10),
+        Vector3(1, 2, 3),
         E.Scene((0.1, 0.1, 0.1, 1.0), (0.0, 0.0, 0.0, 1.0), False, False),
-        models=(model,), lights=(sun,), frames=(E.Frame("spot", pose=E.FramedPose(5, 0, 0)),),
+        models=(model,),
+        lights=(sun,),
+        frames=(E.Frame("spot", pose=E.FramedPose(5, 0, 0)),),
         plugins=(E.Plugin("wp", "libw.so", '<plugin name="wp" filename="libw.so"/>'),),
     )
     root = E.SDFRoot("1.5", worlds=(world,), models=(inner,), lights=(sun,))
@@ -240,7 +329,12 @@ def test_light_and_world_are_wrapped(corpus: Path) -> None:
     root = to_xml(sun)
     assert root.tag == "sdf" and [c.tag for c in root] == ["light"]
     assert parse_string(write(sun)).lights == (sun,)
-    assert [c.tag for c in to_xml(E.World())] == ["world"]
+    world = to_xml(E.World())
+    assert [c.tag for c in world] == ["world"]
+    assert world.find("world/gravity").text == "0.0 0.0 -9.8"  # always written, under <world>
+    assert world.find("world/physics") is None  # default physics is left to the parser
+    odd = E.World("", E.Physics(name="", type=""))
+    assert parse_string(write(odd)).worlds == (odd,)
 
 
 def test_included_models_are_written_inline(corpus: Path) -> None:
@@ -258,7 +352,9 @@ def test_sensor_and_plugin_xml_is_kept_verbatim(corpus: Path) -> None:
     root = to_xml(world)
     plugin = root.find("world/model[@name='mud_pit_thin']/plugin")
     assert [e.text for e in plugin.findall("link_name")] == [
-        "pendulum_thin_mud::lower_link", "pendulum_thick_mud::lower_link"]
+        "pendulum_thin_mud::lower_link",
+        "pendulum_thick_mud::lower_link",
+    ]
     assert root.find("world/model[@name='mud_pit_thin']/link/sensor/update_rate").text == "1000"
     again = parse_string(write(world)).worlds[0].model("mud_pit_thin")
     assert again.plugins == pit.plugins

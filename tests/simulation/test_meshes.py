@@ -346,7 +346,9 @@ def test_degenerate_faces_dropped_nothing_merged(tmp_path: Path):
     v = [*v, (0.0, 0.0, 0.0), (0.5, 0.0, 0.0), (2.0, 0.0, 0.0)]  # a duplicate and a line
     f = [*f, (0, 0, 1), (8, 9, 10), (0, 1, 8)]  # repeated index, collinear, zero area
     path = tmp_path / "degen.dae"
-    path.write_text(_dae(_geometry_xml("g", v, f), '<node name="n"><instance_geometry url="#g"/></node>'))
+    path.write_text(
+        _dae(_geometry_xml("g", v, f), '<node name="n"><instance_geometry url="#g"/></node>')
+    )
     mesh = load_mesh(path)
     assert len(mesh.faces) == 12
     assert len(mesh.vertices) == 8  # the unused extra vertices are gone, none merged

@@ -26,8 +26,8 @@ __all__ = [
     "Cylinder",
     "Ellipsoid",
     "EmptyGeometry",
-    "FramedPose",
     "Frame",
+    "FramedPose",
     "Geometry",
     "Heightmap",
     "Inertia",
@@ -53,6 +53,14 @@ __all__ = [
 ]
 
 Color = tuple[float, float, float, float]
+
+# Shared immutable defaults (Vector3 is frozen, so one instance can serve every dataclass).
+_ZERO = Vector3()
+_ONES = Vector3(1.0, 1.0, 1.0)
+_UP = Vector3(0.0, 0.0, 1.0)
+_DOWN = Vector3(0.0, 0.0, -1.0)
+_STANDARD_GRAVITY = Vector3(0.0, 0.0, -9.8)
+_EARTH_FIELD = Vector3(5.5645e-6, 22.8758e-6, -42.3884e-6)  # tesla, the SDF default
 
 
 @dataclass(frozen=True)
@@ -84,7 +92,9 @@ class FramedPose:
 
     @property
     def transform(self) -> Pose:
-        return Pose(Vector3(self.x, self.y, self.z), Quaternion.from_rpy(self.roll, self.pitch, self.yaw))
+        return Pose(
+            Vector3(self.x, self.y, self.z), Quaternion.from_rpy(self.roll, self.pitch, self.yaw)
+        )
 
     @property
     def values(self) -> tuple[float, float, float, float, float, float]:
@@ -101,7 +111,7 @@ class EmptyGeometry:
 
 @dataclass(frozen=True)
 class Box:
-    size: Vector3 = Vector3(1.0, 1.0, 1.0)  # full side lengths
+    size: Vector3 = _ONES  # full side lengths
 
 
 @dataclass(frozen=True)
@@ -123,7 +133,7 @@ class Capsule:
 
 @dataclass(frozen=True)
 class Ellipsoid:
-    radii: Vector3 = Vector3(1.0, 1.0, 1.0)
+    radii: Vector3 = _ONES
 
 
 @dataclass(frozen=True)
@@ -134,14 +144,14 @@ class Cone:
 
 @dataclass(frozen=True)
 class Plane:
-    normal: Vector3 = Vector3(0.0, 0.0, 1.0)
+    normal: Vector3 = _UP
     size: tuple[float, float] = (1.0, 1.0)  # visual extent; the collision plane is infinite
 
 
 @dataclass(frozen=True)
 class Mesh:
     uri: str = ""
-    scale: Vector3 = Vector3(1.0, 1.0, 1.0)
+    scale: Vector3 = _ONES
     submesh: str | None = None
     center: bool = False
 
@@ -149,8 +159,8 @@ class Mesh:
 @dataclass(frozen=True)
 class Heightmap:
     uri: str = ""
-    size: Vector3 = Vector3(1.0, 1.0, 1.0)
-    pos: Vector3 = Vector3()
+    size: Vector3 = _ONES
+    pos: Vector3 = _ZERO
 
 
 @dataclass(frozen=True)
@@ -162,8 +172,17 @@ class Polyline:
 
 
 Geometry = (
-    EmptyGeometry | Box | Sphere | Cylinder | Capsule | Ellipsoid | Cone | Plane | Mesh
-    | Heightmap | Polyline
+    EmptyGeometry
+    | Box
+    | Sphere
+    | Cylinder
+    | Capsule
+    | Ellipsoid
+    | Cone
+    | Plane
+    | Mesh
+    | Heightmap
+    | Polyline
 )
 
 
@@ -270,7 +289,7 @@ class Light:
     attenuation_constant: float = 1.0
     attenuation_linear: float = 1.0
     attenuation_quadratic: float = 0.0
-    direction: Vector3 = Vector3(0.0, 0.0, -1.0)
+    direction: Vector3 = _DOWN
     spot_inner_angle: float = 0.0
     spot_outer_angle: float = 0.0
     spot_falloff: float = 0.0
@@ -314,7 +333,7 @@ INFINITE_LIMIT = 1e16  # SDF 1.4–1.9 default joint limit, read as "unlimited"
 class JointAxis:
     """A joint axis. ``expressed_in``: "" = the joint frame, "__model__" = the model frame."""
 
-    xyz: Vector3 = Vector3(0.0, 0.0, 1.0)
+    xyz: Vector3 = _UP
     expressed_in: str = ""
     lower: float = -INFINITE_LIMIT
     upper: float = INFINITE_LIMIT
@@ -448,8 +467,8 @@ class Scene:
 class World:
     name: str = "default"
     physics: Physics = Physics()
-    gravity: Vector3 = Vector3(0.0, 0.0, -9.8)
-    magnetic_field: Vector3 = Vector3(5.5645e-6, 22.8758e-6, -42.3884e-6)
+    gravity: Vector3 = _STANDARD_GRAVITY
+    magnetic_field: Vector3 = _EARTH_FIELD
     scene: Scene = Scene()
     models: tuple[Model, ...] = ()
     lights: tuple[Light, ...] = ()

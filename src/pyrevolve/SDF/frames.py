@@ -36,6 +36,8 @@ class FrameGraph:
         Returns the key the frame is stored under: its name, or, as libsdformat does for files
         before 1.7, ``name_joint``/``name_frame`` when a link or model already uses the name.
         """
+        if (kind, name) in self._keys:  # a true duplicate, not a clash between kinds
+            raise SDFError(f"{self.scope}: {kind} name '{name}' is used twice")
         key = name
         if key in self._edges or key == self.root:
             if kind not in ("joint", "frame"):
@@ -98,8 +100,8 @@ def model_frame_graph(model: E.Model, scope: str | None = None) -> FrameGraph:
         inner = model_frame_graph(nested, f"{scope}::{nested.name}")
         for key in inner.names():
             graph.add(f"{nested.name}::{key}", inner.resolve(key), nested.name, "nested frame")
-        for (kind, name), key in inner._keys.items():  # noqa: SLF001 - same class
-            graph._keys[(kind, f"{nested.name}::{name}")] = f"{nested.name}::{key}"  # noqa: SLF001
+        for (kind, name), key in inner._keys.items():
+            graph._keys[(kind, f"{nested.name}::{name}")] = f"{nested.name}::{key}"
     return graph
 
 

@@ -121,16 +121,36 @@ class Quaternion:
         trace = m[0, 0] + m[1, 1] + m[2, 2]
         if trace > 0:
             s = 2.0 * math.sqrt(trace + 1.0)
-            q = (0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s)
+            q = (
+                0.25 * s,
+                (m[2, 1] - m[1, 2]) / s,
+                (m[0, 2] - m[2, 0]) / s,
+                (m[1, 0] - m[0, 1]) / s,
+            )
         elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
             s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-            q = ((m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s)
+            q = (
+                (m[2, 1] - m[1, 2]) / s,
+                0.25 * s,
+                (m[0, 1] + m[1, 0]) / s,
+                (m[0, 2] + m[2, 0]) / s,
+            )
         elif m[1, 1] > m[2, 2]:
             s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-            q = ((m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s)
+            q = (
+                (m[0, 2] - m[2, 0]) / s,
+                (m[0, 1] + m[1, 0]) / s,
+                0.25 * s,
+                (m[1, 2] + m[2, 1]) / s,
+            )
         else:
             s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-            q = ((m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s)
+            q = (
+                (m[1, 0] - m[0, 1]) / s,
+                (m[0, 2] + m[2, 0]) / s,
+                (m[1, 2] + m[2, 1]) / s,
+                0.25 * s,
+            )
         return cls(*q).normalized()
 
     @property
@@ -209,12 +229,15 @@ class Quaternion:
         return np.array([self.w, self.x, self.y, self.z])
 
     def is_close(self, other: Quaternion, tol: float = 1e-9) -> bool:
-        """True if both describe the same rotation (q and −q are the same), to about ``tol``
-        radians: the distance between the unit quaternions is half the angle between them."""
+        """True if the rotations differ by at most ``tol`` radians (q and −q are the same).
+
+        The angle comes from the distance d between the unit quaternions, angle = 4·asin(d/2),
+        which stays accurate for tiny angles (unlike one based on their dot product).
+        """
         a, b = self.normalized(), other.normalized()
         diff = math.sqrt(sum((p - r) ** 2 for p, r in zip(a, b, strict=True)))
         flipped = math.sqrt(sum((p + r) ** 2 for p, r in zip(a, b, strict=True)))
-        return min(diff, flipped) <= tol
+        return 4.0 * math.asin(min(1.0, min(diff, flipped) / 2.0)) <= tol
 
 
 @dataclass(frozen=True, slots=True)
@@ -228,7 +251,15 @@ class Pose:
     rotation: Quaternion = Quaternion()
 
     @classmethod
-    def from_xyz_rpy(cls, x=0.0, y=0.0, z=0.0, roll=0.0, pitch=0.0, yaw=0.0) -> Pose:  # noqa: ANN001
+    def from_xyz_rpy(
+        cls,
+        x: float = 0.0,
+        y: float = 0.0,
+        z: float = 0.0,
+        roll: float = 0.0,
+        pitch: float = 0.0,
+        yaw: float = 0.0,
+    ) -> Pose:
         return cls(Vector3(x, y, z), Quaternion.from_rpy(roll, pitch, yaw))
 
     @property

@@ -35,38 +35,160 @@ Source = str | os.PathLike[str]
 _KNOWN: dict[str, set[str]] = {
     "sdf": {"world", "model", "actor", "light"},
     "world": {
-        "audio", "wind", "include", "gravity", "magnetic_field", "atmosphere", "gui", "physics",
-        "scene", "light", "frame", "model", "actor", "plugin", "joint", "road",
-        "spherical_coordinates", "state", "population",
+        "audio",
+        "wind",
+        "include",
+        "gravity",
+        "magnetic_field",
+        "atmosphere",
+        "gui",
+        "physics",
+        "scene",
+        "light",
+        "frame",
+        "model",
+        "actor",
+        "plugin",
+        "joint",
+        "road",
+        "spherical_coordinates",
+        "state",
+        "population",
     },
     "model": {
-        "static", "self_collide", "allow_auto_disable", "enable_wind", "pose", "frame", "link",
-        "joint", "plugin", "gripper", "include", "model",
+        "static",
+        "self_collide",
+        "allow_auto_disable",
+        "enable_wind",
+        "pose",
+        "frame",
+        "link",
+        "joint",
+        "plugin",
+        "gripper",
+        "include",
+        "model",
     },
     "include": {"uri", "name", "static", "pose", "plugin", "placement_frame", "namespace"},
     "link": {
-        "gravity", "enable_wind", "self_collide", "kinematic", "must_be_base_link", "pose",
-        "velocity_decay", "frame", "inertial", "collision", "visual", "sensor", "projector",
-        "audio_sink", "audio_source", "battery", "light", "particle_emitter",
+        "gravity",
+        "enable_wind",
+        "self_collide",
+        "kinematic",
+        "must_be_base_link",
+        "pose",
+        "velocity_decay",
+        "frame",
+        "inertial",
+        "collision",
+        "visual",
+        "sensor",
+        "projector",
+        "audio_sink",
+        "audio_source",
+        "battery",
+        "light",
+        "particle_emitter",
     },
-    "inertial": {"mass", "pose", "inertia", "frame", "fluid_added_mass", "density",
-                 "auto_inertia_params"},
-    "collision": {"laser_retro", "max_contacts", "pose", "frame", "geometry", "surface",
-                  "density", "auto_inertia_params"},
-    "visual": {"cast_shadows", "laser_retro", "transparency", "visibility_flags", "meta", "frame",
-               "pose", "material", "geometry", "plugin"},
-    "geometry": {"empty", "box", "sphere", "cylinder", "capsule", "ellipsoid", "cone", "plane",
-                 "mesh", "heightmap", "image", "polyline"},
+    "inertial": {
+        "mass",
+        "pose",
+        "inertia",
+        "frame",
+        "fluid_added_mass",
+        "density",
+        "auto_inertia_params",
+    },
+    "collision": {
+        "laser_retro",
+        "max_contacts",
+        "pose",
+        "frame",
+        "geometry",
+        "surface",
+        "density",
+        "auto_inertia_params",
+    },
+    "visual": {
+        "cast_shadows",
+        "laser_retro",
+        "transparency",
+        "visibility_flags",
+        "meta",
+        "frame",
+        "pose",
+        "material",
+        "geometry",
+        "plugin",
+    },
+    "geometry": {
+        "empty",
+        "box",
+        "sphere",
+        "cylinder",
+        "capsule",
+        "ellipsoid",
+        "cone",
+        "plane",
+        "mesh",
+        "heightmap",
+        "image",
+        "polyline",
+    },
     "surface": {"bounce", "friction", "contact", "soft_contact"},
-    "joint": {"parent", "child", "pose", "gearbox_ratio", "gearbox_reference_body",
-              "thread_pitch", "screw_thread_pitch", "axis", "axis2", "physics", "frame", "sensor"},
+    "joint": {
+        "parent",
+        "child",
+        "pose",
+        "gearbox_ratio",
+        "gearbox_reference_body",
+        "thread_pitch",
+        "screw_thread_pitch",
+        "axis",
+        "axis2",
+        "physics",
+        "frame",
+        "sensor",
+    },
     "axis": {"initial_position", "xyz", "use_parent_model_frame", "dynamics", "limit", "mimic"},
-    "light": {"cast_shadows", "pose", "diffuse", "specular", "attenuation", "direction", "spot",
-              "frame", "light_on", "visualize", "intensity"},
-    "physics": {"max_step_size", "real_time_factor", "real_time_update_rate", "max_contacts",
-                "gravity", "magnetic_field", "ode", "bullet", "simbody", "dart"},
-    "material": {"script", "shader", "render_order", "lighting", "ambient", "diffuse", "specular",
-                 "emissive", "shininess", "double_sided", "pbr"},
+    "light": {
+        "cast_shadows",
+        "pose",
+        "diffuse",
+        "specular",
+        "attenuation",
+        "direction",
+        "spot",
+        "frame",
+        "light_on",
+        "visualize",
+        "intensity",
+    },
+    "physics": {
+        "max_step_size",
+        "real_time_factor",
+        "real_time_update_rate",
+        "max_contacts",
+        "gravity",
+        "magnetic_field",
+        "ode",
+        "bullet",
+        "simbody",
+        "dart",
+    },
+    "material": {
+        "script",
+        "shader",
+        "render_order",
+        "lighting",
+        "ambient",
+        "diffuse",
+        "specular",
+        "emissive",
+        "shininess",
+        "double_sided",
+        "pbr",
+    },
     "scene": {"ambient", "background", "sky", "shadows", "fog", "grid", "origin_visual"},
 }
 _KNOWN["axis2"] = _KNOWN["axis"]
@@ -76,8 +198,14 @@ _SUPPORTED_GEOMETRY = _KNOWN["geometry"] - {"image"}
 class _Context:
     """Per-file parse state: version, file name (for messages), base folder, search path."""
 
-    def __init__(self, version: tuple[int, int], source: str, base_dir: Path | None,
-                 model_path: ModelPath, include_stack: tuple[Path, ...] = ()):
+    def __init__(
+        self,
+        version: tuple[int, int],
+        source: str,
+        base_dir: Path | None,
+        model_path: ModelPath,
+        include_stack: tuple[Path, ...] = (),
+    ):
         self.version = version
         self.source = source
         self.base_dir = base_dir
@@ -173,7 +301,9 @@ class _Context:
                 if _bool(child.get("degrees", "false")):
                     roll, pitch, yaw = (math.radians(a) for a in (roll, pitch, yaw))
         except ValueError:
-            raise self.error(child, f"invalid pose {text!r} (expected x y z roll pitch yaw)") from None
+            raise self.error(
+                child, f"invalid pose {text!r} (expected x y z roll pitch yaw)"
+            ) from None
         return E.FramedPose(x, y, z, roll, pitch, yaw, relative_to)
 
 
@@ -233,8 +363,9 @@ def _canonical_xml(el: etree._Element) -> str:
     return etree.tostring(copy, encoding="unicode")
 
 
-def _unique(ctx: _Context, parent: etree._Element, items: Iterable[tuple[etree._Element, str]],
-            kind: str) -> None:
+def _unique(
+    ctx: _Context, parent: etree._Element, items: Iterable[tuple[etree._Element, str]], kind: str
+) -> None:
     seen: set[str] = set()
     for el, name in items:
         if not name:
@@ -269,7 +400,9 @@ def _geometry(ctx: _Context, owner: etree._Element) -> E.Geometry:
     if tag == "sphere":
         return E.Sphere(_positive(ctx, shape, "radius", 1.0))
     if tag == "cylinder":
-        return E.Cylinder(_positive(ctx, shape, "radius", 1.0), _positive(ctx, shape, "length", 1.0))
+        return E.Cylinder(
+            _positive(ctx, shape, "radius", 1.0), _positive(ctx, shape, "length", 1.0)
+        )
     if tag == "capsule":
         return E.Capsule(_positive(ctx, shape, "radius", 0.5), ctx.number(shape, "length", 1.0))
     if tag == "cone":
@@ -322,8 +455,10 @@ def _geometry(ctx: _Context, owner: etree._Element) -> E.Geometry:
 def _positive(ctx: _Context, el: etree._Element, tag: str, default: float) -> float:
     value = ctx.number(el, tag, default)
     if value <= 0:
-        raise ctx.error(el.find(tag) if el.find(tag) is not None else el,
-                        f"<{tag}> must be positive, got {value}")
+        raise ctx.error(
+            el.find(tag) if el.find(tag) is not None else el,
+            f"<{tag}> must be positive, got {value}",
+        )
     return value
 
 
@@ -401,9 +536,12 @@ def _inertial(ctx: _Context, link: etree._Element) -> E.Inertial:
     ie = el.find("inertia")
     if ie is not None:
         inertia = E.Inertia(
-            ixx=ctx.number(ie, "ixx", 1.0), iyy=ctx.number(ie, "iyy", 1.0),
-            izz=ctx.number(ie, "izz", 1.0), ixy=ctx.number(ie, "ixy", 0.0),
-            ixz=ctx.number(ie, "ixz", 0.0), iyz=ctx.number(ie, "iyz", 0.0),
+            ixx=ctx.number(ie, "ixx", 1.0),
+            iyy=ctx.number(ie, "iyy", 1.0),
+            izz=ctx.number(ie, "izz", 1.0),
+            ixy=ctx.number(ie, "ixy", 0.0),
+            ixz=ctx.number(ie, "ixz", 0.0),
+            iyz=ctx.number(ie, "iyz", 0.0),
         )
         if min(inertia.ixx, inertia.iyy, inertia.izz) < 0:
             raise ctx.error(ie, "inertia diagonal must not be negative")
@@ -454,19 +592,29 @@ def _link(ctx: _Context, el: etree._Element) -> E.Link:
     collisions = []
     for c in el.findall("collision"):
         ctx.check_children(c, "collision")
-        collisions.append(E.Collision(
-            name=c.get("name", ""), geometry=_geometry(ctx, c), pose=ctx.pose(c),
-            surface=_surface(ctx, c), max_contacts=ctx.integer(c, "max_contacts", 10),
-            laser_retro=ctx.number(c, "laser_retro", 0.0),
-        ))
+        collisions.append(
+            E.Collision(
+                name=c.get("name", ""),
+                geometry=_geometry(ctx, c),
+                pose=ctx.pose(c),
+                surface=_surface(ctx, c),
+                max_contacts=ctx.integer(c, "max_contacts", 10),
+                laser_retro=ctx.number(c, "laser_retro", 0.0),
+            )
+        )
     visuals = []
     for v in el.findall("visual"):
         ctx.check_children(v, "visual")
-        visuals.append(E.Visual(
-            name=v.get("name", ""), geometry=_geometry(ctx, v), pose=ctx.pose(v),
-            material=_material(ctx, v), transparency=ctx.number(v, "transparency", 0.0),
-            cast_shadows=ctx.flag(v, "cast_shadows", True),
-        ))
+        visuals.append(
+            E.Visual(
+                name=v.get("name", ""),
+                geometry=_geometry(ctx, v),
+                pose=ctx.pose(v),
+                material=_material(ctx, v),
+                transparency=ctx.number(v, "transparency", 0.0),
+                cast_shadows=ctx.flag(v, "cast_shadows", True),
+            )
+        )
     _unique(ctx, el, ((c, c.get("name", "")) for c in el.findall("collision")), "collision")
     _unique(ctx, el, ((v, v.get("name", "")) for v in el.findall("visual")), "visual")
     decay = el.find("velocity_decay")
@@ -508,7 +656,8 @@ def _axis(ctx: _Context, joint: etree._Element, tag: str) -> E.JointAxis | None:
     limit = el.find("limit")
     if limit is not None:
         values.update(
-            lower=ctx.number(limit, "lower", -unlimited), upper=ctx.number(limit, "upper", unlimited),
+            lower=ctx.number(limit, "lower", -unlimited),
+            upper=ctx.number(limit, "upper", unlimited),
             effort=ctx.number(limit, "effort", unenforced),
             velocity=ctx.number(limit, "velocity", unenforced),
         )
@@ -519,23 +668,29 @@ def _axis(ctx: _Context, joint: etree._Element, tag: str) -> E.JointAxis | None:
     dyn = el.find("dynamics")
     if dyn is not None:
         values.update(
-            damping=ctx.number(dyn, "damping", 0.0), friction=ctx.number(dyn, "friction", 0.0),
+            damping=ctx.number(dyn, "damping", 0.0),
+            friction=ctx.number(dyn, "friction", 0.0),
             spring_reference=ctx.number(dyn, "spring_reference", 0.0),
             spring_stiffness=ctx.number(dyn, "spring_stiffness", 0.0),
         )
         for key in ("damping", "friction", "spring_stiffness"):
             if values[key] < 0:
                 raise ctx.error(dyn.find(key), f"<{key}> must not be negative, got {values[key]}")
-    return E.JointAxis(xyz=xyz, expressed_in=expressed_in,
-                       initial_position=ctx.number(el, "initial_position", 0.0), **values)
+    return E.JointAxis(
+        xyz=xyz,
+        expressed_in=expressed_in,
+        initial_position=ctx.number(el, "initial_position", 0.0),
+        **values,
+    )
 
 
 def _joint(ctx: _Context, el: etree._Element) -> E.Joint:
     ctx.check_children(el, "joint")
     kind = el.get("type", "").lower()
     if kind not in E.JOINT_TYPES:
-        raise ctx.error(el, f"unknown joint type '{el.get('type', '')}' "
-                            f"(one of {', '.join(E.JOINT_TYPES)})")
+        raise ctx.error(
+            el, f"unknown joint type '{el.get('type', '')}' (one of {', '.join(E.JOINT_TYPES)})"
+        )
     parent = ctx.value(el, "parent", "", str)
     child = ctx.value(el, "child", "", str)
     if not parent or not child:
@@ -549,8 +704,14 @@ def _joint(ctx: _Context, el: etree._Element) -> E.Joint:
             raise ctx.error(el.find("screw_thread_pitch"), "screw_thread_pitch must not be zero")
         thread_pitch = -2 * math.pi / stp
     return E.Joint(
-        name=el.get("name", ""), type=kind, parent=parent, child=child, pose=ctx.pose(el),
-        axis=_axis(ctx, el, "axis"), axis2=_axis(ctx, el, "axis2"), thread_pitch=thread_pitch,
+        name=el.get("name", ""),
+        type=kind,
+        parent=parent,
+        child=child,
+        pose=ctx.pose(el),
+        axis=_axis(ctx, el, "axis"),
+        axis2=_axis(ctx, el, "axis2"),
+        thread_pitch=thread_pitch,
         gearbox_ratio=ctx.number(el, "gearbox_ratio", 1.0),
         gearbox_reference_body=ctx.value(el, "gearbox_reference_body", "", str),
         sensors=tuple(_sensor(ctx, s) for s in el.findall("sensor")),
@@ -716,8 +877,13 @@ def _world(ctx: _Context, el: etree._Element) -> E.World:
 # --- entry points --------------------------------------------------------------------------------
 
 
-def _parse_root(root: etree._Element, source: str, base_dir: Path | None, model_path: ModelPath,
-                include_stack: tuple[Path, ...] = ()) -> E.SDFRoot:
+def _parse_root(
+    root: etree._Element,
+    source: str,
+    base_dir: Path | None,
+    model_path: ModelPath,
+    include_stack: tuple[Path, ...] = (),
+) -> E.SDFRoot:
     if root.tag != "sdf":
         raise SDFError(f"{source}:{root.sourceline}: root element is <{root.tag}>, expected <sdf>")
     version_text = root.get("version", "")
@@ -725,11 +891,15 @@ def _parse_root(root: etree._Element, source: str, base_dir: Path | None, model_
         major, _, minor = version_text.partition(".")
         version = (int(major), int(minor))
     except ValueError:
-        raise SDFError(f"{source}:{root.sourceline}: <sdf> needs a version attribute such as "
-                       f"version=\"1.6\", got {version_text!r}") from None
+        raise SDFError(
+            f"{source}:{root.sourceline}: <sdf> needs a version attribute such as "
+            f'version="1.6", got {version_text!r}'
+        ) from None
     if not (1, 4) <= version <= PARSER_VERSION:
-        raise SDFError(f"{source}:{root.sourceline}: SDF version {version_text} is not supported "
-                       f"(1.4 to {PARSER_VERSION[0]}.{PARSER_VERSION[1]})")
+        raise SDFError(
+            f"{source}:{root.sourceline}: SDF version {version_text} is not supported "
+            f"(1.4 to {PARSER_VERSION[0]}.{PARSER_VERSION[1]})"
+        )
     ctx = _Context(version, source, base_dir, model_path, include_stack)
     ctx.check_children(root, "sdf")
     if root.find("actor") is not None:
@@ -741,8 +911,9 @@ def _parse_root(root: etree._Element, source: str, base_dir: Path | None, model_
 
 
 def _parse_bytes(data: bytes, source: str) -> etree._Element:
-    parser = etree.XMLParser(remove_comments=False, resolve_entities=False, no_network=True,
-                             huge_tree=False)
+    parser = etree.XMLParser(
+        remove_comments=False, resolve_entities=False, no_network=True, huge_tree=False
+    )
     try:
         return etree.fromstring(data, parser)
     except etree.XMLSyntaxError as exc:
@@ -750,7 +921,9 @@ def _parse_bytes(data: bytes, source: str) -> etree._Element:
         raise SDFError(f"{source}:{line}:{col}: malformed XML: {exc.msg}") from None
 
 
-def _parse_file(path: Path, model_path: ModelPath, include_stack: tuple[Path, ...] = ()) -> E.SDFRoot:
+def _parse_file(
+    path: Path, model_path: ModelPath, include_stack: tuple[Path, ...] = ()
+) -> E.SDFRoot:
     try:
         data = path.read_bytes()
     except OSError as exc:
@@ -763,13 +936,19 @@ def _as_model_path(model_path: Iterable[Source] | ModelPath) -> ModelPath:
     return model_path if isinstance(model_path, ModelPath) else ModelPath(model_path)
 
 
-def parse_string(text: str | bytes, *, model_path: Iterable[Source] | ModelPath = (),
-                 base_dir: Source | None = None, source: str = "<string>") -> E.SDFRoot:
+def parse_string(
+    text: str | bytes,
+    *,
+    model_path: Iterable[Source] | ModelPath = (),
+    base_dir: Source | None = None,
+    source: str = "<string>",
+) -> E.SDFRoot:
     """Parse SDF text. Relative URIs resolve against ``base_dir``."""
     data = text.encode() if isinstance(text, str) else text
     root = _parse_bytes(data.strip(), source)
-    return _parse_root(root, source, Path(base_dir) if base_dir else None,
-                       _as_model_path(model_path))
+    return _parse_root(
+        root, source, Path(base_dir) if base_dir else None, _as_model_path(model_path)
+    )
 
 
 def parse_file(path: Source, *, model_path: Iterable[Source] | ModelPath = ()) -> E.SDFRoot:
@@ -795,12 +974,19 @@ def parse(source: Source | bytes, *, model_path: Iterable[Source] | ModelPath = 
     return parse_file(text, model_path=model_path)
 
 
+def _describe(source: Source | bytes) -> str:
+    """How a message names what was parsed: the path or URI, or "SDF text"."""
+    if isinstance(source, bytes) or os.fspath(source).lstrip().startswith("<"):
+        return "SDF text"
+    return os.fspath(source)
+
+
 def load_model(source: Source | bytes, *, model_path: Iterable[Source] | ModelPath = ()) -> E.Model:
     """The single model in SDF text, a file, or ``model://NAME``."""
     root = parse(source, model_path=model_path)
     if len(root.models) != 1:
-        where = source if not isinstance(source, bytes) and not os.fspath(source).lstrip().startswith("<") else "SDF text"
-        raise SDFError(f"{where}: expected exactly one <model>, found {len(root.models)}")
+        found = len(root.models)
+        raise SDFError(f"{_describe(source)}: expected exactly one <model>, found {found}")
     return root.models[0]
 
 
@@ -808,6 +994,6 @@ def load_world(source: Source | bytes, *, model_path: Iterable[Source] | ModelPa
     """The world in an SDF world file (or text)."""
     root = parse(source, model_path=model_path)
     if len(root.worlds) != 1:
-        raise SDFError(f"{source if isinstance(source, str) and not source.lstrip().startswith('<') else 'SDF text'}: "
-                       f"expected exactly one <world>, found {len(root.worlds)}")
+        found = len(root.worlds)
+        raise SDFError(f"{_describe(source)}: expected exactly one <world>, found {found}")
     return root.worlds[0]

@@ -36,7 +36,9 @@ class ModelPath:
                 entries.extend(Path(p) for p in os.environ.get(var, "").split(os.pathsep) if p)
         seen: set[Path] = set()
         self.paths: tuple[Path, ...] = tuple(
-            p for p in (e.expanduser().absolute() for e in entries) if not (p in seen or seen.add(p))
+            p
+            for p in (e.expanduser().absolute() for e in entries)
+            if not (p in seen or seen.add(p))
         )
 
     def extended(self, paths: Iterable[str | os.PathLike[str]]) -> ModelPath:
@@ -51,7 +53,10 @@ class ModelPath:
             candidate = base / name
             if candidate.is_dir():
                 return candidate
-        searched = ", ".join(str(p) for p in self.paths) or "(empty: pass --model-path or set GAZEBO_MODEL_PATH)"
+        searched = (
+            ", ".join(str(p) for p in self.paths)
+            or "(empty: pass --model-path or set GAZEBO_MODEL_PATH)"
+        )
         raise SDFError(f"model://{name} not found on the model path; searched: {searched}")
 
     def resolve(self, uri: str, base_dir: Path | None = None) -> Path:

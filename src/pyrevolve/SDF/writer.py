@@ -22,6 +22,7 @@ from lxml import etree
 from ..errors import SDFError
 from . import elements as E
 from .math import Vector3
+from .parser import _Context  # the parser's own pose reading, to compare stored sensor XML
 from .resolver import ModelPath
 
 __all__ = ["required_version", "to_xml", "write"]
@@ -57,8 +58,9 @@ def _sub(parent: etree._Element, tag: str, text: str | None = None, **attrs: str
     return el
 
 
-def _changed(parent: etree._Element, obj: object, default: object,
-             fields: Iterable[tuple[str, str]]) -> None:
+def _changed(
+    parent: etree._Element, obj: object, default: object, fields: Iterable[tuple[str, str]]
+) -> None:
     """Write ``<tag>`` for each (attribute, tag) of ``obj`` that differs from ``default``."""
     for attr, tag in fields:
         value = getattr(obj, attr)
@@ -91,8 +93,11 @@ def required_version(obj: Writable) -> str:
     models = list(_all_models([*root.models, *(m for w in root.worlds for m in w.models)]))
     links = [link for model in models for link in model.links]
     shapes = [part.geometry for link in links for part in (*link.collisions, *link.visuals)]
-    lights = [*root.lights, *(li for w in root.worlds for li in w.lights),
-              *(li for link in links for li in link.lights)]
+    lights = [
+        *root.lights,
+        *(li for w in root.worlds for li in w.lights),
+        *(li for link in links for li in link.lights),
+    ]
     if any(isinstance(g, E.Cone) for g in shapes) or any(
         link.inertial.auto or link.inertial.density != E.Inertial.density for link in links
     ):
@@ -192,8 +197,12 @@ def _surface(parent: etree._Element, surface: E.Surface) -> None:
 def _collision(parent: etree._Element, collision: E.Collision) -> None:
     el = _sub(parent, "collision", name=collision.name)
     _pose(el, collision.pose)
-    _changed(el, collision, E.Collision(""), [("laser_retro", "laser_retro"),
-                                              ("max_contacts", "max_contacts")])
+    _changed(
+        el,
+        collision,
+        E.Collision(""),
+        [("laser_retro", "laser_retro"), ("max_contacts", "max_contacts")],
+    )
     _geometry(el, collision.geometry)
     _surface(el, collision.surface)
 
@@ -206,15 +215,23 @@ def _material(parent: etree._Element, material: E.Material) -> None:
             _sub(script, "uri", uri)
         if material.script_name:
             _sub(script, "name", material.script_name)
-    _changed(el, material, E.Material(), [(f, f) for f in (
-        "lighting", "ambient", "diffuse", "specular", "emissive")])
+    _changed(
+        el,
+        material,
+        E.Material(),
+        [(f, f) for f in ("lighting", "ambient", "diffuse", "specular", "emissive")],
+    )
 
 
 def _visual(parent: etree._Element, visual: E.Visual) -> None:
     el = _sub(parent, "visual", name=visual.name)
     _pose(el, visual.pose)
-    _changed(el, visual, E.Visual(""), [("cast_shadows", "cast_shadows"),
-                                        ("transparency", "transparency")])
+    _changed(
+        el,
+        visual,
+        E.Visual(""),
+        [("cast_shadows", "cast_shadows"), ("transparency", "transparency")],
+    )
     _geometry(el, visual.geometry)
     if visual.material is not None:  # an empty <material/> still differs from none
         _material(el, visual.material)
@@ -247,8 +264,6 @@ def _xml_element(xml: str, what: str, attrs: dict[str, str]) -> etree._Element:
 
 def _stored_pose(el: etree._Element) -> E.FramedPose:
     """The pose the parser will read from an element's ``<pose>`` child."""
-    from .parser import _Context  # the parser's own reading, so the comparison is exact
-
     ctx = _Context((1, 7), "<stored xml>", None, ModelPath(use_env=False))
     return ctx.pose(el)
 
@@ -258,8 +273,9 @@ def _sensor(parent: etree._Element, sensor: E.Sensor) -> None:
         el = _sub(parent, "sensor", name=sensor.name, type=sensor.type)
         _pose(el, sensor.pose)
         return
-    el = _xml_element(sensor.xml, f"sensor '{sensor.name}'",
-                      {"name": sensor.name, "type": sensor.type})
+    el = _xml_element(
+        sensor.xml, f"sensor '{sensor.name}'", {"name": sensor.name, "type": sensor.type}
+    )
     if _stored_pose(el) != sensor.pose:  # the object was changed after parsing: it wins
         for old in el.findall("pose"):
             el.remove(old)
@@ -275,26 +291,46 @@ def _plugin(parent: etree._Element, plugin: E.Plugin) -> None:
     if not plugin.xml:
         _sub(parent, "plugin", name=plugin.name, filename=plugin.filename)
         return
-    parent.append(_xml_element(plugin.xml, f"plugin '{plugin.name}'",
-                               {"name": plugin.name, "filename": plugin.filename}))
+    parent.append(
+        _xml_element(
+            plugin.xml,
+            f"plugin '{plugin.name}'",
+            {"name": plugin.name, "filename": plugin.filename},
+        )
+    )
 
 
 def _light(parent: etree._Element, light: E.Light) -> None:
     default = E.Light("")
     el = _sub(parent, "light", name=light.name, type=light.type)
     _pose(el, light.pose)
-    _changed(el, light, default, [
-        ("cast_shadows", "cast_shadows"), ("diffuse", "diffuse"), ("specular", "specular"),
-        ("direction", "direction"), ("intensity", "intensity"),
-    ])
-    attenuation = [("attenuation_range", "range"), ("attenuation_constant", "constant"),
-                   ("attenuation_linear", "linear"), ("attenuation_quadratic", "quadratic")]
+    _changed(
+        el,
+        light,
+        default,
+        [
+            ("cast_shadows", "cast_shadows"),
+            ("diffuse", "diffuse"),
+            ("specular", "specular"),
+            ("direction", "direction"),
+            ("intensity", "intensity"),
+        ],
+    )
+    attenuation = [
+        ("attenuation_range", "range"),
+        ("attenuation_constant", "constant"),
+        ("attenuation_linear", "linear"),
+        ("attenuation_quadratic", "quadratic"),
+    ]
     if any(getattr(light, a) != getattr(default, a) for a, _ in attenuation):
         att = _sub(el, "attenuation")
         for attr, tag in attenuation:
             _sub(att, tag, _num(getattr(light, attr)))
-    spot = [("spot_inner_angle", "inner_angle"), ("spot_outer_angle", "outer_angle"),
-            ("spot_falloff", "falloff")]
+    spot = [
+        ("spot_inner_angle", "inner_angle"),
+        ("spot_outer_angle", "outer_angle"),
+        ("spot_falloff", "falloff"),
+    ]
     if any(getattr(light, a) != getattr(default, a) for a, _ in spot):
         spot_el = _sub(el, "spot")
         for attr, tag in spot:
@@ -305,8 +341,12 @@ def _link(parent: etree._Element, link: E.Link) -> None:
     default = E.Link("")
     el = _sub(parent, "link", name=link.name)
     _pose(el, link.pose)
-    _changed(el, link, default, [(f, f) for f in (
-        "gravity", "kinematic", "self_collide", "must_be_base_link")])
+    _changed(
+        el,
+        link,
+        default,
+        [(f, f) for f in ("gravity", "kinematic", "self_collide", "must_be_base_link")],
+    )
     if (link.velocity_decay_linear, link.velocity_decay_angular) != (0.0, 0.0):
         decay = _sub(el, "velocity_decay")
         _sub(decay, "linear", _num(link.velocity_decay_linear))
@@ -341,10 +381,16 @@ def _joint(parent: etree._Element, joint: E.Joint) -> None:
     _sub(el, "parent", joint.parent)
     _sub(el, "child", joint.child)
     _pose(el, joint.pose)
-    _changed(el, joint, E.Joint("", "", "", ""), [
-        ("thread_pitch", "thread_pitch"), ("gearbox_ratio", "gearbox_ratio"),
-        ("gearbox_reference_body", "gearbox_reference_body"),
-    ])
+    _changed(
+        el,
+        joint,
+        E.Joint("", "", "", ""),
+        [
+            ("thread_pitch", "thread_pitch"),
+            ("gearbox_ratio", "gearbox_ratio"),
+            ("gearbox_reference_body", "gearbox_reference_body"),
+        ],
+    )
     if joint.axis is not None:
         _axis(el, "axis", joint.axis)
     if joint.axis2 is not None:
@@ -360,8 +406,12 @@ def _frame(parent: etree._Element, frame: E.Frame) -> None:
 
 def _model(parent: etree._Element, model: E.Model) -> None:
     el = _sub(parent, "model", name=model.name, canonical_link=model.canonical_link)
-    _changed(el, model, E.Model(""), [(f, f) for f in (
-        "static", "self_collide", "allow_auto_disable", "enable_wind")])
+    _changed(
+        el,
+        model,
+        E.Model(""),
+        [(f, f) for f in ("static", "self_collide", "allow_auto_disable", "enable_wind")],
+    )
     _pose(el, model.pose)
     for frame in model.frames:
         _frame(el, frame)
@@ -379,20 +429,32 @@ def _physics(parent: etree._Element, physics: E.Physics) -> None:
     default = E.Physics()
     if physics == default:
         return
-    el = _sub(parent, "physics", name=physics.name, type=physics.type)
-    _changed(el, physics, default, [(f, f) for f in (
-        "max_step_size", "real_time_factor", "real_time_update_rate", "max_contacts")])
+    el = etree.SubElement(parent, "physics", name=physics.name, type=physics.type)  # even if ""
+    _changed(
+        el,
+        physics,
+        default,
+        [
+            (f, f)
+            for f in ("max_step_size", "real_time_factor", "real_time_update_rate", "max_contacts")
+        ],
+    )
 
 
 def _world(parent: etree._Element, world: E.World) -> None:
     default = E.World()
-    el = _sub(parent, "world", name=world.name)
-    # gravity and magnetic_field live under <world> from SDF 1.6 on
-    _changed(el, world, default, [("gravity", "gravity"), ("magnetic_field", "magnetic_field")])
+    el = etree.SubElement(parent, "world", name=world.name)
+    # gravity and magnetic_field live under <world> from SDF 1.6 on; gravity always, for clarity
+    _sub(el, "gravity", _nums(world.gravity))
+    _changed(el, world, default, [("magnetic_field", "magnetic_field")])
     _physics(el, world.physics)
     if world.scene != default.scene:
-        _changed(_sub(el, "scene"), world.scene, default.scene, [(f, f) for f in (
-            "ambient", "background", "shadows", "grid")])
+        _changed(
+            _sub(el, "scene"),
+            world.scene,
+            default.scene,
+            [(f, f) for f in ("ambient", "background", "shadows", "grid")],
+        )
     for light in world.lights:
         _light(el, light)
     for frame in world.frames:
@@ -422,15 +484,21 @@ def _check_writable(root: E.SDFRoot, version: str) -> None:
     """Refuse what an SDF 1.4–1.6 file may hold but the version written cannot express."""
     for model in _all_models([*root.models, *(m for w in root.worlds for m in w.models)]):
         if "::" in model.name and version != BASE_VERSION:
-            raise SDFError(f"cannot write model '{model.name}' as SDF {version}: "
-                           "names may not contain '::' from SDF 1.8 on")
+            raise SDFError(
+                f"cannot write model '{model.name}' as SDF {version}: "
+                "names may not contain '::' from SDF 1.8 on"
+            )
         if not model.static and not model.links and not model.models:
-            raise SDFError(f"cannot write model '{model.name}' as SDF {version}: "
-                           "a non-static model needs at least one link")
+            raise SDFError(
+                f"cannot write model '{model.name}' as SDF {version}: "
+                "a non-static model needs at least one link"
+            )
         for joint in model.joints:
             if joint.child == "world":
-                raise SDFError(f"cannot write joint '{joint.name}' of model '{model.name}' "
-                               f"as SDF {version}: its child may not be 'world'")
+                raise SDFError(
+                    f"cannot write joint '{joint.name}' of model '{model.name}' "
+                    f"as SDF {version}: its child may not be 'world'"
+                )
 
 
 def to_xml(obj: Writable) -> etree._Element:

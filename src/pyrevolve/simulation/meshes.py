@@ -110,6 +110,8 @@ def load_mesh(
     SDFError for an unreadable one, an unknown sub-mesh, or a mesh with no triangles.
     """
     resolved = _resolve(path)
+    if len(scale) != 3:
+        raise SDFError(f"mesh {resolved}: scale {tuple(scale)} needs 3 values")
     sx, sy, sz = (float(s) for s in scale)
     if not all(math.isfinite(s) and s != 0.0 for s in (sx, sy, sz)):
         raise SDFError(f"mesh {resolved}: scale {tuple(scale)} must be finite and non-zero")

@@ -83,6 +83,8 @@ class Contact:
     normal: Vector3  # from the first to the second geom
     normal_force: float  # newtons, ≥ 0
     depth: float  # penetration in metres (positive = overlapping)
+    collision1: str = ""  # the SDF <collision> names
+    collision2: str = ""
 
 
 @dataclass(frozen=True)
@@ -143,6 +145,7 @@ class World:
             raise SimulationError(f"world '{sdf_world.name}' does not compile: {exc}") from None
         self.data = mujoco.MjData(self.model)
         self.paused = False
+        self._stale = False  # True when positions moved since the last mj_forward
         self.instabilities: list[Instability] = []
         self._callbacks: list[_Callback] = []
         self._renderer = None
@@ -260,6 +263,7 @@ class World:
         while remaining > 0:
             chunk = min(remaining, self._steps_to_next_callback(), 1000)
             mujoco.mj_step(self.model, self.data, nstep=chunk)
+            self._stale = True
             remaining -= chunk
             self._check_stability()
             self._run_due_callbacks()
@@ -381,6 +385,16 @@ class World:
         return not self.instabilities
 
     # --- queries ----------------------------------------------------------------------------------
+    def forward(self) -> None:
+        """Recompute positions, velocities and contacts for the current state.
+
+        `mujoco.mj_step` leaves ``xpos``, ``cvel`` and contacts at the state *before* its last
+        integration, so queries call this first (it changes no state, only derived quantities).
+        """
+        if self._stale:
+            mujoco.mj_forward(self.model, self.data)
+            self._stale = False
+
     def _body_id(self, model: str, link: str) -> int:
         record = self.record(model)
         try:
@@ -392,11 +406,13 @@ class World:
 
     def link_pose(self, model: str, link: str) -> Pose:
         """World pose of a link frame."""
+        self.forward()
         bid = self._body_id(model, link)
         return Pose(Vector3.of(self.data.xpos[bid]), Quaternion.of(self.data.xquat[bid]))
 
     def model_pose(self, name: str) -> Pose:
         """World pose of the model frame (it moves with the canonical link)."""
+        self.forward()
         record = self.record(name)
         if not record.canonical_body:
             return record.pose
@@ -406,6 +422,7 @@ class World:
 
     def link_velocity(self, model: str, link: str) -> tuple[Vector3, Vector3]:
         """(linear, angular) velocity of a link frame origin, in world coordinates."""
+        self.forward()
         bid = self._body_id(model, link)
         out = np.zeros(6)
         mujoco.mj_objectVelocity(self.model, self.data, mujoco.mjtObj.mjOBJ_BODY, bid, out, 0)
@@ -428,6 +445,7 @@ class World:
 
     def contacts(self, model: str | None = None) -> list[Contact]:
         """Active contacts (optionally only those touching ``model``)."""
+        self.forward()
         m, d = self.model, self.data
         out: list[Contact] = []
         force = np.zeros(6)
@@ -439,8 +457,13 @@ class World:
                 continue
             mujoco.mj_contactForce(m, d, i, force)
             out.append(Contact(a[0], a[1], b[0], b[1], Vector3.of(c.pos), Vector3.of(c.frame[:3]),
-                               float(force[0]), float(-c.dist)))
+                               float(force[0]), float(-c.dist),
+                               self._collision_name(c.geom1, a), self._collision_name(c.geom2, b)))
         return out
+
+    def _collision_name(self, geom: int, owner: tuple[str, str]) -> str:
+        name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_GEOM, geom) or ""
+        return name.removeprefix(f"{owner[0]}::{owner[1]}::")
 
     def total_mass(self, name: str) -> float:
         """Mass of a model as simulated."""
@@ -482,6 +505,7 @@ class World:
             if self._renderer is not None:
                 self._renderer.close()
             self._renderer = FrameRenderer(width, height, shadows=shadows)
+        self.forward()
         return self._renderer.render(self.model, self.data, camera)
 
     def record_video(self, path: str | os.PathLike[str], *, fps: int = 30, width: int = 640,
@@ -493,8 +517,13 @@ class World:
         from .render import VideoRecorder
 
         recorder = VideoRecorder(path, fps=fps, width=width, height=height)
-        recorder.add_frame(self.model, self.data, camera)
-        remove = self.add_callback(lambda w: recorder.add_frame(w.model, w.data, camera), 1.0 / fps)
+
+        def capture(world: World) -> None:
+            world.forward()
+            recorder.add_frame(world.model, world.data, camera)
+
+        capture(self)
+        remove = self.add_callback(capture, 1.0 / fps)
 
         def stop() -> int:
             remove()

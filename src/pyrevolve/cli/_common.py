@@ -1,0 +1,216 @@
+"""Helpers shared by the ``revolve`` commands: messages, arguments, building a world."""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import math
+import sys
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from ..SDF.math import Pose
+    from ..simulation.world import World
+
+EXIT_OK = 0
+EXIT_ERROR = 2
+EXIT_UNSTABLE = 3
+
+DEFAULT_WORLDS = ("default", "empty")
+
+INSERT_HELP = (
+    "insert a model: an SDF file, a model folder, model://NAME or a bare NAME found on the "
+    "model path; append @x,y,z or @x,y,z,roll,pitch,yaw (metres, radians) to place it, "
+    "e.g. --insert model://wood_cube_10cm@0,0,1 (repeatable; a repeated model gets a _2, _3... "
+    "suffix)"
+)
+MODEL_PATH_HELP = (
+    "folder searched for model://NAME before GAZEBO_MODEL_PATH (repeatable); the WORLD file's "
+    "folder and a models/ folder next to it are searched too"
+)
+
+
+def error(message: str) -> None:
+    """Print ``error: <message>`` on stderr, one line per line of the message."""
+    for line in str(message).splitlines() or [""]:
+        print(f"error: {line}", file=sys.stderr)
+
+
+def warning(message: str) -> None:
+    """Print ``warning: <message>`` on stderr as one line."""
+    print(f"warning: {' '.join(str(message).split())}", file=sys.stderr)
+
+
+@contextlib.contextmanager
+def mujoco_warnings_as_lines() -> Iterator[None]:
+    """Route MuJoCo's C warnings to ``warning: MuJoCo: ...`` lines (no MUJOCO_LOG.TXT).
+
+    Divergence warnings are dropped: `World` reports those itself as InstabilityWarning.
+    """
+    import mujoco
+
+    def show(text: str) -> None:
+        if not text.startswith("Nan, Inf or huge value"):
+            warning(f"MuJoCo: {text}")
+
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(show)
+    try:
+        yield
+    finally:
+        mujoco.set_mju_user_warning(previous)
+
+
+def positive_float(text: str) -> float:
+    """argparse type: a finite number > 0."""
+    value = _float(text)
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"must be positive, got {text}")
+    return value
+
+
+def non_negative_float(text: str) -> float:
+    """argparse type: a finite number ≥ 0."""
+    value = _float(text)
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must not be negative, got {text}")
+    return value
+
+
+def _float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be finite, got {text}")
+    return value
+
+
+# --- arguments -----------------------------------------------------------------------------
+
+
+def add_world_arguments(parser: argparse.ArgumentParser) -> None:
+    """WORLD, --insert, --model-path and --timestep, as simulate and view take them."""
+    parser.add_argument(
+        "world",
+        metavar="WORLD",
+        help="an SDF world file, or 'default' / 'empty' for a ground plane and a sun",
+    )
+    parser.add_argument("--insert", metavar="MODEL[@POSE]", action="append", default=[],
+                        type=parse_insert, help=INSERT_HELP)
+    add_model_path_argument(parser)
+    parser.add_argument("--timestep", metavar="S", type=positive_float,
+                        help="physics step in seconds (default: the world's max_step_size)")
+
+
+def add_model_path_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--model-path", metavar="DIR", action="append", default=[],
+                        help=MODEL_PATH_HELP)
+
+
+@dataclass(frozen=True)
+class Insert:
+    """One ``--insert`` value: where the model comes from and an optional placement."""
+
+    source: str
+    pose: tuple[float, ...] | None = None  # x y z [roll pitch yaw]
+
+    def placement(self) -> Pose | None:
+        if self.pose is None:
+            return None
+        from ..SDF.math import Pose
+
+        return Pose.from_xyz_rpy(*self.pose)
+
+
+def parse_insert(text: str) -> Insert:
+    """argparse type for ``--insert MODEL[@x,y,z[,roll,pitch,yaw]]``.
+
+    The suffix after the last ``@`` is a pose only if it is 3 or 6 comma-separated numbers,
+    so paths containing ``@`` still work.
+    """
+    source, sep, suffix = text.rpartition("@")
+    if sep and source:
+        try:
+            values = tuple(float(v) for v in suffix.split(","))
+        except ValueError:
+            values = ()
+        if len(values) in (3, 6) and all(math.isfinite(v) for v in values):
+            return Insert(source, values)
+        if "," in suffix:
+            raise argparse.ArgumentTypeError(
+                f"bad pose {suffix!r} in {text!r}: expected @x,y,z or @x,y,z,roll,pitch,yaw")
+    if not text:
+        raise argparse.ArgumentTypeError("empty model")
+    return Insert(text)
+
+
+# --- model path and world ---------------------------------------------------------------------
+
+
+def model_path_for(paths: Iterable[str], near: str | Path | None = None) -> list[Path]:
+    """The ``--model-path`` folders, then ``near``'s folder's ``models/`` and the folder itself."""
+    out = [Path(p) for p in paths]
+    for p in out:
+        if not p.is_dir():
+            warning(f"--model-path {p} is not a folder")
+    if near is not None:
+        folder = Path(near).parent
+        if (folder / "models").is_dir():
+            out.append(folder / "models")
+        out.append(folder)
+    return out
+
+
+def is_default_world(world: str) -> bool:
+    return world.lower() in DEFAULT_WORLDS and not Path(world).is_file()
+
+
+def build_world(world: str, inserts: Sequence[Insert], model_path: Sequence[str],
+                timestep: float | None = None) -> World:
+    """The `World` named by a WORLD argument with the ``--insert`` models added."""
+    from ..simulation.world import World
+
+    if is_default_world(world):
+        sim = World(model_path=model_path_for(model_path), timestep=timestep)
+    else:
+        path = Path(world)
+        if not path.exists():
+            raise FileNotFoundError(2, "no such world file", str(path))
+        sim = World(path, model_path=model_path_for(model_path, path), timestep=timestep)
+    for item in inserts:
+        insert(sim, item)
+    return sim
+
+
+def insert(world: World, item: Insert) -> str:
+    """Insert one ``--insert`` model, renaming it ``NAME_2``... if the name is taken."""
+    from ..SDF.parser import load_model
+
+    source = item.source
+    if not Path(source).exists() and not source.startswith("model://") and _bare_name(source):
+        source = f"model://{source}"
+    model = load_model(source, model_path=world.model_path)
+    taken = set(world.model_names())
+    name, n = model.name, 1
+    while name in taken:
+        n += 1
+        name = f"{model.name}_{n}"
+    return world.insert_model(model, item.placement(), name=name)
+
+
+def _bare_name(text: str) -> bool:
+    return "/" not in text and "\\" not in text and not text.endswith((".sdf", ".world", ".urdf"))
+
+
+# --- formatting -------------------------------------------------------------------------------
+
+
+def fmt(value: float) -> str:
+    """A number in its shortest readable form (no ``-0``)."""
+    text = f"{value:.6g}"
+    return "0" if text in ("-0", "0") else text

@@ -1,0 +1,352 @@
+"""The ``revolve`` command line, run in-process through ``main`` (plus one real subprocess)."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+import sys
+import warnings
+from pathlib import Path
+
+import pytest
+
+from pyrevolve import __version__
+from pyrevolve.cli import main
+from pyrevolve.cli._common import Insert, parse_insert
+from pyrevolve.errors import RenderingUnavailable
+
+UNSTABLE_WORLD = """<sdf version="1.6">
+  <world name="boom">
+    <gravity>0 0 -1e30</gravity>
+    <model name="ground"><static>true</static><link name="l"><collision name="c">
+      <geometry><plane><normal>0 0 1</normal></plane></geometry></collision></link></model>
+    <model name="ball"><pose>0 0 0.5 0 0 0</pose>
+      <link name="l">
+        <inertial><mass>1</mass><inertia><ixx>1e-6</ixx><iyy>1e-6</iyy><izz>1e-6</izz></inertia>
+        </inertial>
+        <collision name="c"><geometry><sphere><radius>0.1</radius></sphere></geometry></collision>
+      </link></model>
+  </world>
+</sdf>"""
+
+
+def table(stdout: str) -> dict[str, list[str]]:
+    """The simulate summary table: model name -> its other columns."""
+    lines = stdout.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.split()[:2] == ["model", "x"])
+    rows = {}
+    for line in lines[start + 1 :]:
+        if line.startswith("simulated "):
+            break
+        name, *cells = line.split(maxsplit=8)
+        rows[name] = cells
+    return rows
+
+
+def rendering_or_skip() -> None:
+    from pyrevolve.simulation.render import require_rendering
+
+    try:
+        require_rendering()
+    except RenderingUnavailable as exc:
+        pytest.skip(str(exc))
+
+
+# --- top level -------------------------------------------------------------------------------
+
+
+def test_version_and_help(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"revolve {__version__}"
+    assert main(["--help"]) == 0
+    out = capsys.readouterr().out
+    assert all(command in out for command in ("simulate", "check", "view"))
+    assert main(["simulate", "--help"]) == 0
+    out = capsys.readouterr().out
+    assert "exit status" in out and "3  the simulation ran but went unstable" in out
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        [],
+        ["simulate"],
+        ["simulate", "default", "--duration", "-1"],
+        ["simulate", "default", "--fps", "0"],
+        ["simulate", "default", "--insert", "cube@1,2"],
+        ["frobnicate"],
+    ],
+)
+def test_usage_errors_exit_2(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(argv) == 2
+    assert "usage: revolve" in capsys.readouterr().err
+
+
+def test_warning_hook_only_inside_main(corpus: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    before = warnings.showwarning
+    assert main(["check", str(corpus / "wood_cube_10cm")]) == 0
+    assert warnings.showwarning is before
+
+
+def test_parse_insert() -> None:
+    assert parse_insert("model://box") == Insert("model://box")
+    assert parse_insert("a/b.sdf@1,2,3") == Insert("a/b.sdf", (1.0, 2.0, 3.0))
+    assert parse_insert("b@1,2,3,0,0,1.5").pose == (1.0, 2.0, 3.0, 0.0, 0.0, 1.5)
+    assert parse_insert("dir@home/model.sdf") == Insert("dir@home/model.sdf")  # not a pose
+
+
+# --- simulate --------------------------------------------------------------------------------
+
+
+def test_simulate_cube_on_default_ground(corpus: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    cube = corpus / "wood_cube_10cm" / "model.sdf"
+    assert main(["simulate", "default", "--insert", str(cube), "--duration", "1"]) == 0
+    out, err = capsys.readouterr()
+    rows = table(out)
+    assert list(rows) == ["ground_plane", "wood_cube_10cm"]
+    x, y, z, roll, pitch, yaw, mass, status = rows["wood_cube_10cm"]
+    # The model frame is at the cube's bottom face (its link sits 0.05 m above it): at rest
+    # on the ground the model frame is at z = 0 and the cube's centre at 0.05.
+    assert abs(float(z)) < 2e-3 and float(x) == 0 and float(y) == 0
+    assert (roll, pitch, yaw) == ("0.000", "0.000", "0.000")
+    assert mass == "0.517" and status == "stable"
+    assert re.search(r"^simulated 1\.000 s in [\d.]+ s wall time \(real-time factor \S+\)$",
+                     out, re.M)
+    progress = [line for line in err.splitlines() if "real-time factor" in line]
+    assert len(progress) == 10 and progress[-1].startswith("[100%] t=1.000 s")
+
+
+def test_simulate_insert_pose_names_and_model_path(
+    corpus: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["simulate", "default", "--model-path", str(corpus), "--duration", "0.6", "-q",
+            "--insert", "model://wood_cube_10cm@1,2,0.5",
+            "--insert", "wood_cube_10cm@-1,0,0.05,0,0,1.5"]  # a bare name, found on the path
+    assert main(argv) == 0
+    out, err = capsys.readouterr()
+    assert err == ""
+    rows = table(out)
+    assert rows["wood_cube_10cm"][:2] == ["1.000", "2.000"]
+    assert abs(float(rows["wood_cube_10cm"][2])) < 2e-3  # fell 0.5 m and landed
+    x, y, z, _, _, yaw, _, _ = rows["wood_cube_10cm_2"]
+    assert (x, y, yaw) == ("-1.000", "0.000", "1.500")
+
+
+def test_simulate_world_file(corpus: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    world = corpus / "worlds" / "simple_arm.world"
+    argv = ["simulate", str(world), "--model-path", str(corpus), "--duration", "0.5",
+            "--timestep", "0.002", "-q"]
+    assert main(argv) == 0
+    out, err = capsys.readouterr()
+    rows = table(out)
+    assert rows["simple_arm"][6:] == ["103.500", "stable"]
+    warning_lines = err.splitlines()
+    assert warning_lines and all(line.startswith("warning: ") for line in warning_lines)
+    assert "inertia violates the triangle inequality" in err
+
+
+def test_simulate_unstable_exits_3(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    world = tmp_path / "boom.world"
+    world.write_text(UNSTABLE_WORLD)
+    monkeypatch.chdir(tmp_path)
+    assert main(["simulate", str(world), "--duration", "0.05", "-q"]) == 3
+    out, err = capsys.readouterr()
+    rows = table(out)
+    assert rows["ground"][-1] == "stable"
+    assert re.fullmatch(r"UNSTABLE \(\d+ events\)", rows["ball"][-1])
+    lines = err.splitlines()
+    assert lines and all(re.match(r"warning: t=[\d.]+ s: physics diverged", x) for x in lines)
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
+
+
+def test_simulate_video(corpus: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    rendering_or_skip()
+    import imageio.v3 as iio
+
+    video = tmp_path / "out.mp4"
+    argv = ["simulate", "default", "--insert", str(corpus / "wood_cube_10cm@0,0,0.3"),
+            "--duration", "0.5", "--fps", "20", "--video", str(video), "-q"]
+    assert main(argv) == 0
+    assert "video: " in capsys.readouterr().err
+    frames = iio.imread(video, plugin="pyav") if _has_pyav() else _read_ffmpeg(video)
+    assert frames.shape[1:] == (480, 640, 3)
+    assert 10 <= len(frames) <= 12  # 20 fps x 0.5 s, plus the first frame
+    assert frames.std() > 1  # not a blank image
+
+
+def _has_pyav() -> bool:
+    try:
+        import av  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _read_ffmpeg(path: Path):  # noqa: ANN202
+    import imageio.v2 as iio2
+    import numpy as np
+
+    with iio2.get_reader(str(path), format="FFMPEG") as reader:  # type: ignore[arg-type]
+        return np.stack(list(reader))
+
+
+def test_simulate_video_without_rendering(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from pyrevolve.simulation import render
+
+    def unavailable() -> None:
+        raise RenderingUnavailable("headless rendering is unavailable (test)")
+
+    monkeypatch.setattr(render, "require_rendering", unavailable)
+    video = tmp_path / "out.mp4"
+    assert main(["simulate", "default", "--video", str(video), "--duration", "1"]) == 2
+    out, err = capsys.readouterr()
+    assert out == ""  # nothing simulated
+    assert err == "error: headless rendering is unavailable (test)\n"
+    assert not video.exists()
+
+
+@pytest.mark.parametrize("command", ["simulate", "check"])
+def test_missing_file_exits_2(
+    command: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main([command, str(tmp_path / "nope.world")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "nope.world" in err and err.count("\n") == 1
+
+
+def test_unknown_model_uri_lists_search_path(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["simulate", "default", "--insert", "model://nope", "--model-path", str(tmp_path)]
+    assert main(argv) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert err.startswith("error: model://nope not found") and str(tmp_path) in err
+    assert err.count("\n") == 1
+
+
+# --- check -----------------------------------------------------------------------------------
+
+
+def test_check_world(corpus: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    world = corpus / "worlds" / "simple_arm.world"
+    assert main(["check", str(world), "--model-path", str(corpus)]) == 0
+    out = capsys.readouterr().out
+    lines = out.splitlines()
+    assert lines[0].endswith("simple_arm.world: SDF 1.4")
+    assert "world 'default': timestep 0.001 s, real-time factor 1, gravity 0 0 -9.8 m/s²" in out
+    assert "  light 'sun': directional" in out
+    assert "  model 'ground_plane' (static)" in out
+    assert "    joint 'arm_shoulder_pan_joint': revolute, arm_base -> arm_shoulder_pan" in out
+    assert "    joint 'arm_wrist_lift_joint': prismatic, arm_elbow_pan -> arm_wrist_lift" in out
+    assert "    link 'arm_base': mass 101 kg, 2 collisions, 2 visuals" in out
+    assert "    total mass 103.5 kg" in out
+    assert "  compiled: 2 models" in out
+    # warnings come after the summary, one line each
+    assert lines[-2].startswith("warning: model 'simple_arm' link 'arm_base': inertia")
+    assert lines[-1] == "ok (1 warning)"
+
+
+def test_check_model_folder_with_nested_models(
+    corpus: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # model://simple_arm is found without --model-path: the folder's parent is searched
+    assert main(["check", str(corpus / "simple_arm_gripper")]) == 0
+    out = capsys.readouterr().out
+    assert "model 'simple_arm_gripper': pose 0 0 0 0 0 0\n" in out
+    assert "  model 'simple_gripper': pose 1.8 0 1 0 0 0, from model://simple_gripper" in out
+    assert "    joint 'palm_riser': prismatic, riser -> palm" in out
+    assert "  joint 'arm_gripper_joint': revolute, simple_arm::arm_wrist_roll -> " \
+           "simple_gripper::riser" in out
+    assert "    total mass 11.3 kg" in out and "\n  total mass 114.8 kg" in out
+    assert "compiled into the default world:" in out
+
+
+def test_check_malformed_xml(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    bad = tmp_path / "bad.sdf"
+    bad.write_text('<sdf version="1.6">\n<model name="a">\n  <link name="l">\n</model></sdf>\n')
+    assert main(["check", str(bad)]) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert re.fullmatch(rf"error: {re.escape(str(bad))}:4:\d+: malformed XML: .*\n", err)
+
+
+def test_check_catches_compile_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    model = tmp_path / "model.sdf"
+    model.write_text("""<sdf version="1.6"><model name="m"><link name="l">
+      <collision name="c"><geometry><mesh><uri>missing.stl</uri></mesh></geometry></collision>
+    </link></model></sdf>""")
+    assert main(["check", str(model)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and "missing.stl" in err and "Traceback" not in err
+
+
+# --- view ------------------------------------------------------------------------------------
+
+
+def test_view_without_display(monkeypatch: pytest.MonkeyPatch,
+                              capsys: pytest.CaptureFixture[str]) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    monkeypatch.setattr(sys, "platform", "linux")
+    assert main(["view", "default", "--insert", "model://cube@0,0,1"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("error: no display")
+    assert "use 'revolve simulate default --insert model://cube@0,0,1 --video out.mp4'" in err
+
+
+def test_view_loop_syncs_until_closed(
+    corpus: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from pyrevolve.simulation import viewer
+
+    synced: list[float] = []
+
+    class FakeViewer:
+        def __init__(self, model: object, data: object) -> None:
+            self.closed = False
+
+        def sync(self, model: object, data: object) -> None:
+            synced.append(float(data.time))  # type: ignore[attr-defined]
+
+        def is_running(self) -> bool:
+            return len(synced) < 3
+
+        def close(self) -> None:
+            synced.append(-1.0)
+
+    monkeypatch.setattr(viewer, "display_available", lambda: True)
+    monkeypatch.setattr(viewer, "LiveViewer", FakeViewer)
+    cube = corpus / "wood_cube_10cm"
+    assert main(["view", "default", "--insert", str(cube)]) == 0
+    assert synced[-1] == -1.0 and len(synced) == 4
+    assert synced[0] == pytest.approx(1 / 60, abs=1e-3) and synced[2] > synced[1] > synced[0]
+
+
+# --- the installed console script --------------------------------------------------------------
+
+
+def test_console_script_exit_codes(corpus: Path, tmp_path: Path) -> None:
+    exe = shutil.which("revolve") or str(Path(sys.executable).with_name("revolve"))
+    assert Path(exe).exists(), "the revolve console script is not installed"
+    world = tmp_path / "boom.world"
+    world.write_text(UNSTABLE_WORLD)
+    cube = str(corpus / "wood_cube_10cm")
+    cases = [
+        (["simulate", "default", "--insert", cube, "--duration", "0.2", "-q"], 0),
+        (["simulate", str(world), "--duration", "0.01", "-q"], 3),
+        (["check", str(tmp_path / "missing.sdf")], 2),
+    ]
+    for argv, expected in cases:
+        done = subprocess.run([exe, *argv], capture_output=True, text=True, timeout=60,
+                              cwd=tmp_path)
+        assert done.returncode == expected, (argv, done.stdout, done.stderr)
+        assert "Traceback" not in done.stderr
+    assert "wood_cube_10cm" in subprocess.run(
+        [exe, "check", cube], capture_output=True, text=True, timeout=60
+    ).stdout
