@@ -5,8 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pyrevolve  # noqa: F401  (must precede `import mujoco`)
 import pytest
+
+import pyrevolve  # noqa: F401  (must precede `import mujoco`)
 
 CORPUS = Path(__file__).parent / "data" / "sdf_models"
 

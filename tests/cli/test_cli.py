@@ -111,8 +111,9 @@ def test_simulate_cube_on_default_ground(corpus: Path, capsys: pytest.CaptureFix
     assert abs(float(z)) < 2e-3 and float(x) == 0 and float(y) == 0
     assert (roll, pitch, yaw) == ("0.000", "0.000", "0.000")
     assert mass == "0.517" and status == "stable"
-    assert re.search(r"^simulated 1\.000 s in [\d.]+ s wall time \(real-time factor \S+\)$",
-                     out, re.M)
+    assert re.search(
+        r"^simulated 1\.000 s in [\d.]+ s wall time \(real-time factor \S+\)$", out, re.M
+    )
     progress = [line for line in err.splitlines() if "real-time factor" in line]
     assert len(progress) == 10 and progress[-1].startswith("[100%] t=1.000 s")
 
@@ -120,23 +121,42 @@ def test_simulate_cube_on_default_ground(corpus: Path, capsys: pytest.CaptureFix
 def test_simulate_insert_pose_names_and_model_path(
     corpus: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    argv = ["simulate", "default", "--model-path", str(corpus), "--duration", "0.6", "-q",
-            "--insert", "model://wood_cube_10cm@1,2,0.5",
-            "--insert", "wood_cube_10cm@-1,0,0.05,0,0,1.5"]  # a bare name, found on the path
+    argv = [
+        "simulate",
+        "default",
+        "--model-path",
+        str(corpus),
+        "--duration",
+        "1",
+        "-q",
+        "--insert",
+        "model://wood_cube_10cm@1,2,0.5",
+        "--insert",
+        "wood_cube_10cm@-1,0,0.05,0,0,1.5",
+    ]  # a bare name, found on the path
     assert main(argv) == 0
     out, err = capsys.readouterr()
     assert err == ""
     rows = table(out)
     assert rows["wood_cube_10cm"][:2] == ["1.000", "2.000"]
     assert abs(float(rows["wood_cube_10cm"][2])) < 2e-3  # fell 0.5 m and landed
-    x, y, z, _, _, yaw, _, _ = rows["wood_cube_10cm_2"]
+    x, y, _, _, _, yaw, _, _ = rows["wood_cube_10cm_2"]
     assert (x, y, yaw) == ("-1.000", "0.000", "1.500")
 
 
 def test_simulate_world_file(corpus: Path, capsys: pytest.CaptureFixture[str]) -> None:
     world = corpus / "worlds" / "simple_arm.world"
-    argv = ["simulate", str(world), "--model-path", str(corpus), "--duration", "0.5",
-            "--timestep", "0.002", "-q"]
+    argv = [
+        "simulate",
+        str(world),
+        "--model-path",
+        str(corpus),
+        "--duration",
+        "0.5",
+        "--timestep",
+        "0.002",
+        "-q",
+    ]
     assert main(argv) == 0
     out, err = capsys.readouterr()
     rows = table(out)
@@ -156,41 +176,70 @@ def test_simulate_unstable_exits_3(
     out, err = capsys.readouterr()
     rows = table(out)
     assert rows["ground"][-1] == "stable"
-    assert re.fullmatch(r"UNSTABLE \(\d+ events\)", rows["ball"][-1])
+    assert re.fullmatch(r"UNSTABLE \(\d+ events?\)", rows["ball"][-1])
     lines = err.splitlines()
     assert lines and all(re.match(r"warning: t=[\d.]+ s: physics diverged", x) for x in lines)
     assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
 
 
+def test_simulate_ctrl_c_prints_summary_so_far(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from pyrevolve.simulation.world import World
+
+    real_run_for = World.run_for
+    calls: list[float] = []
+
+    def run_for(self: World, seconds: float, *, realtime: bool = False) -> int:
+        calls.append(seconds)
+        if len(calls) == 4:
+            raise KeyboardInterrupt
+        return real_run_for(self, seconds, realtime=realtime)
+
+    monkeypatch.setattr(World, "run_for", run_for)
+    assert main(["simulate", "default", "--duration", "1", "-q"]) == 130
+    out, err = capsys.readouterr()
+    assert "ground_plane" in out and "simulated 0.300 s" in out
+    assert err == "interrupted\n"
+
+
+def test_model_path_that_is_not_a_folder_warns(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    missing = tmp_path / "nowhere"
+    assert main(["simulate", "default", "--duration", "0", "--model-path", str(missing)]) == 0
+    assert capsys.readouterr().err == f"warning: --model-path {missing} is not a folder\n"
+
+
 def test_simulate_video(corpus: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     rendering_or_skip()
-    import imageio.v3 as iio
-
-    video = tmp_path / "out.mp4"
-    argv = ["simulate", "default", "--insert", str(corpus / "wood_cube_10cm@0,0,0.3"),
-            "--duration", "0.5", "--fps", "20", "--video", str(video), "-q"]
-    assert main(argv) == 0
-    assert "video: " in capsys.readouterr().err
-    frames = iio.imread(video, plugin="pyav") if _has_pyav() else _read_ffmpeg(video)
-    assert frames.shape[1:] == (480, 640, 3)
-    assert 10 <= len(frames) <= 12  # 20 fps x 0.5 s, plus the first frame
-    assert frames.std() > 1  # not a blank image
-
-
-def _has_pyav() -> bool:
-    try:
-        import av  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
-def _read_ffmpeg(path: Path):  # noqa: ANN202
     import imageio.v2 as iio2
     import numpy as np
 
-    with iio2.get_reader(str(path), format="FFMPEG") as reader:  # type: ignore[arg-type]
-        return np.stack(list(reader))
+    video = tmp_path / "out.mp4"
+    argv = [
+        "simulate",
+        "default",
+        "--insert",
+        str(corpus / "wood_cube_10cm@0,0,0.3"),
+        "--duration",
+        "0.5",
+        "--fps",
+        "20",
+        "--video",
+        str(video),
+        "-q",
+    ]
+    assert main(argv) == 0
+    assert "video: " in capsys.readouterr().err
+    reader = iio2.get_reader(str(video), format="FFMPEG")  # type: ignore[arg-type]
+    try:
+        frames = np.stack([frame for frame in reader])
+    finally:
+        reader.close()
+    assert frames.shape[1:] == (480, 640, 3)
+    assert 10 <= len(frames) <= 12  # 20 fps x 0.5 s, plus the first frame
+    assert frames.std() > 1  # not a blank image
 
 
 def test_simulate_video_without_rendering(
@@ -261,8 +310,10 @@ def test_check_model_folder_with_nested_models(
     assert "model 'simple_arm_gripper': pose 0 0 0 0 0 0\n" in out
     assert "  model 'simple_gripper': pose 1.8 0 1 0 0 0, from model://simple_gripper" in out
     assert "    joint 'palm_riser': prismatic, riser -> palm" in out
-    assert "  joint 'arm_gripper_joint': revolute, simple_arm::arm_wrist_roll -> " \
-           "simple_gripper::riser" in out
+    assert (
+        "  joint 'arm_gripper_joint': revolute, simple_arm::arm_wrist_roll -> "
+        "simple_gripper::riser" in out
+    )
     assert "    total mass 11.3 kg" in out and "\n  total mass 114.8 kg" in out
     assert "compiled into the default world:" in out
 
@@ -289,11 +340,12 @@ def test_check_catches_compile_errors(tmp_path: Path, capsys: pytest.CaptureFixt
 # --- view ------------------------------------------------------------------------------------
 
 
-def test_view_without_display(monkeypatch: pytest.MonkeyPatch,
-                              capsys: pytest.CaptureFixture[str]) -> None:
-    monkeypatch.delenv("DISPLAY", raising=False)
-    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    monkeypatch.setattr(sys, "platform", "linux")
+def test_view_without_display(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from pyrevolve.simulation import viewer
+
+    monkeypatch.setattr(viewer, "display_available", lambda: False)
     assert main(["view", "default", "--insert", "model://cube@0,0,1"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("error: no display")
@@ -343,10 +395,12 @@ def test_console_script_exit_codes(corpus: Path, tmp_path: Path) -> None:
         (["check", str(tmp_path / "missing.sdf")], 2),
     ]
     for argv, expected in cases:
-        done = subprocess.run([exe, *argv], capture_output=True, text=True, timeout=60,
-                              cwd=tmp_path)
+        done = subprocess.run(
+            [exe, *argv], capture_output=True, text=True, timeout=60, cwd=tmp_path
+        )
         assert done.returncode == expected, (argv, done.stdout, done.stderr)
         assert "Traceback" not in done.stderr
-    assert "wood_cube_10cm" in subprocess.run(
-        [exe, "check", cube], capture_output=True, text=True, timeout=60
-    ).stdout
+        if expected == 0:
+            assert re.search(r"^wood_cube_10cm .* stable$", done.stdout, re.M)
+        if expected == 2:
+            assert done.stderr.startswith("error: ") and done.stdout == ""

@@ -20,7 +20,9 @@ from pyrevolve.simulation import World
 
 CORPUS = Path(__file__).parent.parent / "data" / "sdf_models"
 MODELS = sorted(
-    p.name for p in CORPUS.iterdir() if p.is_dir() and p.name not in ("worlds", "sun", "ground_plane")
+    p.name
+    for p in CORPUS.iterdir()
+    if p.is_dir() and p.name not in ("worlds", "sun", "ground_plane")
 )
 WORLDS = sorted(p.name for p in (CORPUS / "worlds").iterdir())
 
@@ -129,7 +131,9 @@ def test_simple_arm_wrist_slides_to_its_lower_limit_and_pan_joints_stay() -> Non
     world = world_with("simple_arm")
     assert world.total_mass("simple_arm") == pytest.approx(103.5)
     world.run_for(1.0)
-    assert world.joint_position("simple_arm", "arm_wrist_lift_joint")[0] == pytest.approx(-0.8, abs=0.01)
+    assert world.joint_position("simple_arm", "arm_wrist_lift_joint")[0] == pytest.approx(
+        -0.8, abs=0.01
+    )
     for joint in ("arm_shoulder_pan_joint", "arm_elbow_pan_joint"):
         assert abs(world.joint_position("simple_arm", joint)[0]) < 1e-6
 
@@ -137,7 +141,9 @@ def test_simple_arm_wrist_slides_to_its_lower_limit_and_pan_joints_stay() -> Non
 def test_simple_arm_gripper_nests_both_models_and_holds_the_load() -> None:
     world = world_with("simple_arm_gripper")
     record = world.record("simple_arm_gripper")
-    assert "simple_arm::arm_wrist_roll" in record.bodies and "simple_gripper::riser" in record.bodies
+    assert (
+        "simple_arm::arm_wrist_roll" in record.bodies and "simple_gripper::riser" in record.bodies
+    )
     assert world.total_mass("simple_arm_gripper") == pytest.approx(114.8)
     # the zero-range wrist joint is a weld: the gripper hangs from the wrist
     assert record.joints["arm_gripper_joint"] == []
@@ -200,7 +206,9 @@ def test_pioneer3at_drops_one_centimetre_onto_its_four_wheels() -> None:
     z0 = z_of(world, "pioneer3at", "chassis")
     world.run_for(1.0)
     assert z_of(world, "pioneer3at", "chassis") == pytest.approx(z0 - 0.01, abs=0.004)
-    wheels = {c.link1 if c.model1 == "pioneer3at" else c.link2 for c in world.contacts("pioneer3at")}
+    wheels = {
+        c.link1 if c.model1 == "pioneer3at" else c.link2 for c in world.contacts("pioneer3at")
+    }
     assert len(wheels) == 4 and all("wheel" in w for w in wheels)
 
 
@@ -399,6 +407,6 @@ def test_shapes_world_cone_mass_comes_from_density_and_all_rest() -> None:
 
 def test_vector_pose_insertion_places_a_model() -> None:
     world = world_with("cricket_ball")
-    world.insert_model(f"model://wood_cube_10cm", Vector3(1, 2, 0), name="cube2")
+    world.insert_model("model://wood_cube_10cm", Vector3(1, 2, 0), name="cube2")
     assert world.link_pose("cube2", "link").position.x == pytest.approx(1.0)
     assert world.link_pose("cube2", "link").position.y == pytest.approx(2.0)

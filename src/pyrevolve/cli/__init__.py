@@ -8,6 +8,8 @@ happen inside ``run`` so ``revolve --help`` stays fast.
 from __future__ import annotations
 
 import argparse
+import io
+import os
 import sys
 import warnings
 from collections.abc import Sequence
@@ -17,7 +19,7 @@ from typing import TextIO
 from .. import __version__
 from ..errors import InstabilityWarning, RevolveError, SDFWarning
 from . import check, simulate, view
-from ._common import EXIT_ERROR, error, mujoco_warnings_as_lines, warning
+from ._common import EXIT_ERROR, EXIT_INTERRUPTED, error, mujoco_warnings_as_lines, warning
 
 __all__ = ["build_parser", "main"]
 
@@ -49,8 +51,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     with warnings.catch_warnings(), mujoco_warnings_as_lines():
         previous = warnings.showwarning
 
-        def show(message: Warning | str, category: type[Warning], filename: str, lineno: int,
-                 file: TextIO | None = None, line: str | None = None) -> None:
+        def show(
+            message: Warning | str,
+            category: type[Warning],
+            filename: str,
+            lineno: int,
+            file: TextIO | None = None,
+            line: str | None = None,
+        ) -> None:
             if issubclass(category, _SHORT_WARNINGS):
                 warning(str(message))
             else:
@@ -63,12 +71,24 @@ def main(argv: Sequence[str] | None = None) -> int:
             return int(args.run(args))
         except RevolveError as exc:
             error(str(exc))
+        except BrokenPipeError:  # e.g. `revolve check big.world | head`
+            _silence_stdout()
+            return 141
         except OSError as exc:
             error(_os_error_text(exc))
         except KeyboardInterrupt:
             print("interrupted", file=sys.stderr)
-            return 130
+            return EXIT_INTERRUPTED
     return EXIT_ERROR
+
+
+def _silence_stdout() -> None:
+    """Point stdout at /dev/null so flushing it at exit does not raise again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, io.UnsupportedOperation):
+        pass
 
 
 def _os_error_text(exc: OSError) -> str:

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
 EXIT_OK = 0
 EXIT_ERROR = 2
 EXIT_UNSTABLE = 3
+EXIT_INTERRUPTED = 130
 
 DEFAULT_WORLDS = ("default", "empty")
 
@@ -28,7 +29,7 @@ INSERT_HELP = (
     "suffix)"
 )
 MODEL_PATH_HELP = (
-    "folder searched for model://NAME before GAZEBO_MODEL_PATH (repeatable); the WORLD file's "
+    "folder searched for model://NAME before GAZEBO_MODEL_PATH (repeatable); the {what} "
     "folder and a models/ folder next to it are searched too"
 )
 
@@ -100,16 +101,32 @@ def add_world_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="WORLD",
         help="an SDF world file, or 'default' / 'empty' for a ground plane and a sun",
     )
-    parser.add_argument("--insert", metavar="MODEL[@POSE]", action="append", default=[],
-                        type=parse_insert, help=INSERT_HELP)
+    parser.add_argument(
+        "--insert",
+        metavar="MODEL[@POSE]",
+        action="append",
+        default=[],
+        type=parse_insert,
+        help=INSERT_HELP,
+    )
     add_model_path_argument(parser)
-    parser.add_argument("--timestep", metavar="S", type=positive_float,
-                        help="physics step in seconds (default: the world's max_step_size)")
+    parser.add_argument(
+        "--timestep",
+        metavar="S",
+        type=positive_float,
+        help="physics step in seconds (default: the world's max_step_size)",
+    )
 
 
-def add_model_path_argument(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--model-path", metavar="DIR", action="append", default=[],
-                        help=MODEL_PATH_HELP)
+def add_model_path_argument(parser: argparse.ArgumentParser, what: str = "WORLD file's") -> None:
+    """``--model-path DIR`` (repeatable); ``what`` names the file whose folder is searched."""
+    parser.add_argument(
+        "--model-path",
+        metavar="DIR",
+        action="append",
+        default=[],
+        help=MODEL_PATH_HELP.format(what=what),
+    )
 
 
 @dataclass(frozen=True)
@@ -143,7 +160,8 @@ def parse_insert(text: str) -> Insert:
             return Insert(source, values)
         if "," in suffix:
             raise argparse.ArgumentTypeError(
-                f"bad pose {suffix!r} in {text!r}: expected @x,y,z or @x,y,z,roll,pitch,yaw")
+                f"bad pose {suffix!r} in {text!r}: expected @x,y,z or @x,y,z,roll,pitch,yaw"
+            )
     if not text:
         raise argparse.ArgumentTypeError("empty model")
     return Insert(text)
@@ -170,8 +188,9 @@ def is_default_world(world: str) -> bool:
     return world.lower() in DEFAULT_WORLDS and not Path(world).is_file()
 
 
-def build_world(world: str, inserts: Sequence[Insert], model_path: Sequence[str],
-                timestep: float | None = None) -> World:
+def build_world(
+    world: str, inserts: Sequence[Insert], model_path: Sequence[str], timestep: float | None = None
+) -> World:
     """The `World` named by a WORLD argument with the ``--insert`` models added."""
     from ..simulation.world import World
 

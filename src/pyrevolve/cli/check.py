@@ -21,19 +21,23 @@ links, joints and masses. SDF warnings are listed on stdout after the summary.""
 EPILOG = """\
 exit status:
   0  the file parsed and compiled (warnings do not change this)
-  2  it did not: the error line names the file, line and element"""
+  2  it did not; the error line says why (parse errors name the file and line)"""
 
 INDENT = "  "
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser = subparsers.add_parser(
-        "check", help="validate an SDF file and summarise its contents",
-        description=DESCRIPTION, epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
+        "check",
+        help="validate an SDF file and summarise its contents",
+        description=DESCRIPTION,
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("file", metavar="FILE", help="SDF world or model file, model folder or "
-                                                     "model://NAME")
-    add_model_path_argument(parser)
+    parser.add_argument(
+        "file", metavar="FILE", help="SDF world or model file, model folder or model://NAME"
+    )
+    add_model_path_argument(parser, "FILE's")
     parser.set_defaults(run=run)
     return parser
 
@@ -119,8 +123,10 @@ def _plural(n: int, word: str, plural: str = "") -> str:
 def _print_world(world: E.World) -> None:
     g = world.gravity
     physics = world.physics
-    print(f"world '{world.name}': timestep {fmt(physics.max_step_size)} s, real-time factor "
-          f"{fmt(physics.real_time_factor)}, gravity {fmt(g.x)} {fmt(g.y)} {fmt(g.z)} m/s²")
+    print(
+        f"world '{world.name}': timestep {fmt(physics.max_step_size)} s, real-time factor "
+        f"{fmt(physics.real_time_factor)}, gravity {fmt(g.x)} {fmt(g.y)} {fmt(g.z)} m/s²"
+    )
     for light in world.lights:
         _print_light(light, INDENT)
     for model in world.models:
@@ -137,9 +143,11 @@ def _print_model(model: E.Model, indent: str) -> None:
     print(f"{indent}model '{model.name}'{flags}: pose {_pose(model.pose)}{origin}")
     inner = indent + INDENT
     for link in model.links:
-        print(f"{inner}link '{link.name}': mass {fmt(link.inertial.mass)} kg, "
-              f"{_plural(len(link.collisions), 'collision')}, "
-              f"{_plural(len(link.visuals), 'visual')}")
+        print(
+            f"{inner}link '{link.name}': mass {fmt(link.inertial.mass)} kg, "
+            f"{_plural(len(link.collisions), 'collision')}, "
+            f"{_plural(len(link.visuals), 'visual')}"
+        )
     for joint in model.joints:
         print(f"{inner}joint '{joint.name}': {joint.type}, {joint.parent} -> {joint.child}")
     for nested in model.models:
@@ -149,6 +157,8 @@ def _print_model(model: E.Model, indent: str) -> None:
 
 def _print_compiled(world: World, indent: str, where: str = "") -> None:
     m = world.model
-    print(f"{indent}compiled{where}: {_plural(len(world.model_names()), 'model')}, "
-          f"{_plural(m.nbody - 1, 'body', 'bodies')}, {_plural(m.njnt, 'joint')}, "
-          f"{_plural(m.ngeom, 'geom')}, timestep {fmt(m.opt.timestep)} s")
+    print(
+        f"{indent}compiled{where}: {_plural(len(world.model_names()), 'model')}, "
+        f"{_plural(m.nbody - 1, 'body', 'bodies')}, {_plural(m.njnt, 'joint')}, "
+        f"{_plural(m.ngeom, 'geom')}, timestep {fmt(m.opt.timestep)} s"
+    )

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ._common import (
+    EXIT_INTERRUPTED,
     EXIT_OK,
     EXIT_UNSTABLE,
     add_world_arguments,
@@ -37,25 +38,44 @@ examples:
 exit status:
   0  the simulation ran and stayed stable
   2  bad input (unreadable or malformed SDF, unknown model, no headless rendering for --video)
-  3  the simulation ran but went unstable (the physics diverged and models were reset)"""
+  3  the simulation ran but went unstable (the physics diverged and models were reset)
+  130  interrupted with Ctrl-C (the summary so far is still printed)"""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser = subparsers.add_parser(
-        "simulate", help="run a world headless and report final poses",
-        description=DESCRIPTION, epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
+        "simulate",
+        help="run a world headless and report final poses",
+        description=DESCRIPTION,
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_world_arguments(parser)
-    parser.add_argument("--duration", metavar="S", type=non_negative_float, default=10.0,
-                        help="simulated seconds to run (default: 10)")
-    parser.add_argument("--realtime", action="store_true",
-                        help="pace the simulation to wall-clock time times the world's "
-                             "real_time_factor (default: as fast as possible)")
-    parser.add_argument("--video", metavar="OUT.mp4", type=Path,
-                        help="record a 640x480 H.264 MP4 of the run (needs headless OpenGL: "
-                             "EGL or OSMesa)")
-    parser.add_argument("--fps", type=positive_float, default=30.0,
-                        help="video frames per simulated second (default: 30)")
+    parser.add_argument(
+        "--duration",
+        metavar="S",
+        type=non_negative_float,
+        default=10.0,
+        help="simulated seconds to run (default: 10)",
+    )
+    parser.add_argument(
+        "--realtime",
+        action="store_true",
+        help="pace the simulation to wall-clock time times the world's "
+        "real_time_factor (default: as fast as possible)",
+    )
+    parser.add_argument(
+        "--video",
+        metavar="OUT.mp4",
+        type=Path,
+        help="record a 640x480 H.264 MP4 of the run (needs headless OpenGL: EGL or OSMesa)",
+    )
+    parser.add_argument(
+        "--fps",
+        type=positive_float,
+        default=30.0,
+        help="video frames per simulated second (default: 30)",
+    )
     parser.add_argument("-q", "--quiet", action="store_true", help="no progress lines on stderr")
     parser.set_defaults(run=run)
     return parser
@@ -74,21 +94,29 @@ def run(args: argparse.Namespace) -> int:
         stop_video = None
         if args.video is not None:
             stop_video = world.record_video(args.video, fps=args.fps, width=640, height=480)
+        start_sim = world.time
         try:
-            start_sim = world.time
-            wall = _simulate(world, args.duration, realtime=args.realtime, quiet=args.quiet)
+            wall, interrupted = _simulate(
+                world, args.duration, realtime=args.realtime, quiet=args.quiet
+            )
         finally:
             if stop_video is not None:
                 frames = stop_video()
                 print(f"video: {args.video} ({frames} frames at {args.fps:g} fps)", file=sys.stderr)
         print_summary(world, world.time - start_sim, wall)
+        if interrupted:
+            print("interrupted", file=sys.stderr)
+            return EXIT_INTERRUPTED
         return EXIT_OK if world.stable else EXIT_UNSTABLE
     finally:
         world.close()
 
 
-def _simulate(world: World, duration: float, *, realtime: bool, quiet: bool) -> float:
-    """Run ``duration`` simulated seconds in 10 chunks, a status line after each; wall time."""
+def _simulate(world: World, duration: float, *, realtime: bool, quiet: bool) -> tuple[float, bool]:
+    """Run ``duration`` simulated seconds in 10 chunks, a status line after each.
+
+    Returns the wall time taken and whether Ctrl-C stopped the run early.
+    """
     dt = float(world.model.opt.timestep)
     total = round(duration / dt)
     start_sim, start_wall = world.time, time.perf_counter()
@@ -96,14 +124,20 @@ def _simulate(world: World, duration: float, *, realtime: bool, quiet: bool) -> 
     for i in range(1, PROGRESS_STEPS + 1):
         target = round(total * i / PROGRESS_STEPS)
         if target > done:
-            world.run_for((target - done) * dt, realtime=realtime)
+            try:
+                world.run_for((target - done) * dt, realtime=realtime)
+            except KeyboardInterrupt:
+                return time.perf_counter() - start_wall, True
             done = target
             if not quiet:
                 wall = time.perf_counter() - start_wall
                 sim = world.time - start_sim
-                print(f"[{100 * i // PROGRESS_STEPS:3d}%] t={world.time:.3f} s  "
-                      f"wall {wall:.2f} s  real-time factor {_rtf(sim, wall)}", file=sys.stderr)
-    return time.perf_counter() - start_wall
+                print(
+                    f"[{100 * i // PROGRESS_STEPS:3d}%] t={world.time:.3f} s  "
+                    f"wall {wall:.2f} s  real-time factor {_rtf(sim, wall)}",
+                    file=sys.stderr,
+                )
+    return time.perf_counter() - start_wall, False
 
 
 def _rtf(sim: float, wall: float) -> str:
@@ -117,22 +151,22 @@ def print_summary(world: World, simulated: float, wall: float) -> None:
     """The per-model table and the timing line, on stdout."""
     rows = world.summary()
     header = ("model", "x", "y", "z", "roll", "pitch", "yaw", "mass", "status")
-    table = [header]
+    table: list[tuple[str, ...]] = [header]
     for row in rows:
-        position: Any = row["position"]
-        rpy: Any = row["rpy"]
-        events: Any = row["events"]
-        status = "stable" if row["stable"] else f"UNSTABLE ({len(events)} events)"
-        numbers = [_num(v) for v in (*position, *rpy)]
-        table.append((str(row["name"]), *numbers, f"{float(row['mass']):.3f}", status))  # type: ignore[arg-type]
+        n = len(row.events)
+        status = "stable" if row.stable else f"UNSTABLE ({n} event{'' if n == 1 else 's'})"
+        numbers = [_num(v) for v in (*row.position, *row.rpy)]
+        table.append((row.name, *numbers, f"{row.mass:.3f}", status))
     widths = [max(len(r[i]) for r in table) for i in range(len(header))]
     for r in table:
         cells = [r[0].ljust(widths[0])]
         cells += [c.rjust(w) for c, w in zip(r[1:-1], widths[1:-1], strict=True)]
         cells.append(r[-1])
         print("  ".join(cells).rstrip())
-    print(f"simulated {simulated:.3f} s in {wall:.3f} s wall time "
-          f"(real-time factor {_rtf(simulated, wall)})")
+    print(
+        f"simulated {simulated:.3f} s in {wall:.3f} s wall time "
+        f"(real-time factor {_rtf(simulated, wall)})"
+    )
 
 
 def _num(value: float) -> str:

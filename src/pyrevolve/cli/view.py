@@ -23,8 +23,11 @@ exit status:
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser = subparsers.add_parser(
-        "view", help="watch a world live in a window",
-        description=DESCRIPTION, epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter,
+        "view",
+        help="watch a world live in a window",
+        description=DESCRIPTION,
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_world_arguments(parser)
     parser.set_defaults(run=run)
@@ -37,12 +40,18 @@ def run(args: argparse.Namespace) -> int:
     if not display_available():
         words = [args.world]
         for item in args.insert:
-            words += ["--insert", item.source if item.pose is None
-                      else f"{item.source}@{','.join(f'{v:g}' for v in item.pose)}"]
+            words += [
+                "--insert",
+                item.source
+                if item.pose is None
+                else f"{item.source}@{','.join(f'{v:g}' for v in item.pose)}",
+            ]
         for folder in args.model_path:
             words += ["--model-path", folder]
-        error("no display for the live viewer (DISPLAY and WAYLAND_DISPLAY are not set); "
-              f"use 'revolve simulate {shlex.join(words)} --video out.mp4' to record a video")
+        error(
+            "no display for the live viewer (DISPLAY and WAYLAND_DISPLAY are not set); "
+            f"use 'revolve simulate {shlex.join(words)} --video out.mp4' to record a video"
+        )
         return EXIT_ERROR
     world = build_world(args.world, args.insert, args.model_path, args.timestep)
     viewer = LiveViewer(world.model, world.data)

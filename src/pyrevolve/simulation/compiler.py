@@ -54,14 +54,29 @@ COLLISION_GROUP = 3
 INFINITE_FRICTION = 1e3  # what a negative (Gazebo: infinite) μ becomes
 DEFAULT_RGBA = (0.7, 0.7, 0.7, 1.0)
 _GAZEBO_COLOURS = {
-    "black": (0.1, 0.1, 0.1), "blue": (0.1, 0.1, 0.9), "green": (0.1, 0.8, 0.1),
-    "red": (0.9, 0.1, 0.1), "white": (0.95, 0.95, 0.95), "grey": (0.6, 0.6, 0.6),
-    "gray": (0.6, 0.6, 0.6), "darkgrey": (0.35, 0.35, 0.35), "lightgrey": (0.8, 0.8, 0.8),
-    "yellow": (0.9, 0.9, 0.1), "orange": (1.0, 0.5, 0.05), "purple": (0.6, 0.1, 0.7),
-    "turquoise": (0.1, 0.8, 0.8), "wood": (0.6, 0.45, 0.3), "greytransparent": (0.5, 0.5, 0.5),
-    "darkyellow": (0.7, 0.7, 0.0), "gold": (0.85, 0.65, 0.1), "skyblue": (0.5, 0.7, 0.95),
-    "zincyellow": (0.9, 0.85, 0.2), "indigo": (0.3, 0.0, 0.5), "bricks": (0.6, 0.3, 0.2),
-    "residential": (0.75, 0.7, 0.65), "road": (0.3, 0.3, 0.3),
+    "black": (0.1, 0.1, 0.1),
+    "blue": (0.1, 0.1, 0.9),
+    "green": (0.1, 0.8, 0.1),
+    "red": (0.9, 0.1, 0.1),
+    "white": (0.95, 0.95, 0.95),
+    "grey": (0.6, 0.6, 0.6),
+    "gray": (0.6, 0.6, 0.6),
+    "darkgrey": (0.35, 0.35, 0.35),
+    "lightgrey": (0.8, 0.8, 0.8),
+    "yellow": (0.9, 0.9, 0.1),
+    "orange": (1.0, 0.5, 0.05),
+    "purple": (0.6, 0.1, 0.7),
+    "turquoise": (0.1, 0.8, 0.8),
+    "wood": (0.6, 0.45, 0.3),
+    "greytransparent": (0.5, 0.5, 0.5),
+    "darkyellow": (0.7, 0.7, 0.0),
+    "gold": (0.85, 0.65, 0.1),
+    "skyblue": (0.5, 0.7, 0.95),
+    "zincyellow": (0.9, 0.85, 0.2),
+    "indigo": (0.3, 0.0, 0.5),
+    "bricks": (0.6, 0.3, 0.2),
+    "residential": (0.75, 0.7, 0.65),
+    "road": (0.3, 0.3, 0.3),
 }
 
 
@@ -85,8 +100,12 @@ class CompiledModel:
     initial_positions: dict[str, float] = field(default_factory=dict)  # MuJoCo joint -> q0
 
 
-def new_spec(*, timestep: float = 0.001, gravity: Vector3 = Vector3(0, 0, -9.8),
-             scene: E.Scene | None = None) -> mujoco.MjSpec:
+STANDARD_GRAVITY = Vector3(0.0, 0.0, -9.8)
+
+
+def new_spec(
+    *, timestep: float = 0.001, gravity: Vector3 = STANDARD_GRAVITY, scene: E.Scene | None = None
+) -> mujoco.MjSpec:
     """An empty spec with the options every Revolve world uses."""
     spec = mujoco.MjSpec()
     spec.modelname = "revolve_world"
@@ -162,7 +181,9 @@ class _Builder:
         for candidate in (scope + name, name):
             if candidate in self.links:
                 return candidate
-        raise SDFError(f"model '{self.model.name}': joint '{joint}' refers to unknown link '{name}'")
+        raise SDFError(
+            f"model '{self.model.name}': joint '{joint}' refers to unknown link '{name}'"
+        )
 
     def pose_in_model(self, scoped: str, kind: str = "link") -> Pose:
         """Pose in the model frame of the link (or ``kind``: joint, frame) named ``scoped``."""
@@ -241,8 +262,12 @@ class _Builder:
         if not link.gravity:
             body.gravcomp = 1.0
         if link.velocity_decay_linear or link.velocity_decay_angular:
-            warnings.warn(f"model '{self.model.name}' link '{scoped}': <velocity_decay> is not "
-                          f"modelled in MuJoCo; ignored", SDFWarning, stacklevel=2)
+            warnings.warn(
+                f"model '{self.model.name}' link '{scoped}': <velocity_decay> is not "
+                f"modelled in MuJoCo; ignored",
+                SDFWarning,
+                stacklevel=2,
+            )
         for collision in link.collisions:
             self._add_collision(body, scoped, link, collision, static)
         for visual in link.visuals:
@@ -255,15 +280,21 @@ class _Builder:
         inertial = link.inertial
         if inertial.auto:
             if not link.collisions:
-                raise SDFError(f"model '{self.model.name}' link '{scoped}': <inertial auto> "
-                               f"needs at least one collision")
+                raise SDFError(
+                    f"model '{self.model.name}' link '{scoped}': <inertial auto> "
+                    f"needs at least one collision"
+                )
             return  # MuJoCo computes it from the collision geoms (their density is set)
         body.explicitinertial = True
         body.mass = inertial.mass
         body.fullinertia, note = _balanced_inertia(inertial.inertia)
         if note and not self.links[scoped][2]:
-            warnings.warn(f"model '{self.model.name}' link '{scoped}': inertia violates the "
-                          f"triangle inequality; {note}", SDFWarning, stacklevel=3)
+            warnings.warn(
+                f"model '{self.model.name}' link '{scoped}': inertia violates the "
+                f"triangle inequality; {note}",
+                SDFWarning,
+                stacklevel=3,
+            )
         _set_pose_inertial(body, inertial.pose.transform)
 
     def _make_free(self, scoped: str, link: E.Link, body: mujoco.MjsBody) -> None:
@@ -273,7 +304,9 @@ class _Builder:
         body.add_freejoint(name=f"{self.body_name(scoped)}::__free__")
 
     # --- joints -------------------------------------------------------------------------------
-    def _axis_in_child(self, scoped_joint: str, scope: str, axis: E.JointAxis, child: str) -> np.ndarray:
+    def _axis_in_child(
+        self, scoped_joint: str, scope: str, axis: E.JointAxis, child: str
+    ) -> np.ndarray:
         x_m_child = self.pose_in_model(child)
         if axis.expressed_in in ("", scoped_joint.rpartition("::")[2]):
             frame = self.pose_in_model(scoped_joint, "joint")
@@ -282,8 +315,10 @@ class _Builder:
         else:
             name = scope + axis.expressed_in
             if name not in self.frames:
-                raise SDFError(f"model '{self.model.name}' joint '{scoped_joint}': axis "
-                               f"expressed_in unknown frame '{axis.expressed_in}'")
+                raise SDFError(
+                    f"model '{self.model.name}' joint '{scoped_joint}': axis "
+                    f"expressed_in unknown frame '{axis.expressed_in}'"
+                )
             frame = self.pose_in_model(name)
         direction = frame.rotation.rotate(axis.xyz.normalized())
         local = x_m_child.rotation.conjugate().rotate(direction)
@@ -312,9 +347,12 @@ class _Builder:
             self.record.joints[scoped] = [name]
             return
         if kind in ("revolute", "continuous", "prismatic"):
-            jtype = mujoco.mjtJoint.mjJNT_SLIDE if kind == "prismatic" else mujoco.mjtJoint.mjJNT_HINGE
-            j = body.add_joint(name=name, type=jtype, pos=pos,
-                               axis=self._axis_in_child(scoped, scope, axis, child))
+            jtype = (
+                mujoco.mjtJoint.mjJNT_SLIDE if kind == "prismatic" else mujoco.mjtJoint.mjJNT_HINGE
+            )
+            j = body.add_joint(
+                name=name, type=jtype, pos=pos, axis=self._axis_in_child(scoped, scope, axis, child)
+            )
             self._apply_axis(j, axis, limited=kind != "continuous")
             self.record.joints[scoped] = [name]
             if axis.initial_position:
@@ -322,37 +360,55 @@ class _Builder:
             return
         if kind in ("universal", "revolute2"):
             axis1, axis2 = self._two_axes(scoped, joint)
-            j1 = body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos,
-                                axis=self._axis_in_child(scoped, scope, axis1, child))
+            j1 = body.add_joint(
+                name=name,
+                type=mujoco.mjtJoint.mjJNT_HINGE,
+                pos=pos,
+                axis=self._axis_in_child(scoped, scope, axis1, child),
+            )
             self._apply_axis(j1, axis1, limited=True)
-            j2 = body.add_joint(name=f"{name}::axis2", type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos,
-                                axis=self._axis_in_child(scoped, scope, axis2, child))
+            j2 = body.add_joint(
+                name=f"{name}::axis2",
+                type=mujoco.mjtJoint.mjJNT_HINGE,
+                pos=pos,
+                axis=self._axis_in_child(scoped, scope, axis2, child),
+            )
             self._apply_axis(j2, axis2, limited=True)
             self.record.joints[scoped] = [name, f"{name}::axis2"]
             return
         if kind == "screw":
             direction = self._axis_in_child(scoped, scope, axis, child)
-            hinge = body.add_joint(name=name, type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos, axis=direction)
+            hinge = body.add_joint(
+                name=name, type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos, axis=direction
+            )
             self._apply_axis(hinge, axis, limited=True)
-            slide = body.add_joint(name=f"{name}::slide", type=mujoco.mjtJoint.mjJNT_SLIDE, pos=pos,
-                                   axis=direction)
+            slide = body.add_joint(
+                name=f"{name}::slide", type=mujoco.mjtJoint.mjJNT_SLIDE, pos=pos, axis=direction
+            )
             if joint.thread_pitch == 0:
                 raise SDFError(f"model '{self.model.name}' joint '{scoped}': thread_pitch is zero")
             # x = screw_thread_pitch·θ/2π with screw_thread_pitch = −2π/thread_pitch (libsdformat)
-            eq = self.spec.add_equality(name=f"{name}::screw", type=mujoco.mjtEq.mjEQ_JOINT,
-                                        objtype=mujoco.mjtObj.mjOBJ_JOINT,
-                                        name1=slide.name, name2=hinge.name)
-            eq.data[:5] = [0.0, -1.0 / joint.thread_pitch, 0.0, 0.0, 0.0]
-            self.record.equalities.append(eq.name)
+            self._add_equality(
+                f"{name}::screw",
+                mujoco.mjtEq.mjEQ_JOINT,
+                slide.name,
+                hinge.name,
+                [0.0, -1.0 / joint.thread_pitch, 0.0, 0.0, 0.0],
+            )
             self.record.joints[scoped] = [name, slide.name]
             return
-        raise SDFError(f"model '{self.model.name}' joint '{scoped}': joint type '{kind}' "
-                       f"is not supported")
+        raise SDFError(
+            f"model '{self.model.name}' joint '{scoped}': joint type '{kind}' is not supported"
+        )
 
     def _two_axes(self, scoped: str, joint: E.Joint) -> tuple[E.JointAxis, E.JointAxis]:
         if joint.axis is None and joint.axis2 is None:
-            warnings.warn(f"model '{self.model.name}' joint '{scoped}': {joint.type} joint has no "
-                          f"axes; using the joint frame's x and y axes", SDFWarning, stacklevel=3)
+            warnings.warn(
+                f"model '{self.model.name}' joint '{scoped}': {joint.type} joint has no "
+                f"axes; using the joint frame's x and y axes",
+                SDFWarning,
+                stacklevel=3,
+            )
             return E.JointAxis(xyz=Vector3(1, 0, 0)), E.JointAxis(xyz=Vector3(0, 1, 0))
         axis1 = joint.axis or E.JointAxis()
         if joint.axis2 is not None:
@@ -360,9 +416,12 @@ class _Builder:
         perpendicular = axis1.xyz.cross(Vector3(0, 0, 1))
         if perpendicular.norm() < 1e-6:
             perpendicular = axis1.xyz.cross(Vector3(1, 0, 0))
-        warnings.warn(f"model '{self.model.name}' joint '{scoped}': {joint.type} joint has no "
-                      f"<axis2>; using {tuple(round(v, 6) for v in perpendicular.normalized())}",
-                      SDFWarning, stacklevel=3)
+        warnings.warn(
+            f"model '{self.model.name}' joint '{scoped}': {joint.type} joint has no "
+            f"<axis2>; using {tuple(round(v, 6) for v in perpendicular.normalized())}",
+            SDFWarning,
+            stacklevel=3,
+        )
         return axis1, E.JointAxis(xyz=perpendicular.normalized(), expressed_in=axis1.expressed_in)
 
     @staticmethod
@@ -388,46 +447,66 @@ class _Builder:
         pos = self._joint_pos_in_child(scoped, child)
         kind = joint.type
         if kind in ("prismatic", "screw"):
-            raise SDFError(f"model '{self.model.name}' joint '{scoped}': a {kind} joint that closes "
-                           f"a kinematic loop is not supported")
+            raise SDFError(
+                f"model '{self.model.name}' joint '{scoped}': a {kind} joint that closes "
+                f"a kinematic loop is not supported"
+            )
         anchors = [pos]
         if kind == "fixed":
-            eq = self.spec.add_equality(name=name, type=mujoco.mjtEq.mjEQ_WELD,
-                                        objtype=mujoco.mjtObj.mjOBJ_BODY, name1=body1, name2=body2)
-            eq.data[:3] = pos
-            self.record.equalities.append(eq.name)
+            self._add_equality(name, mujoco.mjtEq.mjEQ_WELD, body1, body2, pos)
             self.record.joints[scoped] = []
             return
         if kind in ("revolute", "continuous"):
-            axis = self._axis_in_child(scoped, scoped[: len(scoped) - len(joint.name)],
-                                       joint.axis or E.JointAxis(), child)
+            axis = self._axis_in_child(
+                scoped, scoped[: len(scoped) - len(joint.name)], joint.axis or E.JointAxis(), child
+            )
             anchors.append(list(np.asarray(pos) + 0.1 * axis))
         for k, anchor in enumerate(anchors):
-            eq = self.spec.add_equality(name=f"{name}::loop{k}", type=mujoco.mjtEq.mjEQ_CONNECT,
-                                        objtype=mujoco.mjtObj.mjOBJ_BODY, name1=body1, name2=body2)
-            eq.data[:3] = anchor
-            self.record.equalities.append(eq.name)
+            self._add_equality(f"{name}::loop{k}", mujoco.mjtEq.mjEQ_CONNECT, body1, body2, anchor)
         self.record.joints[scoped] = []
 
-    def _add_gearbox(self, scoped: str, scope: str, joint: E.Joint, parent: str, child: str) -> None:
+    def _add_equality(
+        self, name: str, kind: mujoco.mjtEq, name1: str, name2: str, data: list[float]
+    ) -> None:
+        """An equality constraint (loop closure or joint coupling), stiff enough to hold:
+        its time constant is two physics steps instead of MuJoCo's default 20 ms."""
+        objtype = (
+            mujoco.mjtObj.mjOBJ_JOINT
+            if kind == mujoco.mjtEq.mjEQ_JOINT
+            else mujoco.mjtObj.mjOBJ_BODY
+        )
+        eq = self.spec.add_equality(name=name, type=kind, objtype=objtype, name1=name1, name2=name2)
+        eq.data[: len(data)] = data
+        eq.solref = [2 * self.spec.option.timestep, 1.0]
+        self.record.equalities.append(eq.name)
+
+    def _add_gearbox(
+        self, scoped: str, scope: str, joint: E.Joint, parent: str, child: str
+    ) -> None:
         reference = self._scoped_link(scope, joint.gearbox_reference_body, scoped)
 
         def joint_between(a: str, b: str) -> str:
             for other, other_scope, j in self.joints:
-                ends = {self._scoped_link(other_scope, j.parent, other),
-                        self._scoped_link(other_scope, j.child, other)}
+                ends = {
+                    self._scoped_link(other_scope, j.parent, other),
+                    self._scoped_link(other_scope, j.child, other),
+                }
                 if ends == {a, b} and self.record.joints.get(other):
                     return self.record.joints[other][0]
-            raise SDFError(f"model '{self.model.name}' gearbox '{scoped}': no revolute joint "
-                           f"between '{a}' and '{b}'")
+            raise SDFError(
+                f"model '{self.model.name}' gearbox '{scoped}': no revolute joint "
+                f"between '{a}' and '{b}'"
+            )
 
         input_joint = joint_between(reference, parent)
         output_joint = joint_between(reference, child)
-        eq = self.spec.add_equality(name=self.prefix + scoped, type=mujoco.mjtEq.mjEQ_JOINT,
-                                    objtype=mujoco.mjtObj.mjOBJ_JOINT,
-                                    name1=output_joint, name2=input_joint)
-        eq.data[:5] = [0.0, -joint.gearbox_ratio, 0.0, 0.0, 0.0]
-        self.record.equalities.append(eq.name)
+        self._add_equality(
+            self.prefix + scoped,
+            mujoco.mjtEq.mjEQ_JOINT,
+            output_joint,
+            input_joint,
+            [0.0, -joint.gearbox_ratio, 0.0, 0.0, 0.0],
+        )
         self.record.joints[scoped] = []
 
     # --- geoms --------------------------------------------------------------------------------
@@ -438,11 +517,13 @@ class _Builder:
         self.geom_names.add(base)
         return base
 
-    def _add_collision(self, body: mujoco.MjsBody, scoped: str, link: E.Link,
-                       collision: E.Collision, static: bool) -> None:
+    def _add_collision(
+        self, body: mujoco.MjsBody, scoped: str, link: E.Link, collision: E.Collision, static: bool
+    ) -> None:
         name = self._geom_name(scoped, collision.name, "collision")
-        geom = self._add_shape(body, name, collision.geometry, collision.pose.transform,
-                               scoped, collision=True)
+        geom = self._add_shape(
+            body, name, collision.geometry, collision.pose.transform, scoped, collision=True
+        )
         if geom is None:
             return
         geom.group = COLLISION_GROUP
@@ -462,13 +543,20 @@ class _Builder:
         if link.inertial.auto:
             geom.density = link.inertial.density
         if s.restitution > 0:
-            warnings.warn(f"model '{self.model.name}' collision '{scoped}::{collision.name}': "
-                          f"<bounce> is not modelled; contacts are inelastic", SDFWarning, stacklevel=2)
+            warnings.warn(
+                f"model '{self.model.name}' collision '{scoped}::{collision.name}': "
+                f"<bounce> is not modelled; contacts are inelastic",
+                SDFWarning,
+                stacklevel=2,
+            )
 
-    def _add_visual(self, body: mujoco.MjsBody, scoped: str, visual: E.Visual, owner: E.Model) -> None:
+    def _add_visual(
+        self, body: mujoco.MjsBody, scoped: str, visual: E.Visual, owner: E.Model
+    ) -> None:
         name = self._geom_name(scoped, visual.name, "visual")
-        geom = self._add_shape(body, name, visual.geometry, visual.pose.transform, scoped,
-                               collision=False)
+        geom = self._add_shape(
+            body, name, visual.geometry, visual.pose.transform, scoped, collision=False
+        )
         if geom is None:
             return
         geom.group = VISUAL_GROUP
@@ -479,10 +567,19 @@ class _Builder:
         rgba[3] *= 1.0 - visual.transparency
         geom.rgba = rgba
 
-    def _add_shape(self, body: mujoco.MjsBody, name: str, geometry: E.Geometry, pose: Pose,
-                   scoped: str, *, collision: bool) -> mujoco.MjsGeom | None:
+    def _add_shape(
+        self,
+        body: mujoco.MjsBody,
+        name: str,
+        geometry: E.Geometry,
+        pose: Pose,
+        scoped: str,
+        *,
+        collision: bool,
+    ) -> mujoco.MjsGeom | None:
         T = mujoco.mjtGeom
-        where = f"model '{self.model.name}' link '{scoped}' {'collision' if collision else 'visual'} '{name.rpartition('::')[2]}'"
+        kind = "collision" if collision else "visual"
+        where = f"model '{self.model.name}' link '{scoped}' {kind} '{name.rpartition('::')[2]}'"
         if isinstance(geometry, E.EmptyGeometry):
             return None
         if isinstance(geometry, E.Box):
@@ -490,15 +587,19 @@ class _Builder:
         elif isinstance(geometry, E.Sphere):
             geom = body.add_geom(name=name, type=T.mjGEOM_SPHERE, size=[geometry.radius, 0, 0])
         elif isinstance(geometry, E.Cylinder):
-            geom = body.add_geom(name=name, type=T.mjGEOM_CYLINDER,
-                                 size=[geometry.radius, geometry.length / 2, 0])
+            geom = body.add_geom(
+                name=name, type=T.mjGEOM_CYLINDER, size=[geometry.radius, geometry.length / 2, 0]
+            )
         elif isinstance(geometry, E.Capsule):
-            geom = body.add_geom(name=name, type=T.mjGEOM_CAPSULE,
-                                 size=[geometry.radius, geometry.length / 2, 0])
+            geom = body.add_geom(
+                name=name, type=T.mjGEOM_CAPSULE, size=[geometry.radius, geometry.length / 2, 0]
+            )
         elif isinstance(geometry, E.Ellipsoid):
             geom = body.add_geom(name=name, type=T.mjGEOM_ELLIPSOID, size=list(geometry.radii))
         elif isinstance(geometry, E.Plane):
-            half = [geometry.size[0] / 2, geometry.size[1] / 2, 1.0] if not collision else [0, 0, 1.0]
+            half = (
+                [geometry.size[0] / 2, geometry.size[1] / 2, 1.0] if not collision else [0, 0, 1.0]
+            )
             geom = body.add_geom(name=name, type=T.mjGEOM_PLANE, size=half)
             pose = pose * Pose(rotation=_quat_between(Vector3(0, 0, 1), geometry.normal))
         elif isinstance(geometry, E.Cone):
@@ -513,7 +614,8 @@ class _Builder:
                 return None
             mesh = self.spec.add_mesh(name=f"{name}::mesh")
             mesh.uservert = vertices.ravel().tolist()
-            mesh.userface = faces.ravel().tolist()
+            if faces is not None:  # without faces MuJoCo uses the vertices' convex hull
+                mesh.userface = faces.ravel().tolist()
             if not collision:
                 mesh.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_SHELL
             self.record.meshes.append(mesh.name)
@@ -525,26 +627,25 @@ class _Builder:
         _set_pose(geom, pose)
         return geom
 
-    def _mesh_data(self, geometry: E.Mesh | E.Polyline, where: str,
-                   collision: bool) -> tuple[np.ndarray | None, np.ndarray | None]:
+    def _mesh_data(
+        self, geometry: E.Mesh | E.Polyline, where: str, collision: bool
+    ) -> tuple[np.ndarray | None, np.ndarray | None]:
         if isinstance(geometry, E.Polyline):
-            import trimesh
-            from shapely.geometry import Polygon
-
-            parts = [trimesh.creation.extrude_polygon(Polygon(outline), geometry.height)
-                     for outline in geometry.outlines]
-            mesh = trimesh.util.concatenate(parts)
-            return np.asarray(mesh.vertices), np.asarray(mesh.faces)
+            return _extruded_hull(geometry, where), None
         base = Path(self.model.source_dir) if self.model.source_dir else None
         try:
             path = self.model_path.resolve(geometry.uri, base)
-            data = load_mesh(path, scale=tuple(geometry.scale), submesh=geometry.submesh,
-                             center=geometry.center)
+            data = load_mesh(
+                path, scale=tuple(geometry.scale), submesh=geometry.submesh, center=geometry.center
+            )
         except (SDFError, FileNotFoundError, OSError) as exc:
             if collision:
                 raise SDFError(f"{where}: mesh {geometry.uri}: {exc}") from None
-            warnings.warn(f"{where}: visual mesh {geometry.uri} not loaded ({exc}); the visual "
-                          f"is skipped", SDFWarning, stacklevel=3)
+            warnings.warn(
+                f"{where}: visual mesh {geometry.uri} not loaded ({exc}); the visual is skipped",
+                SDFWarning,
+                stacklevel=3,
+            )
             return None, None
         return data.vertices, data.faces
 
@@ -561,7 +662,9 @@ class _Builder:
                     continue
                 if not (self.links[a][0].collisions and self.links[b][0].collisions):
                     continue
-                ex = self.spec.add_exclude(name=f"{body_a}|{body_b}", bodyname1=body_a, bodyname2=body_b)
+                ex = self.spec.add_exclude(
+                    name=f"{body_a}|{body_b}", bodyname1=body_a, bodyname2=body_b
+                )
                 self.record.excludes.append(ex.name)
 
     def _set_canonical(self) -> None:
@@ -581,6 +684,35 @@ class _Builder:
             return
         self.record.canonical_body = self.record.bodies[scoped]
         self.record.canonical_to_model = self.pose_in_model(scoped).inverse()
+
+
+def _extruded_hull(polyline: E.Polyline, where: str) -> np.ndarray:
+    """Vertices of the polyline outlines extruded from z = 0 to ``height``.
+
+    MuJoCo collides with (and here also draws) their convex hull, which is exact for one
+    convex outline; other shapes get a warning.
+    """
+    points = np.array([p for outline in polyline.outlines for p in outline], dtype=float)
+    if len(polyline.outlines) > 1 or not all(_is_convex(o) for o in polyline.outlines):
+        warnings.warn(
+            f"{where}: <polyline> is simulated as the convex hull of its outlines",
+            SDFWarning,
+            stacklevel=4,
+        )
+    bottom = np.column_stack([points, np.zeros(len(points))])
+    top = np.column_stack([points, np.full(len(points), polyline.height)])
+    return np.vstack([bottom, top])
+
+
+def _is_convex(outline: tuple[tuple[float, float], ...]) -> bool:
+    pts = np.array(outline, dtype=float)
+    edges = np.roll(pts, -1, axis=0) - pts
+    cross = (
+        edges[:, 0] * np.roll(edges, -1, axis=0)[:, 1]
+        - edges[:, 1] * np.roll(edges, -1, axis=0)[:, 0]
+    )
+    cross = cross[np.abs(cross) > 1e-12]
+    return bool(np.all(cross > 0) or np.all(cross < 0))
 
 
 def _set_pose_inertial(body: mujoco.MjsBody, pose: Pose) -> None:
@@ -648,8 +780,11 @@ def add_light(parent: mujoco.MjsBody, light: E.Light, prefix: str) -> str:
     ml.castshadow = light.cast_shadows
     ml.diffuse = list(light.diffuse[:3])
     ml.specular = list(light.specular[:3])
-    ml.attenuation = [light.attenuation_constant, light.attenuation_linear,
-                      light.attenuation_quadratic]
+    ml.attenuation = [
+        light.attenuation_constant,
+        light.attenuation_linear,
+        light.attenuation_quadratic,
+    ]
     ml.range = light.attenuation_range
     if light.type == "spot" and light.spot_outer_angle > 0:
         ml.cutoff = math.degrees(light.spot_outer_angle)
@@ -657,15 +792,21 @@ def add_light(parent: mujoco.MjsBody, light: E.Light, prefix: str) -> str:
     return ml.name
 
 
-def add_model(spec: mujoco.MjSpec, model: E.Model, *, pose: Pose | None = None,
-              model_path: ModelPath | None = None) -> CompiledModel:
+def add_model(
+    spec: mujoco.MjSpec,
+    model: E.Model,
+    *,
+    pose: Pose | None = None,
+    model_path: ModelPath | None = None,
+) -> CompiledModel:
     """Add ``model`` (at ``pose`` in the world, default its own pose) to ``spec``.
 
     Raises `SDFError` for models that cannot be simulated. On error the spec may hold a part of
     the model: callers remove it with `remove_model` using ``partial_record``.
     """
-    builder = _Builder(spec, model, pose if pose is not None else model.pose.transform,
-                       model_path or ModelPath())
+    builder = _Builder(
+        spec, model, pose if pose is not None else model.pose.transform, model_path or ModelPath()
+    )
     try:
         return builder.build()
     except Exception:

@@ -18,7 +18,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from ..errors import InstabilityWarning, RevolveError, SDFError, SimulationError
+from ..errors import InstabilityWarning, SDFError, SimulationError
 from ..SDF import elements as E
 from ..SDF.math import Pose, Quaternion, Vector3
 from ..SDF.parser import load_model, load_world, parse_string
@@ -32,7 +32,7 @@ from .compiler import (
     remove_model,
 )
 
-__all__ = ["DEFAULT_WORLD_SDF", "Contact", "Instability", "World"]
+__all__ = ["DEFAULT_WORLD_SDF", "Contact", "Instability", "ModelSummary", "World"]
 
 DEFAULT_WORLD_SDF = """<sdf version="1.6">
   <world name="default">
@@ -68,6 +68,7 @@ _DIVERGENCE = (
     mujoco.mjtWarning.mjWARN_BADQVEL,
     mujoco.mjtWarning.mjWARN_BADQACC,
 )
+_CHECK_EVERY = 100  # steps between stability checks (a check costs about one microsecond)
 _CAPACITY = (mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
 
 
@@ -100,6 +101,21 @@ class Instability:
         return f"t={self.time:.3f} s: {self.kind} in {who}; its state was reset"
 
 
+@dataclass(frozen=True)
+class ModelSummary:
+    """One model's state at the end of a run (what ``revolve simulate`` prints)."""
+
+    name: str
+    position: Vector3
+    rpy: tuple[float, float, float]
+    mass: float
+    events: tuple[Instability, ...]
+
+    @property
+    def stable(self) -> bool:
+        return not self.events
+
+
 class _Callback:
     def __init__(self, fn: Callable[[World], None], period: float, next_time: float):
         self.fn, self.period, self.next_time = fn, period, next_time
@@ -113,9 +129,13 @@ class World:
     ``timestep`` overrides the world's ``max_step_size``.
     """
 
-    def __init__(self, world_file: str | os.PathLike[str] | E.World | None = None, *,
-                 model_path: Iterable[str | os.PathLike[str]] = (),
-                 timestep: float | None = None):
+    def __init__(
+        self,
+        world_file: str | os.PathLike[str] | E.World | None = None,
+        *,
+        model_path: Iterable[str | os.PathLike[str]] = (),
+        timestep: float | None = None,
+    ):
         self.model_path = ModelPath(model_path)
         if world_file is None:
             sdf_world = parse_string(DEFAULT_WORLD_SDF).worlds[0]
@@ -123,13 +143,17 @@ class World:
             sdf_world = world_file
         else:
             path = Path(world_file)
-            sdf_world = load_world(path, model_path=self.model_path.extended([path.parent]))
+            # the world's folder is searched for its models, and for models inserted later
+            self.model_path = self.model_path.extended([path.parent])
+            sdf_world = load_world(path, model_path=self.model_path)
         if timestep is not None and not timestep > 0:
             raise SimulationError(f"timestep must be positive, got {timestep}")
         self.sdf = sdf_world
         self.timestep = timestep or sdf_world.physics.max_step_size
         self.real_time_factor = sdf_world.physics.real_time_factor
-        self.spec = new_spec(timestep=self.timestep, gravity=sdf_world.gravity, scene=sdf_world.scene)
+        self.spec = new_spec(
+            timestep=self.timestep, gravity=sdf_world.gravity, scene=sdf_world.scene
+        )
         self.spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
         for light in sdf_world.lights:
             add_light(self.spec.worldbody, light, "")
@@ -145,6 +169,7 @@ class World:
             raise SimulationError(f"world '{sdf_world.name}' does not compile: {exc}") from None
         self.data = mujoco.MjData(self.model)
         self.paused = False
+        self._realtime_anchor: tuple[float, float] | None = None  # (wall, simulated) time
         self._stale = False  # True when positions moved since the last mj_forward
         self.instabilities: list[Instability] = []
         self._callbacks: list[_Callback] = []
@@ -155,7 +180,7 @@ class World:
         mujoco.mj_forward(self.model, self.data)
         self._warning_counts = self._read_warnings()
 
-    # --- structure --------------------------------------------------------------------------------
+    # --- structure -----------------------------------------------------------------------------
     def model_names(self) -> list[str]:
         """Names of the models in the world, in insertion order."""
         return list(self._records)
@@ -165,17 +190,24 @@ class World:
         try:
             return self._records[name]
         except KeyError:
-            raise SimulationError(f"no model named '{name}' in the world "
-                                  f"(models: {', '.join(self._records) or 'none'})") from None
+            raise SimulationError(
+                f"no model named '{name}' in the world "
+                f"(models: {', '.join(self._records) or 'none'})"
+            ) from None
 
-    def insert_model(self, source: ModelSource, pose: Pose | Vector3 | None = None, *,
-                     name: str | None = None) -> str:
+    def insert_model(
+        self, source: ModelSource, pose: Pose | Vector3 | None = None, *, name: str | None = None
+    ) -> str:
         """Insert a model (object, SDF text, file or ``model://NAME``); returns its name.
 
         ``pose`` replaces the model's own pose. The state of every other model is kept bitwise.
         A model that fails to parse or compile raises and leaves the world as it was.
         """
-        model = source if isinstance(source, E.Model) else load_model(source, model_path=self.model_path)
+        model = (
+            source
+            if isinstance(source, E.Model)
+            else load_model(source, model_path=self.model_path)
+        )
         if name:
             model = replace(model, name=name)
         if model.name in self._records:
@@ -236,13 +268,12 @@ class World:
             self._model_qpos[model_name] = np.array(qpos, dtype=int)
             dof_owner[dofs] = index
         self._dof_owner = [names[i] if i >= 0 else "" for i in dof_owner]
-        self._renderer_stale = True
 
     def _apply_initial_positions(self, record: CompiledModel) -> None:
         for joint, q0 in record.initial_positions.items():
             self.data.joint(joint).qpos[0] = q0
 
-    # --- time ---------------------------------------------------------------------------------
+    # --- time ----------------------------------------------------------------------------------
     @property
     def time(self) -> float:
         """Simulated time in seconds."""
@@ -251,6 +282,7 @@ class World:
     def pause(self) -> None:
         """Stop `run_for` from advancing time (`step` still advances, like Gazebo's step)."""
         self.paused = True
+        self._realtime_anchor = None
 
     def resume(self) -> None:
         self.paused = False
@@ -261,7 +293,7 @@ class World:
             raise SimulationError(f"cannot step a negative number of steps ({n})")
         remaining = n
         while remaining > 0:
-            chunk = min(remaining, self._steps_to_next_callback(), 1000)
+            chunk = min(remaining, self._steps_to_next_callback(), _CHECK_EVERY)
             mujoco.mj_step(self.model, self.data, nstep=chunk)
             self._stale = True
             remaining -= chunk
@@ -282,15 +314,20 @@ class World:
         if not realtime:
             self.step(n)
             return n
-        start_wall, start_sim = wallclock.perf_counter(), self.time
         factor = self.real_time_factor or 1.0
+        now = wallclock.perf_counter()
+        anchor = self._realtime_anchor
+        # Keep pacing across consecutive calls (time spent between them, e.g. drawing a
+        # viewer frame, is made up); start over after a pause or when far behind.
+        if anchor is None or (now - anchor[0]) - (self.time - anchor[1]) / factor > 0.25:
+            anchor = self._realtime_anchor = (now, self.time)
         batch = max(1, round(0.01 / self.model.opt.timestep))  # sync every 10 ms simulated
         done = 0
         while done < n:
             k = min(batch, n - done)
             self.step(k)
             done += k
-            ahead = (self.time - start_sim) / factor - (wallclock.perf_counter() - start_wall)
+            ahead = (self.time - anchor[1]) / factor - (wallclock.perf_counter() - anchor[0])
             if ahead > 0:
                 wallclock.sleep(ahead)
         return n
@@ -317,13 +354,16 @@ class World:
         now = self.data.time + 0.5 * self.model.opt.timestep
         for callback in list(self._callbacks):
             if callback.next_time <= now:
-                callback.next_time += callback.period * max(1, math.floor((now - callback.next_time) / callback.period) + 1)
+                callback.next_time += callback.period * max(
+                    1, math.floor((now - callback.next_time) / callback.period) + 1
+                )
                 callback.fn(self)
 
     def reset(self, *, time: bool = True, models: bool = True) -> None:
         """Revolve's reset: ``models`` puts every model back where it was inserted (at rest),
         ``time`` sets the clock to zero (``rall`` = both)."""
         saved_time = self.data.time
+        self._realtime_anchor = None
         if models:
             mujoco.mj_resetData(self.model, self.data)
             for record in self._records.values():
@@ -335,7 +375,7 @@ class World:
                 callback.next_time = callback.period
         mujoco.mj_forward(self.model, self.data)
 
-    # --- stability ----------------------------------------------------------------------------------
+    # --- stability -----------------------------------------------------------------------------
     def _read_warnings(self) -> list[int]:
         return [int(w.number) for w in self.data.warning]
 
@@ -346,8 +386,12 @@ class World:
         previous, self._warning_counts = self._warning_counts, counts
         for kind in _CAPACITY:
             if counts[kind] > previous[kind]:
-                warnings.warn(f"t={self.time:.3f} s: MuJoCo {kind.name} (too many contacts or "
-                              f"constraints); some were dropped", InstabilityWarning, stacklevel=3)
+                warnings.warn(
+                    f"t={self.time:.3f} s: MuJoCo {kind.name} (too many contacts or "
+                    f"constraints); some were dropped",
+                    InstabilityWarning,
+                    stacklevel=3,
+                )
         diverged = [k for k in _DIVERGENCE if counts[k] > previous[k]]
         bad = ~np.isfinite(self.data.qvel) | ~np.isfinite(self.data.qacc)
         if not diverged and not bad.any() and np.isfinite(self.data.qpos).all():
@@ -384,7 +428,7 @@ class World:
     def stable(self) -> bool:
         return not self.instabilities
 
-    # --- queries ----------------------------------------------------------------------------------
+    # --- queries -------------------------------------------------------------------------------
     def forward(self) -> None:
         """Recompute positions, velocities and contacts for the current state.
 
@@ -400,8 +444,9 @@ class World:
         try:
             body = record.bodies[link]
         except KeyError:
-            raise SimulationError(f"model '{model}' has no link '{link}' "
-                                  f"(links: {', '.join(record.bodies)})") from None
+            raise SimulationError(
+                f"model '{model}' has no link '{link}' (links: {', '.join(record.bodies)})"
+            ) from None
         return mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, body)
 
     def link_pose(self, model: str, link: str) -> Pose:
@@ -456,9 +501,20 @@ class World:
             if model is not None and model not in (a[0], b[0]):
                 continue
             mujoco.mj_contactForce(m, d, i, force)
-            out.append(Contact(a[0], a[1], b[0], b[1], Vector3.of(c.pos), Vector3.of(c.frame[:3]),
-                               float(force[0]), float(-c.dist),
-                               self._collision_name(c.geom1, a), self._collision_name(c.geom2, b)))
+            out.append(
+                Contact(
+                    a[0],
+                    a[1],
+                    b[0],
+                    b[1],
+                    Vector3.of(c.pos),
+                    Vector3.of(c.frame[:3]),
+                    float(force[0]),
+                    float(-c.dist),
+                    self._collision_name(c.geom1, a),
+                    self._collision_name(c.geom2, b),
+                )
+            )
         return out
 
     def _collision_name(self, geom: int, owner: tuple[str, str]) -> str:
@@ -468,48 +524,67 @@ class World:
     def total_mass(self, name: str) -> float:
         """Mass of a model as simulated."""
         record = self.record(name)
-        return float(sum(self.model.body_mass[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, b)]
-                         for b in record.bodies.values()))
+        return float(
+            sum(
+                self.model.body_mass[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, b)]
+                for b in record.bodies.values()
+            )
+        )
 
     def to_sdf(self) -> E.World:
         """The world as SDF with every model at its current pose (a snapshot)."""
         models = []
         for name, record in self._records.items():
-            models.append(replace(record.model, name=name, pose=E.FramedPose.of(self.model_pose(name))))
+            models.append(
+                replace(record.model, name=name, pose=E.FramedPose.of(self.model_pose(name)))
+            )
         return replace(self.sdf, models=tuple(models))
 
-    def summary(self) -> list[dict[str, object]]:
-        """Per model: name, final pose (x, y, z, roll, pitch, yaw), mass and stability."""
+    def summary(self) -> list[ModelSummary]:
+        """Per model: final pose, mass, and the instabilities it went through."""
         rows = []
         for name in self._records:
             pose = self.model_pose(name)
-            unstable = [str(e) for e in self.instabilities if name in e.models or not e.models]
-            rows.append({
-                "name": name,
-                "position": tuple(pose.position),
-                "rpy": pose.rotation.get_rpy(),
-                "mass": self.total_mass(name),
-                "stable": not unstable,
-                "events": unstable,
-            })
+            events = tuple(e for e in self.instabilities if name in e.models or not e.models)
+            rows.append(
+                ModelSummary(
+                    name, pose.position, pose.rotation.get_rpy(), self.total_mass(name), events
+                )
+            )
         return rows
 
-    # --- rendering ----------------------------------------------------------------------------------
-    def render(self, width: int = 640, height: int = 480, *, camera: str | int | None = None,
-               shadows: bool = True) -> np.ndarray:
+    # --- rendering -----------------------------------------------------------------------------
+    def render(
+        self,
+        width: int = 640,
+        height: int = 480,
+        *,
+        camera: str | int | None = None,
+        shadows: bool = True,
+    ) -> np.ndarray:
         """An RGB image (H, W, 3) of the current state, rendered headless."""
         from .render import FrameRenderer
 
-        if self._renderer is None or (self._renderer.width, self._renderer.height,
-                                      self._renderer.shadows) != (width, height, shadows):
+        if self._renderer is None or (
+            self._renderer.width,
+            self._renderer.height,
+            self._renderer.shadows,
+        ) != (width, height, shadows):
             if self._renderer is not None:
                 self._renderer.close()
             self._renderer = FrameRenderer(width, height, shadows=shadows)
         self.forward()
         return self._renderer.render(self.model, self.data, camera)
 
-    def record_video(self, path: str | os.PathLike[str], *, fps: int = 30, width: int = 640,
-                     height: int = 480, camera: str | int | None = None) -> Callable[[], int]:
+    def record_video(
+        self,
+        path: str | os.PathLike[str],
+        *,
+        fps: int = 30,
+        width: int = 640,
+        height: int = 480,
+        camera: str | int | None = None,
+    ) -> Callable[[], int]:
         """Start writing an MP4 of the simulation (one frame per 1/fps simulated seconds).
 
         Returns ``stop()``, which finishes the file and returns the number of frames written.
@@ -550,7 +625,3 @@ def _joint_widths(jtype: int) -> tuple[int, int]:
     if jtype == mujoco.mjtJoint.mjJNT_BALL:
         return 4, 3
     return 1, 1
-
-
-# Re-exported so `except RevolveError` catches everything a World raises.
-_ = RevolveError
