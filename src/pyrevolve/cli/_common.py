@@ -30,7 +30,7 @@ INSERT_HELP = (
 )
 MODEL_PATH_HELP = (
     "folder searched for model://NAME before GAZEBO_MODEL_PATH (repeatable); the {what} "
-    "folder and a models/ folder next to it are searched too"
+    "folder, a models/ folder in or beside it, and ./models are searched too"
 )
 
 
@@ -171,16 +171,19 @@ def parse_insert(text: str) -> Insert:
 
 
 def model_path_for(paths: Iterable[str], near: str | Path | None = None) -> list[Path]:
-    """The ``--model-path`` folders, then ``near``'s folder's ``models/`` and the folder itself."""
+    """The ``--model-path`` folders; then ``near``'s folder, a ``models/`` folder in it or
+    beside it (Revolve's ``worlds/`` + ``models/`` layout), and ``./models``, as Revolve's
+    supervisor adds ``models_dir_path``."""
     out = [Path(p) for p in paths]
     for p in out:
         if not p.is_dir():
             warning(f"--model-path {p} is not a folder")
+    candidates = []
     if near is not None:
         folder = Path(near).parent
-        if (folder / "models").is_dir():
-            out.append(folder / "models")
-        out.append(folder)
+        candidates += [folder, folder / "models", folder.parent / "models"]
+    candidates.append(Path.cwd() / "models")
+    out += [c for c in candidates if c.is_dir()]
     return out
 
 

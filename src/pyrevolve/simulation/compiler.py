@@ -251,10 +251,12 @@ class _Builder:
 
     def _add_body(self, scoped: str, parent: str, parent_body: mujoco.MjsBody) -> mujoco.MjsBody:
         link, owner, static = self.links[scoped]
-        x_w_child = self.x_wm * self.pose_in_model(scoped)
-        x_w_parent = Pose() if parent == "world" else self.x_wm * self.pose_in_model(parent)
+        x_m_child = self.pose_in_model(scoped)
         body = parent_body.add_body(name=self.body_name(scoped))
-        _set_pose(body, x_w_parent.inverse() * x_w_child)
+        if parent == "world":
+            _set_pose(body, self.x_wm * x_m_child)
+        else:  # X_WP⁻¹·X_WC, in which the model's world pose cancels
+            _set_pose(body, self.pose_in_model(parent).inverse() * x_m_child)
         if parent == "world":
             self.record.root_bodies.append(body.name)
         self.record.bodies[scoped] = body.name
@@ -738,10 +740,15 @@ def _balanced_inertia(inertia: E.Inertia) -> tuple[list[float], str | None]:
     triangle inequality (A + B ≥ C, which ODE tolerates and MuJoCo rejects) gets its largest
     moment lowered to the sum of the other two. Returns the tensor and a note if changed."""
     i = inertia
+    full = [i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz]
+    if not (i.ixy or i.ixz or i.iyz):  # diagonal: the moments are the diagonal
+        a, b, c = sorted(full[:3])
+        if a + b >= c * (1 - 1e-9):
+            return full, None
     tensor = np.array([[i.ixx, i.ixy, i.ixz], [i.ixy, i.iyy, i.iyz], [i.ixz, i.iyz, i.izz]])
     moments, axes = np.linalg.eigh(tensor)
     if moments[0] + moments[1] >= moments[2] * (1 - 1e-9):
-        return [i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz], None
+        return full, None
     fixed = moments.copy()
     fixed[2] = fixed[0] + fixed[1]
     t = axes @ np.diag(fixed) @ axes.T
