@@ -303,12 +303,47 @@ def test_mesh_errors_collision_is_fatal_visual_is_a_warning(tmp_path) -> None:
         )
 
 
-def test_heightmap_is_a_clear_error() -> None:
+def test_heightmap_terrain_holds_a_ball_at_the_image_height(tmp_path) -> None:
+    import imageio.v3 as iio
+
+    # a 33×33 ramp rising along +x from black (0) to white (2 m), and one bright top row (+y)
+    ramp = np.tile(np.linspace(0, 255, 33), (33, 1)).astype(np.uint8)
+    ramp[0, :] = 255
+    iio.imwrite(tmp_path / "ramp.png", ramp)
+    terrain = """<sdf version="1.6"><model name="terrain"><static>true</static><link name="l">
+      <collision name="c"><geometry><heightmap><uri>ramp.png</uri><size>8 8 2</size>
+      <pos>0 0 0.5</pos></heightmap></geometry></collision></link></model></sdf>"""
+    (tmp_path / "terrain.sdf").write_text(terrain)
+    world = World()
+    world.insert_model(tmp_path / "terrain.sdf")
+    field = world.model.hfield("terrain::l::c::hfield")
+    assert tuple(field.nrow) + tuple(field.ncol) == (33, 33)
+    data = world.model.hfield_data[field.adr[0] : field.adr[0] + 33 * 33].reshape(33, 33)
+    assert data[-1].min() == 1.0 and data[0, 0] == 0.0  # MuJoCo's last row is the image's top
+    for x in (-2.0, 0.0, 2.0):
+        name = f"ball{x}"
+        world.insert_model(sphere(name, x, 3.5))
+    world.run_for(1.5)
+    for x in (-2.0, 0.0, 2.0):
+        # at x the ramp is at 0.5 + 2·(x + 4)/8; a 0.1 m ball on a 14° slope rests r/cos above it
+        surface = 0.5 + 2 * (x + 4) / 8
+        z = world.link_pose(f"ball{x}", "l").position.z
+        assert z == pytest.approx(surface + 0.1 / math.cos(math.atan(0.25)), abs=0.03), x
+
+
+def sphere(name: str, x: float, z: float) -> str:
+    return f"""<sdf version="1.6"><model name="{name}"><pose>{x} -1 {z} 0 0 0</pose>
+      <link name="l"><collision name="c"><geometry><sphere><radius>0.1</radius></sphere>
+      </geometry><surface><friction><ode><mu>-1</mu></ode></friction></surface></collision>
+      </link></model></sdf>"""
+
+
+def test_missing_heightmap_image_is_a_clear_error() -> None:
     body = (
         '<link name="l"><collision name="c"><geometry><heightmap><uri>h.png</uri>'
         "</heightmap></geometry></collision></link>"
     )
-    with pytest.raises(SDFError, match="heightmap"):
+    with pytest.raises(SDFError, match=r"heightmap h\.png"):
         world_of(body)
 
 

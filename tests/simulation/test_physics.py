@@ -48,16 +48,16 @@ def pendulum_sdf(length: float, mass: float, icm: float, angle: float) -> str:
       </link>
       <joint name="hinge" type="revolute"><parent>world</parent><child>bob</child>
         <pose>0 0 {length} 0 0 0</pose>
-        <axis><xyz>0 1 0</xyz><limit><lower>-3</lower><upper>3</upper></limit></axis>
-        <initial_position>{angle}</initial_position></joint>
+        <axis><xyz>0 1 0</xyz><limit><lower>-3</lower><upper>3</upper></limit>
+        <initial_position>{angle}</initial_position></axis></joint>
     </model></sdf>"""
 
 
 def test_frictionless_pendulum_has_the_small_angle_period() -> None:
     length, mass, icm = 0.8, 2.0, 1e-3
     world = World()
-    world.insert_model(pendulum_sdf(length, mass, icm, 0.0))
-    world.data.joint("pendulum::hinge").qpos[0] = 0.05
+    world.insert_model(pendulum_sdf(length, mass, icm, 0.05))
+    assert world.joint_position("pendulum", "hinge")[0] == 0.05
     expected = 2 * math.pi * math.sqrt((icm + mass * length**2) / (mass * G * length))
     angles, times = [], []
     for _ in range(8000):

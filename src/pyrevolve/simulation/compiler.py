@@ -93,6 +93,7 @@ class CompiledModel:
     equalities: list[str] = field(default_factory=list)
     excludes: list[str] = field(default_factory=list)
     meshes: list[str] = field(default_factory=list)
+    hfields: list[str] = field(default_factory=list)
     lights: list[str] = field(default_factory=list)
     canonical_body: str = ""
     canonical_to_model: Pose = field(default_factory=Pose)  # X_canonical^-1 * X_model
@@ -623,11 +624,40 @@ class _Builder:
             self.record.meshes.append(mesh.name)
             geom = body.add_geom(name=name, type=T.mjGEOM_MESH, meshname=mesh.name)
         elif isinstance(geometry, E.Heightmap):
-            raise SDFError(f"{where}: <heightmap> geometry is not supported yet; use a mesh")
+            heights = self._heightmap_image(geometry, where)
+            low, high = float(heights.min()), float(heights.max())
+            sx, sy, sz = geometry.size
+            field_ = self.spec.add_hfield(name=f"{name}::hfield")
+            field_.nrow, field_.ncol = heights.shape
+            # MuJoCo normalises the data to [0, 1] and stores rows from −y to +y; an image's
+            # first row is its top edge (+y), as Gazebo lays heightmaps out
+            span = (high - low) * sz
+            field_.size = [sx / 2, sy / 2, max(span, 1e-6), max(0.1 * sz, 0.01)]
+            field_.userdata = np.flipud(heights).ravel().tolist()
+            self.record.hfields.append(field_.name)
+            geom = body.add_geom(name=name, type=T.mjGEOM_HFIELD, hfieldname=field_.name)
+            pose = pose * Pose(Vector3(geometry.pos.x, geometry.pos.y, geometry.pos.z + low * sz))
         else:  # pragma: no cover - the parser only produces the types above
             raise SDFError(f"{where}: unsupported geometry {type(geometry).__name__}")
         _set_pose(geom, pose)
         return geom
+
+    def _heightmap_image(self, geometry: E.Heightmap, where: str) -> np.ndarray:
+        """The heightmap image as heights in [0, 1] (black 0, white 1)."""
+        import imageio.v3 as iio
+
+        base = Path(self.model.source_dir) if self.model.source_dir else None
+        try:
+            path = self.model_path.resolve(geometry.uri, base)
+            image = np.asarray(iio.imread(path), dtype=float)
+        except (SDFError, OSError, ValueError) as exc:
+            raise SDFError(f"{where}: heightmap {geometry.uri}: {exc}") from None
+        if image.ndim == 3:
+            image = image[..., :3].mean(axis=2)
+        if image.ndim != 2 or min(image.shape) < 2:
+            raise SDFError(f"{where}: heightmap {geometry.uri} is not a 2-D image")
+        peak = 65535.0 if image.max() > 255 else 255.0
+        return image / peak
 
     def _mesh_data(
         self, geometry: E.Mesh | E.Polyline, where: str, collision: bool
@@ -837,6 +867,10 @@ def remove_model(spec: mujoco.MjSpec, record: CompiledModel) -> None:
             spec.delete(element)
     for name in record.meshes:
         element = spec.mesh(name)
+        if element is not None:
+            spec.delete(element)
+    for name in record.hfields:
+        element = spec.hfield(name)
         if element is not None:
             spec.delete(element)
 
