@@ -23,7 +23,7 @@ import threading
 import weakref
 from pathlib import Path
 from types import TracebackType
-from typing import Any
+from typing import Any, TypeVar
 
 import mujoco
 import numpy as np
@@ -53,6 +53,27 @@ _DEFAULT_VALUES = ("", "enable", "enabled", "on", "true", "1")
 _probe_lock = threading.Lock()
 _probe_done = False
 _probe_error: str | None = None
+
+
+_Self = TypeVar("_Self", bound="ClosesOnExit")
+
+
+class ClosesOnExit:
+    """``with obj:`` closes ``obj`` on exit (renderers, recorders, viewers)."""
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+    def __enter__(self: _Self) -> _Self:
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
+        self.close()
 
 
 class FrameSizeError(RevolveError, ValueError):
@@ -151,7 +172,7 @@ def _abandon(renderer: mujoco.Renderer) -> None:
     renderer.close = lambda: None  # type: ignore[method-assign]
 
 
-class FrameRenderer:
+class FrameRenderer(ClosesOnExit):
     """Renders RGB frames of any MjModel/MjData pair, headless.
 
     One underlying ``mujoco.Renderer`` is kept and rebuilt when a different ``MjModel`` object
@@ -222,17 +243,6 @@ class FrameRenderer:
         _open.discard(self)
         if renderer is not None:
             renderer.close()
-
-    def __enter__(self) -> FrameRenderer:
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()
 
     def __del__(self) -> None:
         try:  # noqa: SIM105  (no module lookups in __del__: it may run during teardown)
@@ -334,7 +344,7 @@ def _overview_camera(model: mujoco.MjModel, data: mujoco.MjData) -> mujoco.MjvCa
     return cam
 
 
-class VideoRecorder:
+class VideoRecorder(ClosesOnExit):
     """Writes rendered frames to an H.264 MP4 (yuv420p) through imageio-ffmpeg.
 
     Width and height are rounded down to even numbers (yuv420p needs them). The file is
@@ -424,17 +434,6 @@ class VideoRecorder:
             self._writer.close()
         finally:
             self._renderer.close()
-
-    def __enter__(self) -> VideoRecorder:
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()
 
     def __del__(self) -> None:
         try:  # noqa: SIM105  (no module lookups in __del__: it may run during teardown)

@@ -12,12 +12,12 @@ from __future__ import annotations
 import os
 import sys
 import warnings
-from types import TracebackType
 from typing import Any
 
 import mujoco
 
 from ..errors import RenderingUnavailable
+from .render import ClosesOnExit
 
 __all__ = ["LiveViewer", "display_available"]
 
@@ -54,7 +54,7 @@ def _glfw_error() -> str | None:
     return None
 
 
-class LiveViewer:
+class LiveViewer(ClosesOnExit):
     """MuJoCo's passive viewer on a World's model and data; call ``sync`` after each step."""
 
     def __init__(
@@ -114,14 +114,3 @@ class LiveViewer:
         self._model = self._data = None
         if handle is not None:
             handle.close()
-
-    def __enter__(self) -> LiveViewer:
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        tb: TracebackType | None,
-    ) -> None:
-        self.close()

@@ -31,6 +31,7 @@ from .compiler import (
     new_spec,
     remove_model,
 )
+from .render import ClosesOnExit
 
 __all__ = ["DEFAULT_WORLD_SDF", "Contact", "Instability", "ModelSummary", "World"]
 
@@ -121,7 +122,7 @@ class _Callback:
         self.fn, self.period, self.next_time = fn, period, next_time
 
 
-class World:
+class World(ClosesOnExit):
     """A MuJoCo world built from SDF.
 
     ``World()`` starts with a ground plane and a sun; ``World("file.world")`` loads a world.
@@ -616,12 +617,6 @@ class World:
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
-
-    def __enter__(self) -> World:
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        self.close()
 
 
 def _joint_widths(jtype: int) -> tuple[int, int]:
