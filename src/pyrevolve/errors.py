@@ -23,5 +23,9 @@ class SDFWarning(UserWarning):
     """Something in an SDF file was ignored or replaced by a default."""
 
 
+class RobotWarning(UserWarning):
+    """Something in a robot description was ignored, or a brain cannot run here."""
+
+
 class InstabilityWarning(UserWarning):
     """The physics went unstable (NaN or MuJoCo's divergence warnings)."""

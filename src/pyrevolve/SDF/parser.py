@@ -344,7 +344,7 @@ def _floats(text: str, count: int | None) -> tuple[float, ...]:
     return values
 
 
-def _canonical_xml(el: etree._Element) -> str:
+def canonical_xml(el: etree._Element) -> str:
     """The element as text with comments and whitespace-only text removed (stable round trip)."""
     copy = etree.fromstring(etree.tostring(el))
     for node in copy.iter():
@@ -550,7 +550,7 @@ def _inertial(ctx: _Context, link: etree._Element) -> E.Inertial:
 
 def _sensor(ctx: _Context, el: etree._Element) -> E.Sensor:
     name = el.get("name", "")
-    return E.Sensor(name, el.get("type", ""), ctx.pose(el), _canonical_xml(el))
+    return E.Sensor(name, el.get("type", ""), ctx.pose(el), canonical_xml(el))
 
 
 def _light(ctx: _Context, el: etree._Element) -> E.Light:
@@ -726,7 +726,7 @@ def _plugin(ctx: _Context, el: etree._Element) -> E.Plugin:
     filename = el.get("filename", "")
     if not filename:
         raise ctx.error(el, "plugin needs a filename attribute")
-    return E.Plugin(el.get("name", ""), filename, _canonical_xml(el))
+    return E.Plugin(el.get("name", ""), filename, canonical_xml(el))
 
 
 # --- model, include, world ----------------------------------------------------------------------

@@ -94,6 +94,7 @@ class CompiledModel:
     excludes: list[str] = field(default_factory=list)
     meshes: list[str] = field(default_factory=list)
     hfields: list[str] = field(default_factory=list)
+    actuators: list[str] = field(default_factory=list)  # added by model plugins
     lights: list[str] = field(default_factory=list)
     canonical_body: str = ""
     canonical_to_model: Pose = field(default_factory=Pose)  # X_canonical^-1 * X_model
@@ -853,6 +854,10 @@ def add_model(
 
 def remove_model(spec: mujoco.MjSpec, record: CompiledModel) -> None:
     """Delete everything ``record`` added to ``spec``."""
+    for name in record.actuators:
+        element = spec.actuator(name)
+        if element is not None:
+            spec.delete(element)
     for name in record.equalities:
         element = spec.equality(name)
         if element is not None:

@@ -31,6 +31,7 @@ from .compiler import (
     new_spec,
     remove_model,
 )
+from .plugins import ModelPlugin, plugin_class
 from .render import ClosesOnExit
 
 __all__ = ["DEFAULT_WORLD_SDF", "Contact", "Instability", "ModelSummary", "World"]
@@ -159,10 +160,11 @@ class World(ClosesOnExit):
         for light in sdf_world.lights:
             add_light(self.spec.worldbody, light, "")
         self._records: dict[str, CompiledModel] = {}
+        self._plugins: dict[str, list[ModelPlugin]] = {}
         for model in sdf_world.models:
             if model.name in self._records:
                 raise SDFError(f"world '{sdf_world.name}': duplicate model name '{model.name}'")
-            self._records[model.name] = add_model(self.spec, model, model_path=self.model_path)
+            self._records[model.name] = self._add_to_spec(model, None)
         assign_friction_priorities(self.spec)
         try:
             self.model: mujoco.MjModel = self.spec.compile()
@@ -180,6 +182,8 @@ class World(ClosesOnExit):
             self._apply_initial_positions(record)
         mujoco.mj_forward(self.model, self.data)
         self._warning_counts = self._read_warnings()
+        for name in self._records:
+            self._start_plugins(name)
 
     # --- structure -----------------------------------------------------------------------------
     def model_names(self) -> list[str]:
@@ -218,7 +222,7 @@ class World(ClosesOnExit):
         placement = None
         if pose is not None:
             placement = Pose(pose) if isinstance(pose, Vector3) else pose
-        record = add_model(self.spec, model, pose=placement, model_path=self.model_path)
+        record = self._add_to_spec(model, placement)
         try:
             self._recompile()
         except Exception:
@@ -229,11 +233,44 @@ class World(ClosesOnExit):
         self._reindex()
         self._apply_initial_positions(record)
         mujoco.mj_forward(self.model, self.data)
+        try:
+            self._start_plugins(model.name)
+        except Exception:
+            self.delete_model(model.name)
+            raise
         return model.name
+
+    def _add_to_spec(self, model: E.Model, pose: Pose | None) -> CompiledModel:
+        """Compile ``model`` into the spec and let its plugins add what they need."""
+        record = add_model(self.spec, model, pose=pose, model_path=self.model_path)
+        try:
+            for _scope, plugin in record.plugins:
+                cls = plugin_class(plugin.filename)
+                if cls is not None:
+                    cls.prepare(self.spec, record, plugin)
+        except Exception:
+            remove_model(self.spec, record)
+            raise
+        return record
+
+    def _start_plugins(self, name: str) -> None:
+        record = self._records[name]
+        started = self._plugins.setdefault(name, [])
+        for _scope, plugin in record.plugins:
+            cls = plugin_class(plugin.filename)
+            if cls is not None:
+                started.append(cls(self, record, plugin))
+
+    def plugins(self, name: str) -> list[ModelPlugin]:
+        """The running plugins of model ``name`` (e.g. its robot controller)."""
+        self.record(name)
+        return list(self._plugins.get(name, []))
 
     def delete_model(self, name: str) -> None:
         """Remove a model; the others keep their state."""
         record = self.record(name)
+        for plugin in self._plugins.pop(name, []):
+            plugin.detach()
         remove_model(self.spec, record)
         del self._records[name]
         self._recompile()
@@ -379,6 +416,10 @@ class World(ClosesOnExit):
             for callback in self._callbacks:
                 callback.next_time = callback.period
         mujoco.mj_forward(self.model, self.data)
+        if models or time:
+            for plugins in self._plugins.values():
+                for plugin in plugins:
+                    plugin.reset()
 
     # --- stability -----------------------------------------------------------------------------
     def _read_warnings(self) -> list[int]:

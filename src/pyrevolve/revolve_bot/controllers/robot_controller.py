@@ -1,0 +1,289 @@
+"""Revolve's robot controller plugin (``libRobotControlPlugin.so``) for the MuJoCo world.
+
+Reads the model's ``rv:robot_config``, as the C++ plugin did (`reference/revolve.md` §5.1,
+§5.7): at the update rate (8 Hz of simulated time by default) it reads the sensors, steps the
+brain and gives each position motor a velocity target clamp(p·(target − q), ±1 rad/s), where
+the brain output in [1e−5, 0.99999] maps linearly onto the joint range. Between updates the
+target holds, as in Revolve. The motor is a MuJoCo velocity actuator whose torque is limited
+to the joint's effort limit (0.17658 N·m for Revolve's hinges).
+
+Sensors: the core IMU gives 6 values (linear acceleration x y z, then angular velocity x y z,
+in the core's frame; at rest the acceleration reads +g upwards, as an accelerometer does);
+each contact sensor gives 1 value (1.0 while its collision touches anything).
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import mujoco
+import numpy as np
+from lxml import etree
+
+from ...errors import RobotWarning, SimulationError
+from ..brain.base import RV
+from .brains import CPGBrain, FixedOutputBrain, NeuralNetworkBrain, RuntimeBrain, stable_seed
+
+if TYPE_CHECKING:
+    from ...SDF import elements as E
+    from ...simulation.compiler import CompiledModel
+    from ...simulation.world import World
+
+__all__ = ["MOTOR_GAIN", "RobotController"]
+
+MOTOR_GAIN = 5.0  # N·m·s/rad: how hard the velocity actuator tracks its target
+MAX_SERVO_SPEED = 1.0  # rad/s, the PID command clamp of Revolve's motors
+
+
+def _config(plugin: E.Plugin, model: str) -> etree._Element:
+    config = plugin.element.find(f"{RV}robot_config")
+    if config is None:
+        raise SimulationError(f"model '{model}': robot_controller plugin has no rv:robot_config")
+    return config
+
+
+@dataclass
+class _Motor:
+    part_id: str
+    joint: str  # MuJoCo joint name
+    actuator: str
+    gain: float
+
+
+@dataclass
+class _Sensor:
+    part_id: str
+    kind: str  # imu | contact
+    body: str  # MuJoCo body name
+    geoms: tuple[str, ...] = ()  # contact: the MuJoCo geoms of its collision
+
+
+class RobotController:
+    """The controller plugin of one robot in a `World`."""
+
+    @classmethod
+    def prepare(cls, spec: mujoco.MjSpec, record: CompiledModel, plugin: E.Plugin) -> None:
+        """Add one velocity actuator per ``rv:servomotor``, torque-limited to the joint's effort."""
+        for motor in cls._motors(record, _config(plugin, record.name)):
+            joint = spec.joint(motor.joint)
+            effort = (
+                float(joint.actfrcrange[1])
+                if joint.actfrclimited == mujoco.mjtLimited.mjLIMITED_TRUE
+                else 0.0
+            )
+            actuator = spec.add_actuator(
+                name=motor.actuator, target=motor.joint, trntype=mujoco.mjtTrn.mjTRN_JOINT
+            )
+            actuator.set_to_velocity(kv=MOTOR_GAIN)
+            if effort > 0:
+                actuator.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+                actuator.forcerange = [-effort, effort]
+            record.actuators.append(actuator.name)
+
+    @staticmethod
+    def _motors(record: CompiledModel, config: etree._Element) -> list[_Motor]:
+        motors = []
+        for el in config.iter(f"{RV}servomotor"):
+            joint = el.get("joint", "")
+            names = record.joints.get(joint)
+            if not names:
+                raise SimulationError(
+                    f"model '{record.name}': servomotor {el.get('id')!r} drives "
+                    f"unknown or fixed joint {joint!r}"
+                )
+            pid = el.find(f"{RV}pid")
+            gain = float(pid.findtext(f"{RV}p", "0.9")) if pid is not None else 0.9
+            motors.append(_Motor(el.get("part_id", ""), names[0], f"{names[0]}::servo", gain))
+        return motors
+
+    def __init__(self, world: World, record: CompiledModel, plugin: E.Plugin):
+        self.world = world
+        self.name = record.name
+        config = _config(plugin, record.name)
+        try:
+            rate = float(config.findtext(f"{RV}update_rate", "8.0"))
+        except ValueError:
+            raise SimulationError(
+                f"model '{record.name}': rv:update_rate is not a number"
+            ) from None
+        if not rate > 0:
+            raise SimulationError(f"model '{record.name}': rv:update_rate must be positive")
+        self.period = 1.0 / rate
+        self.motors = self._motors(record, config)
+        self.sensors = self._sensors(record, config)
+        self.brain = self._brain(config)
+        self.start_time = world.time
+        self.last_outputs = np.full(len(self.motors), 0.5)
+        self._bind()
+        self._remove = world.add_callback(self.update, self.period)
+
+    # --- setup ---------------------------------------------------------------------------------
+    def _sensors(self, record: CompiledModel, config: etree._Element) -> list[_Sensor]:
+        sensors = []
+        links = dict(record.model.all_links())
+        for el in config.iter(f"{RV}sensor"):
+            link_name = el.get("link", "")
+            kind = el.get("type", "")
+            if link_name not in record.bodies:
+                raise SimulationError(
+                    f"model '{record.name}': sensor on unknown link {link_name!r}"
+                )
+            body = record.bodies[link_name]
+            if kind == "contact":
+                sdf = next(
+                    (s for s in links[link_name].sensors if s.name == el.get("sensor")), None
+                )
+                collision = sdf.element.findtext("contact/collision") if sdf is not None else None
+                if not collision:
+                    raise SimulationError(
+                        f"model '{record.name}': contact sensor "
+                        f"{el.get('sensor')!r} names no collision"
+                    )
+                sensors.append(
+                    _Sensor(el.get("part_id", ""), kind, body, (f"{body}::{collision}",))
+                )
+            elif kind == "imu":
+                sensors.append(_Sensor(el.get("part_id", ""), kind, body))
+            else:
+                warnings.warn(
+                    f"robot '{record.name}': sensor type {kind!r} is not simulated; it reads 0",
+                    RobotWarning,
+                    stacklevel=3,
+                )
+                sensors.append(_Sensor(el.get("part_id", ""), kind, body))
+        return sensors
+
+    def _input_parts(self) -> list[str]:
+        parts = []
+        for sensor in self.sensors:
+            parts.extend([sensor.part_id] * (6 if sensor.kind == "imu" else 1))
+        return parts
+
+    def _brain(self, config: etree._Element) -> RuntimeBrain:
+        brain = config.find(f"{RV}brain")
+        controller = brain.find(f"{RV}controller") if brain is not None else None
+        learner = brain.find(f"{RV}learner") if brain is not None else None
+        kind = controller.get("type", "none") if controller is not None else "none"
+        n = len(self.motors)
+        learning = learner is not None and learner.get("type", "offline") not in ("offline", "none")
+        if learning and kind == "cpg" and controller is not None and controller.get("weights"):
+            warnings.warn(
+                f"robot '{self.name}': learner '{learner.get('type')}' is not run here; "
+                f"the CPG uses the weights from the robot file",
+                RobotWarning,
+                stacklevel=3,
+            )
+        if controller is not None and controller.get("unsupported") == "true":
+            self._hold_warning(controller.get("brain", kind))
+            return FixedOutputBrain(n)
+        if kind == "cpg" and controller is not None and controller.get("weights"):
+            coordinates = []
+            for el in config.iter(f"{RV}servomotor"):
+                values = (el.get("coordinates") or "0;0").split(";")
+                coordinates.append((int(float(values[0])), int(float(values[1]))))
+            return CPGBrain.from_element(controller, coordinates, seed=stable_seed(self.name))
+        if kind == "ann" and controller is not None:
+            return NeuralNetworkBrain.from_element(
+                controller, self._input_parts(), [m.part_id for m in self.motors]
+            )
+        if kind == "fixed-angle" and controller is not None:
+            return FixedOutputBrain(n, self._angle_output(float(controller.get("angle", "0"))))
+        if kind == "none":
+            if n:
+                warnings.warn(
+                    f"robot '{self.name}' has no brain; its motors hold their position",
+                    RobotWarning,
+                    stacklevel=3,
+                )
+            return FixedOutputBrain(n)
+        self._hold_warning(kind)
+        return FixedOutputBrain(n)
+
+    def _hold_warning(self, kind: str) -> None:
+        warnings.warn(
+            f"robot '{self.name}': brain type '{kind}' has no controller in this "
+            f"implementation yet; its motors hold their position",
+            RobotWarning,
+            stacklevel=4,
+        )
+
+    def _angle_output(self, angle: float) -> float:
+        """The motor output in [0, 1] that targets ``angle`` radians on the joint range."""
+        if not self.motors:
+            return 0.5
+        low, high = self.world.model.joint(self.motors[0].joint).range
+        return float(np.clip((angle - low) / (high - low), 0.0, 1.0))
+
+    def _bind(self) -> None:
+        """Look up MuJoCo ids (again after every recompile: ids shift when models change)."""
+        m = self.world.model
+        self._model = m
+        self._qpos = np.array(
+            [m.jnt_qposadr[m.joint(mt.joint).id] for mt in self.motors], dtype=int
+        )
+        self._ctrl = np.array([m.actuator(mt.actuator).id for mt in self.motors], dtype=int)
+        self._gain = np.array([mt.gain for mt in self.motors])
+        ranges = np.array([m.jnt_range[m.joint(mt.joint).id] for mt in self.motors]).reshape(-1, 2)
+        limited = np.array([m.jnt_limited[m.joint(mt.joint).id] for mt in self.motors], dtype=bool)
+        ranges[~limited] = (-np.pi, np.pi)  # Revolve clips motor limits to [−π, π]
+        self._low, self._span = ranges[:, 0], ranges[:, 1] - ranges[:, 0]
+        self._bodies = [
+            mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, s.body) for s in self.sensors
+        ]
+        self._geoms = [{m.geom(g).id for g in s.geoms} for s in self.sensors]
+
+    # --- running ---------------------------------------------------------------------------------
+    def read_sensors(self) -> np.ndarray:
+        """The brain's inputs, in sensor order (IMU: 6 values; contact: 1)."""
+        world = self.world
+        world.forward()
+        m, d = world.model, world.data
+        values: list[float] = []
+        need_acc = any(s.kind == "imu" for s in self.sensors)
+        if need_acc:
+            mujoco.mj_rnePostConstraint(m, d)
+        touching: set[int] = set()
+        if any(s.kind == "contact" for s in self.sensors):
+            touching = {int(g) for c in d.contact[: d.ncon] for g in (c.geom1, c.geom2)}
+        buffer = np.zeros(6)
+        for sensor, body, geoms in zip(self.sensors, self._bodies, self._geoms, strict=True):
+            if sensor.kind == "imu":
+                mujoco.mj_objectAcceleration(m, d, mujoco.mjtObj.mjOBJ_BODY, body, buffer, 1)
+                acceleration = buffer[3:].copy()
+                mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, body, buffer, 1)
+                values.extend([*acceleration, *buffer[:3]])
+            elif sensor.kind == "contact":
+                values.append(1.0 if geoms & touching else 0.0)
+            else:
+                values.append(0.0)
+        return np.array(values)
+
+    def update(self, world: World) -> None:
+        """One brain tick: sensors → brain → motor velocity targets."""
+        if world.model is not self._model:
+            self._bind()
+        inputs = self.read_sensors() if self.brain.needs_inputs else np.zeros(0)
+        outputs = self.brain.update(inputs, world.time - self.start_time, self.period)
+        self.last_outputs = np.asarray(outputs, dtype=float)
+        self.apply(self.last_outputs)
+
+    def apply(self, outputs: np.ndarray) -> None:
+        """Set each motor's velocity target from brain outputs in [0, 1]."""
+        d = self.world.data
+        target = self._low + np.clip(outputs, 1e-5, 0.99999) * self._span
+        command = np.clip(
+            self._gain * (target - d.qpos[self._qpos]), -MAX_SERVO_SPEED, MAX_SERVO_SPEED
+        )
+        d.ctrl[self._ctrl] = command
+
+    def reset(self) -> None:
+        self.brain.reset()
+        self.start_time = self.world.time
+        if self.world.model is not self._model:
+            self._bind()
+        self.world.data.ctrl[self._ctrl] = 0.0
+
+    def detach(self) -> None:
+        self._remove()

@@ -1,0 +1,322 @@
+"""RevolveBot → SDF object model: the links, joints and controller plugin Revolve generates.
+
+Names follow Revolve (`reference/revolve.md` §2.4, §2.7): the core link is ``Core``; each
+hinge starts a link ``{slot_chain}_Leg`` joined by ``component_{slot_chain}_ActiveHinge__joint``,
+where the slot chain spells the slots from the core (``S``, ``N``, ``E``, ``W``). Other modules
+are fixed to the link they hang from. Each link's inertial is the exact sum of its boxes
+(centre of mass and parallel-axis inertia; Revolve's builder also moved the link by twice the
+centre of mass, which is not repeated here). The controller configuration goes into a
+``<plugin name="robot_controller">`` with ``rv:robot_config``, which the simulation reads.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+from lxml import etree
+
+from ..SDF import elements as E
+from ..SDF.math import Pose, Quaternion, Vector3
+from ..SDF.parser import canonical_xml
+from .brain.base import RV_NS, rv
+from .modules import (
+    SLOT_LETTERS,
+    ActiveHingeModule,
+    Box,
+    BrickSensorModule,
+    CoreModule,
+    RevolveModule,
+    Slot,
+    TouchSensorModule,
+)
+
+if TYPE_CHECKING:
+    from .revolve_bot import RevolveBot
+
+__all__ = ["CONTROLLER_FILENAME", "CONTROLLER_PLUGIN", "DEFAULT_UPDATE_RATE", "robot_to_model"]
+
+CONTROLLER_PLUGIN = "robot_controller"
+CONTROLLER_FILENAME = "libRobotControlPlugin.so"
+DEFAULT_UPDATE_RATE = 8.0  # Hz of simulated time, Revolve's default
+SERVO_P_GAIN = 0.9
+ROBOT_SURFACE = E.Surface(mu=1.0, mu2=1.0, kp=9.0e4, kd=1.0e7 / 3)
+
+
+def attach(x_parent: Pose, parent_slot: Slot, child_slot: Slot, orientation_deg: float) -> Pose:
+    """The pose of a child whose ``child_slot`` sits on ``parent_slot`` of a part at
+    ``x_parent``: normals opposed, tangents aligned after turning the child's tangent by
+    ``orientation_deg`` about its slot normal."""
+    rot = x_parent.rotation
+    n_p = rot.rotate(parent_slot.normal)
+    t_p = rot.rotate(parent_slot.tangent)
+    p_p = x_parent.transform(parent_slot.position)
+    n_c = child_slot.normal
+    t_c = Quaternion.from_angle_axis(math.radians(orientation_deg), n_c).rotate(child_slot.tangent)
+    r1 = np.column_stack([n_c.to_array(), t_c.to_array(), n_c.cross(t_c).to_array()])
+    target_n = -n_p
+    r2 = np.column_stack([target_n.to_array(), t_p.to_array(), target_n.cross(t_p).to_array()])
+    rotation = Quaternion.from_matrix(r2 @ r1.T)
+    return Pose(p_p - rotation.rotate(child_slot.position), rotation)
+
+
+@dataclass
+class _Part:
+    """One collision box placed in a link frame."""
+
+    name: str
+    box: Box
+    pose: Pose  # of the part frame; the box centre is at pose * box.offset
+    rgb: tuple[float, float, float]
+
+
+@dataclass
+class _LinkBuild:
+    name: str
+    pose: Pose  # in the model frame
+    parts: list[_Part] = field(default_factory=list)
+    sensors: list[E.Sensor] = field(default_factory=list)
+
+
+class _Builder:
+    def __init__(self, robot: RevolveBot, self_collide: bool):
+        self.robot = robot
+        self.self_collide = self_collide
+        self.links: list[_LinkBuild] = []
+        self.joints: list[E.Joint] = []
+        self.sensors: list[etree._Element] = []
+        self.actuators: list[etree._Element] = []
+
+    def build(self) -> tuple[list[E.Link], list[E.Joint]]:
+        core = self.robot.body
+        if not isinstance(core, CoreModule):
+            raise TypeError("the body's root must be a CoreModule")
+        self.robot.update_substrate()
+        link = _LinkBuild("Core", Pose())
+        self.links.append(link)
+        self._add_part(link, f"component_{''}_{core.TYPE}__box", core.BOX, Pose(), core.color)
+        imu = etree.Element("sensor", name="core-imu_sensor", type="imu")
+        etree.SubElement(imu, "always_on").text = "true"
+        link.sensors.append(
+            E.Sensor("core-imu_sensor", "imu", xml=etree.tostring(imu, encoding="unicode"))
+        )
+        self.sensors.append(
+            rv(
+                "sensor",
+                link="Core",
+                sensor="core-imu_sensor",
+                type="imu",
+                id="Core_sensor",
+                part_id=core.id,
+            )
+        )
+        self._children(core, link, Pose(), core.SLOTS, "")
+        return [self._finish(b) for b in self.links], self.joints
+
+    def _children(
+        self,
+        module: RevolveModule,
+        link: _LinkBuild,
+        x_module: Pose,
+        slots: dict[int, Slot],
+        chain: str,
+    ) -> None:
+        for slot, child in module.iter_children():
+            self._place(
+                child, link, attach_slot=(x_module, slots[slot]), chain=chain + SLOT_LETTERS[slot]
+            )
+
+    def _place(
+        self, module: RevolveModule, link: _LinkBuild, attach_slot: tuple[Pose, Slot], chain: str
+    ) -> None:
+        x_parent, slot = attach_slot
+        if isinstance(module, ActiveHingeModule):
+            self._place_hinge(module, link, x_parent, slot, chain)
+            return
+        assert module.BACK is not None
+        x_module = attach(x_parent, slot, module.BACK, module.orientation)
+        name = f"component_{chain}_{module.TYPE}__box"
+        self._add_part(link, name, module.BOX, x_module, module.color)  # type: ignore[attr-defined]
+        if isinstance(module, TouchSensorModule | BrickSensorModule):
+            sensor_name = f"{chain}_{module.TYPE}_sensor"
+            contact = etree.Element("sensor", name=sensor_name, type="contact")
+            etree.SubElement(
+                etree.SubElement(contact, "contact"), "collision"
+            ).text = f"{name}_collision"
+            etree.SubElement(contact, "always_on").text = "true"
+            link.sensors.append(
+                E.Sensor(sensor_name, "contact", xml=etree.tostring(contact, encoding="unicode"))
+            )
+            self.sensors.append(
+                rv(
+                    "sensor",
+                    link=link.name,
+                    sensor=sensor_name,
+                    type="contact",
+                    id=f"{link.name}_sensor",
+                    part_id=module.id,
+                )
+            )
+        slots = getattr(module, "SLOTS", {})
+        self._children(module, link, x_module, slots, chain)
+
+    def _place_hinge(
+        self, hinge: ActiveHingeModule, link: _LinkBuild, x_parent: Pose, slot: Slot, chain: str
+    ) -> None:
+        x_frame = attach(x_parent, slot, hinge.FRAME_BACK, hinge.orientation)
+        self._add_part(
+            link, f"component_{chain}_ActiveHinge__frame", hinge.FRAME, x_frame, hinge.color
+        )
+        x_servo = attach(x_frame, hinge.FRAME_FRONT, hinge.SERVO_BACK, 0.0)
+        child = _LinkBuild(f"{chain}_Leg", link.pose * x_servo)
+        self.links.append(child)
+        self._add_part(
+            child, f"component_{chain}_ActiveHinge__servo", hinge.SERVO, Pose(), hinge.color
+        )
+        self._add_part(
+            child, f"component_{chain}_ActiveHinge__servo2", hinge.SERVO2, Pose(), hinge.color
+        )
+        joint_name = f"component_{chain}_ActiveHinge__joint"
+        limit = hinge.LIMIT
+        self.joints.append(
+            E.Joint(
+                name=joint_name,
+                type="revolute",
+                parent=link.name,
+                child=child.name,
+                pose=E.FramedPose.of(Pose(hinge.JOINT_OFFSET)),
+                axis=E.JointAxis(
+                    xyz=hinge.JOINT_AXIS,
+                    lower=-limit,
+                    upper=limit,
+                    effort=hinge.EFFORT,
+                    velocity=hinge.VELOCITY,
+                ),
+            )
+        )
+        servo = rv(
+            "servomotor",
+            type="position",
+            id=f"{hinge.id}__rotate",
+            part_id=hinge.id,
+            part_name=joint_name,
+            joint=joint_name,
+            coordinates=list(hinge.substrate_coordinates or (0, 0)),
+        )
+        pid = etree.SubElement(servo, f"{{{RV_NS}}}pid")
+        for tag, value in (
+            ("p", SERVO_P_GAIN),
+            ("i", 0.0),
+            ("d", 0.0),
+            ("i_max", 0.0),
+            ("i_min", 0.0),
+        ):
+            etree.SubElement(pid, f"{{{RV_NS}}}{tag}").text = repr(value)
+        self.actuators.append(servo)
+        self._children(hinge, child, Pose(), {1: hinge.SERVO_FRONT}, chain)
+
+    @staticmethod
+    def _add_part(
+        link: _LinkBuild, name: str, box: Box, pose: Pose, rgb: tuple[float, float, float]
+    ) -> None:
+        link.parts.append(_Part(name, box, pose, rgb))
+
+    def _finish(self, build: _LinkBuild) -> E.Link:
+        collisions, visuals = [], []
+        for part in build.parts:
+            centre = Pose(part.pose.transform(part.box.offset), part.pose.rotation)
+            framed = E.FramedPose.of(centre)
+            geometry = E.Box(part.box.size)
+            collisions.append(
+                E.Collision(f"{part.name}_collision", geometry, framed, ROBOT_SURFACE)
+            )
+            colour = (*part.rgb, 1.0)
+            visuals.append(
+                E.Visual(
+                    f"{part.name}_visual",
+                    geometry,
+                    framed,
+                    E.Material(ambient=colour, diffuse=colour, specular=(0.1, 0.1, 0.1, 1.0)),
+                )
+            )
+        return E.Link(
+            name=build.name,
+            pose=E.FramedPose.of(build.pose),
+            inertial=_inertial(build.parts),
+            collisions=tuple(collisions),
+            visuals=tuple(visuals),
+            sensors=tuple(build.sensors),
+            self_collide=self.self_collide,
+        )
+
+
+def _inertial(parts: list[_Part]) -> E.Inertial:
+    """Mass, centre of mass and inertia (about the centre of mass, link axes) of the boxes."""
+    masses = np.array([p.box.mass for p in parts])
+    centres = np.array([p.pose.transform(p.box.offset).to_array() for p in parts])
+    total = float(masses.sum())
+    com = (masses[:, None] * centres).sum(axis=0) / total
+    tensor = np.zeros((3, 3))
+    for part, mass, centre in zip(parts, masses, centres, strict=True):
+        if mass == 0.0:
+            continue
+        x, y, z = part.box.size
+        local = np.diag(
+            [mass / 12 * (y * y + z * z), mass / 12 * (x * x + z * z), mass / 12 * (x * x + y * y)]
+        )
+        r = part.pose.rotation.to_matrix()
+        d = centre - com
+        tensor += r @ local @ r.T + mass * (d @ d * np.eye(3) - np.outer(d, d))
+    return E.Inertial(
+        mass=total,
+        pose=E.FramedPose(*com),
+        inertia=E.Inertia(
+            ixx=tensor[0, 0],
+            iyy=tensor[1, 1],
+            izz=tensor[2, 2],
+            ixy=tensor[0, 1],
+            ixz=tensor[0, 2],
+            iyz=tensor[1, 2],
+        ),
+    )
+
+
+def robot_to_model(
+    robot: RevolveBot,
+    pose: Pose | Vector3 | None = None,
+    *,
+    update_rate: float = DEFAULT_UPDATE_RATE,
+    self_collide: bool = True,
+) -> E.Model:
+    """The robot as an SDF model with its controller plugin, at ``pose`` in the world."""
+    if not update_rate > 0:
+        raise ValueError(f"controller update rate must be positive, got {update_rate}")
+    builder = _Builder(robot, self_collide)
+    links, joints = builder.build()
+    config = rv("robot_config")
+    etree.SubElement(config, f"{{{RV_NS}}}update_rate").text = repr(float(update_rate))
+    brain = etree.SubElement(config, f"{{{RV_NS}}}brain")
+    if robot.brain is None:
+        brain.append(rv("learner", type="offline"))
+        brain.append(rv("controller", type="none"))
+    else:
+        brain.append(robot.brain.learner_element())
+        brain.append(robot.brain.controller_element(robot))
+    sensors = etree.SubElement(brain, f"{{{RV_NS}}}sensors")
+    sensors.extend(builder.sensors)
+    actuators = etree.SubElement(brain, f"{{{RV_NS}}}actuators")
+    actuators.extend(builder.actuators)
+    battery = etree.SubElement(config, f"{{{RV_NS}}}battery", initial_charge="0")
+    etree.SubElement(battery, "voltage").text = "0.0"
+    plugin = etree.Element("plugin", name=CONTROLLER_PLUGIN, filename=CONTROLLER_FILENAME)
+    plugin.append(config)
+    etree.cleanup_namespaces(plugin, top_nsmap={"rv": RV_NS})
+    return E.Model(
+        name=str(robot.id),
+        pose=E.FramedPose.of(pose if pose is not None else Vector3(0.0, 0.0, 0.25)),
+        links=tuple(links),
+        joints=tuple(joints),
+        plugins=(E.Plugin(CONTROLLER_PLUGIN, CONTROLLER_FILENAME, canonical_xml(plugin)),),
+    )
