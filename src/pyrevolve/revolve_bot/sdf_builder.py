@@ -36,7 +36,14 @@ from .modules import (
 if TYPE_CHECKING:
     from .revolve_bot import RevolveBot
 
-__all__ = ["CONTROLLER_FILENAME", "CONTROLLER_PLUGIN", "DEFAULT_UPDATE_RATE", "robot_to_model"]
+__all__ = [
+    "CONTROLLER_FILENAME",
+    "CONTROLLER_PLUGIN",
+    "DEFAULT_UPDATE_RATE",
+    "PartBox",
+    "collision_boxes",
+    "robot_to_model",
+]
 
 CONTROLLER_PLUGIN = "robot_controller"
 CONTROLLER_FILENAME = "libRobotControlPlugin.so"
@@ -320,3 +327,26 @@ def robot_to_model(
         joints=tuple(joints),
         plugins=(E.Plugin(CONTROLLER_PLUGIN, CONTROLLER_FILENAME, canonical_xml(plugin)),),
     )
+
+
+@dataclass(frozen=True)
+class PartBox:
+    """One collision box of the built robot at rest (all joints at 0)."""
+
+    name: str  # the part name, e.g. ``component_SN_ActiveHinge__servo`` (no ``_collision``)
+    link: str  # the link it belongs to
+    size: Vector3  # full size along the box's own axes
+    pose: Pose  # of the box centre, in the model frame
+
+
+def collision_boxes(robot: RevolveBot) -> list[PartBox]:
+    """Every collision box the builder places, with its pose in the model frame, in build
+    order; the body analyzer and the renderer read the robot's geometry from here."""
+    builder = _Builder(robot, self_collide=True)
+    builder.build()
+    boxes = []
+    for link in builder.links:
+        for part in link.parts:
+            centre = Pose(part.pose.transform(part.box.offset), part.pose.rotation)
+            boxes.append(PartBox(part.name, link.name, part.box.size, link.pose * centre))
+    return boxes

@@ -34,6 +34,12 @@ if TYPE_CHECKING:
 __all__ = ["MOTOR_GAIN", "RobotController"]
 
 MOTOR_GAIN = 5.0  # N·m·s/rad: how hard the velocity actuator tracks its target
+# kg·m²: the gearbox's reflected rotor inertia on the joint. Gazebo's velocity motor is a hard
+# constraint; a MuJoCo velocity actuator on the few-gram limbs alone chatters once its torque
+# limit clips it (18 rad/s spikes, gaits that depend on the timestep). With this armature the
+# servo tracks its target speed and spider walks the same distance at 1 ms and 5 ms steps
+# (0.65 and 0.59 m in 29 s; see bench/RESULTS.md).
+SERVO_ARMATURE = 1e-3
 MAX_SERVO_SPEED = 1.0  # rad/s, the PID command clamp of Revolve's motors
 
 
@@ -68,6 +74,7 @@ class RobotController:
         """Add one velocity actuator per ``rv:servomotor``, torque-limited to the joint's effort."""
         for motor in cls._motors(record, _config(plugin, record.name)):
             joint = spec.joint(motor.joint)
+            joint.armature = SERVO_ARMATURE
             effort = (
                 float(joint.actfrcrange[1])
                 if joint.actfrclimited == mujoco.mjtLimited.mjLIMITED_TRUE

@@ -1,0 +1,224 @@
+"""The state window of a robot under evaluation (Revolve's ``tol.manage.RobotManager``).
+
+The simulation feeds the manager one pose sample at a time (``update(time, pose)``, at the
+configured ``pose_update_frequency``); the behavioural measures and fitness functions read the
+last ``speed_window`` samples it keeps. Times are simulated seconds (floats).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from collections.abc import Sized
+from typing import Any, Protocol
+
+import numpy as np
+
+from pyrevolve.SDF.math import Pose, Quaternion, Vector3
+
+__all__ = ["RobotManager"]
+
+#: Tolerance on time comparisons: simulated time is a sum of float timesteps, so 1.0 s may be
+#: reached as 0.9999999999. Without it a sample could fall on the wrong side of the warm-up.
+TIME_EPS = 1e-9
+
+_X_AXIS = Vector3(1.0, 0.0, 0.0)
+
+
+class _Robot(Protocol):
+    id: Any
+
+    def size(self) -> int: ...
+
+
+class _RowWriter(Protocol):
+    def writerow(self, row: list[Any], /) -> Any: ...
+
+
+class RobotManager:
+    """Keeps the recent trajectory of one robot, and its age, for the fitness functions.
+
+    ``conf`` is any object with ``evaluation_time`` (s, default 30), ``pose_update_frequency``
+    (Hz, default 5) and ``warmup_time`` (s, default 0); missing attributes, or ``conf=None``,
+    take the defaults. The window holds ``speed_window = evaluation_time·pose_update_frequency``
+    samples (at least one), i.e. one evaluation's worth.
+
+    Per sample the deques hold: ``_positions`` (Vector3), ``_orientations`` (numpy
+    ``[roll, pitch, yaw]``), ``_orientation_vecs`` (world direction of the robot's local +x
+    axis, a unit Vector3), ``_times``, ``_seconds`` (whole seconds of simulated time), ``_ds``
+    (xy distance from the previous sample) and ``_dt`` (time since it). ``_contacts`` is filled
+    separately by ``update_contacts``. ``_dist``/``_time`` are the running sums of ``_ds``/``_dt``.
+
+    Differences from Revolve, both deliberate:
+
+    * When the window is full Revolve subtracts the *newest* step (``_ds[-1]``) from the running
+      sums although the deque drops the *oldest* one, so ``_dist``/``_time`` drift away from the
+      window's contents. Here the step that falls out of the window is subtracted, so the sums
+      always equal ``sum(_ds)``/``sum(_dt)`` (later Revolve branches made the same fix).
+    * Warm-up: a sample is ignored while its own age is below ``warmup_time`` (Revolve tests
+      the age of the *previous* update). The first sample at or after the warm-up is recorded
+      with ``ds = dt = 0``: it anchors the window, so path length and displacement both cover
+      exactly ``[warmup_time, now]`` and no warm-up motion leaks into ``_dist``. Without a
+      warm-up, as in Revolve, the first step runs from ``starting_position``.
+    """
+
+    def __init__(
+        self,
+        conf: Any,
+        robot: _Robot,
+        position: Vector3,
+        time: float | None,
+        battery_level: float = 0.0,
+    ) -> None:
+        self.conf = conf
+        self.evaluation_time: float = float(getattr(conf, "evaluation_time", 30.0))
+        self.pose_update_frequency: float = float(getattr(conf, "pose_update_frequency", 5.0))
+        self.warmup_time: float = float(getattr(conf, "warmup_time", 0.0))
+        # tiny offset so that e.g. 2.3 s · 10 Hz = 22.999999999999996 still gives 23 samples
+        window = int(self.evaluation_time * self.pose_update_frequency + TIME_EPS)
+        self.speed_window: int = max(1, window)
+
+        self.robot = robot
+        self.size: int = robot.size()
+        self.starting_position: Vector3 = position
+        self.starting_time: float | None = None if time is None else float(time)
+        self.last_position: Vector3 = position
+        self.last_update: float | None = self.starting_time
+        self.battery_level: float = battery_level
+        self.initial_charge: float = battery_level
+        self.dead: bool = False
+        # online-evolution bookkeeping kept from Revolve (mating is not implemented here)
+        self.mated_with: dict[str, int] = {}
+        self.last_mate: float | None = None
+
+        n = self.speed_window
+        self._ds: deque[float] = deque(maxlen=n)
+        self._dt: deque[float] = deque(maxlen=n)
+        self._positions: deque[Vector3] = deque(maxlen=n)
+        self._orientations: deque[np.ndarray] = deque(maxlen=n)
+        self._orientation_vecs: deque[Vector3] = deque(maxlen=n)
+        self._contacts: deque[int] = deque(maxlen=n)
+        self._seconds: deque[int] = deque(maxlen=n)
+        self._times: deque[float] = deque(maxlen=n)
+        self._dist: float = 0.0
+        self._time: float = 0.0
+
+    @property
+    def name(self) -> str:
+        """The robot's name in the world, ``str(robot.id)``."""
+        return str(self.robot.id)
+
+    def __repr__(self) -> str:
+        return (
+            f"RobotManager(name={self.name!r}, age={self.age():.3f}, "
+            f"samples={len(self._positions)}/{self.speed_window})"
+        )
+
+    # -- feeding the window ------------------------------------------------------------------
+
+    def update_state(
+        self, world: Any, time: float, state: Any, poses_file: _RowWriter | None = None
+    ) -> None:
+        """Revolve's entry point: record ``state.pose`` (a math `Pose`) taken at ``time``.
+
+        ``world`` is accepted for compatibility and not used. If ``poses_file`` (anything with
+        ``writerow``, e.g. a ``csv.writer``) is given, every sample, warm-up included, is logged
+        as ``[id, sec, nsec, x, y, z, battery_level]`` with ``sec``/``nsec`` the simulated time.
+        """
+        self.update(time, state.pose, poses_file)
+
+    def update(self, time: float, pose: Pose, poses_file: _RowWriter | None = None) -> None:
+        """Record the robot's (core) pose at simulated ``time`` seconds."""
+        time = float(time)
+        position = Vector3.of(pose.position)
+        rotation: Quaternion = pose.rotation
+
+        if self.starting_time is None:  # manager made before the robot's first state arrived
+            self.starting_time = time
+            self.last_update = time
+            self.last_position = position
+
+        if poses_file is not None:
+            sec = math.floor(time)
+            nsec = round((time - sec) * 1e9)
+            if nsec >= 1_000_000_000:
+                sec, nsec = sec + 1, nsec - 1_000_000_000
+            row = [self.robot.id, sec, nsec, position.x, position.y, position.z]
+            poses_file.writerow([*row, self.get_battery_level()])
+
+        if time - self.starting_time < self.warmup_time - TIME_EPS:
+            self.last_position = position
+            self.last_update = time
+            return
+
+        assert self.last_update is not None
+        if self.last_update - self.starting_time < self.warmup_time - TIME_EPS:
+            ds = dt = 0.0  # first sample after the warm-up: the window's anchor
+        else:
+            ds = math.hypot(position.x - self.last_position.x, position.y - self.last_position.y)
+            dt = time - self.last_update
+
+        if len(self._ds) == self.speed_window:  # the oldest step is about to fall out
+            self._dist -= self._ds[0]
+            self._time -= self._dt[0]
+        self._dist += ds
+        self._time += dt
+
+        self.last_position = position
+        self.last_update = time
+
+        self._ds.append(ds)
+        self._dt.append(dt)
+        self._positions.append(position)
+        self._orientations.append(np.array(rotation.get_rpy()))
+        self._orientation_vecs.append(rotation.normalized().rotate(_X_AXIS))
+        self._times.append(time)
+        self._seconds.append(math.floor(time + TIME_EPS))
+
+    def update_contacts(self, world: Any, module_contacts: Any) -> None:
+        """Append the number of ground contacts of one contact report.
+
+        ``module_contacts`` is a count, a sized collection of contacts, or (as in Revolve's
+        Gazebo message) an object whose ``position`` field lists the contact points.
+        """
+        if isinstance(module_contacts, int | np.integer):
+            count = int(module_contacts)
+        elif isinstance(module_contacts, Sized):
+            count = len(module_contacts)
+        elif hasattr(module_contacts, "position"):
+            count = len(module_contacts.position)
+        else:
+            raise TypeError(
+                f"cannot count contacts in {type(module_contacts).__name__!r}: expected an "
+                "int, a sized collection, or an object with a 'position' list"
+            )
+        self._contacts.append(count)
+
+    # -- life --------------------------------------------------------------------------------
+
+    def age(self) -> float:
+        """Seconds of simulated time between the robot's start and its latest sample."""
+        if self.last_update is None or self.starting_time is None:
+            return 0.0
+        return self.last_update - self.starting_time
+
+    def is_evaluated(self) -> bool:
+        """True once the robot has lived through the warm-up plus one evaluation time."""
+        return self.age() >= self.warmup_time + self.evaluation_time - TIME_EPS
+
+    def get_battery_level(self) -> float:
+        return self.battery_level
+
+    def charge(self) -> float:
+        """Remaining charge if a robot spends its size per second (Revolve's online evolution)."""
+        return self.initial_charge - self.age() * self.size
+
+    def inverse_charge(self) -> float:
+        """Remaining charge if the cost per second is inversely proportional to size."""
+        return self.initial_charge - self.age() / self.size
+
+    def old_revolve_fitness(self) -> float:
+        """The online fitness of the original Revolve, `fitness.online_old_revolve`."""
+        from pyrevolve.evolution import fitness  # fitness → measures; avoid an import cycle
+
+        return fitness.online_old_revolve(self)
