@@ -165,8 +165,8 @@ class Quaternion:
         yield self.z
 
     def __mul__(self, other: Quaternion) -> Quaternion:
-        w1, x1, y1, z1 = self
-        w2, x2, y2, z2 = other
+        w1, x1, y1, z1 = self.w, self.x, self.y, self.z
+        w2, x2, y2, z2 = other.w, other.x, other.y, other.z
         return Quaternion(
             w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
             w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
@@ -187,10 +187,17 @@ class Quaternion:
         return Quaternion(self.w / n, self.x / n, self.y / n, self.z / n)
 
     def rotate(self, v: Vector3) -> Vector3:
-        """Rotate a vector by this (unit) quaternion."""
-        qv = Vector3(self.x, self.y, self.z)
-        t = qv.cross(v) * 2.0
-        return v + t * self.w + qv.cross(t)
+        """Rotate a vector by this (unit) quaternion: v + w·t + q×t with t = 2·q×v."""
+        w, qx, qy, qz = self.w, self.x, self.y, self.z
+        vx, vy, vz = v.x, v.y, v.z
+        tx = 2.0 * (qy * vz - qz * vy)
+        ty = 2.0 * (qz * vx - qx * vz)
+        tz = 2.0 * (qx * vy - qy * vx)
+        return Vector3(
+            vx + w * tx + (qy * tz - qz * ty),
+            vy + w * ty + (qz * tx - qx * tz),
+            vz + w * tz + (qx * ty - qy * tx),
+        )
 
     def get_rpy(self) -> tuple[float, float, float]:
         """Roll, pitch, yaw such that ``from_rpy(*q.get_rpy())`` equals ``q``.
@@ -216,7 +223,7 @@ class Quaternion:
         return roll, pitch, yaw
 
     def to_matrix(self) -> np.ndarray:
-        w, x, y, z = self
+        w, x, y, z = self.w, self.x, self.y, self.z
         return np.array(
             [
                 [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],

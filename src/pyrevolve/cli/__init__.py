@@ -17,14 +17,14 @@ from types import ModuleType
 from typing import TextIO
 
 from .. import __version__
-from ..errors import InstabilityWarning, RevolveError, SDFWarning
-from . import check, simulate, view
+from ..errors import InstabilityWarning, RevolveError, RobotWarning, SDFWarning
+from . import check, robot, simulate, view
 from ._common import EXIT_ERROR, EXIT_INTERRUPTED, error, mujoco_warnings_as_lines, warning
 
 __all__ = ["build_parser", "main"]
 
-_COMMANDS: tuple[ModuleType, ...] = (simulate, check, view)
-_SHORT_WARNINGS = (SDFWarning, InstabilityWarning)
+_COMMANDS: tuple[ModuleType, ...] = (simulate, check, view, robot)
+_SHORT_WARNINGS = (SDFWarning, RobotWarning, InstabilityWarning)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -96,7 +96,7 @@ def run(args: argparse.Namespace) -> int:
             stop_video = world.record_video(args.video, fps=args.fps, width=640, height=480)
         start_sim = world.time
         try:
-            wall, interrupted = _simulate(
+            wall, interrupted = run_with_progress(
                 world, args.duration, realtime=args.realtime, quiet=args.quiet
             )
         finally:
@@ -112,7 +112,9 @@ def run(args: argparse.Namespace) -> int:
         world.close()
 
 
-def _simulate(world: World, duration: float, *, realtime: bool, quiet: bool) -> tuple[float, bool]:
+def run_with_progress(
+    world: World, duration: float, *, realtime: bool, quiet: bool
+) -> tuple[float, bool]:
     """Run ``duration`` simulated seconds in 10 chunks, a status line after each.
 
     Returns the wall time taken and whether Ctrl-C stopped the run early.
@@ -134,13 +136,13 @@ def _simulate(world: World, duration: float, *, realtime: bool, quiet: bool) -> 
                 sim = world.time - start_sim
                 print(
                     f"[{100 * i // PROGRESS_STEPS:3d}%] t={world.time:.3f} s  "
-                    f"wall {wall:.2f} s  real-time factor {_rtf(sim, wall)}",
+                    f"wall {wall:.2f} s  real-time factor {real_time_factor_text(sim, wall)}",
                     file=sys.stderr,
                 )
     return time.perf_counter() - start_wall, False
 
 
-def _rtf(sim: float, wall: float) -> str:
+def real_time_factor_text(sim: float, wall: float) -> str:
     if wall <= 0:
         return "inf" if sim > 0 else "-"
     factor = sim / wall
@@ -165,7 +167,7 @@ def print_summary(world: World, simulated: float, wall: float) -> None:
         print("  ".join(cells).rstrip())
     print(
         f"simulated {simulated:.3f} s in {wall:.3f} s wall time "
-        f"(real-time factor {_rtf(simulated, wall)})"
+        f"(real-time factor {real_time_factor_text(simulated, wall)})"
     )
 
 

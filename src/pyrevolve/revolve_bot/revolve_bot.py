@@ -18,6 +18,10 @@ from .yaml_format import body_from_yaml, body_to_yaml
 
 __all__ = ["RevolveBot"]
 
+# libyaml's C parser when PyYAML has it: the pure-Python one costs ~15 ms per robot
+_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_YAML_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
 # slot -> direction for the substrate grid (Revolve's Orientation enum) and moves per direction
 _SLOT_DIRECTION = {1: 0, 3: 1, 0: 2, 2: 3}  # NORTH 0, WEST 1, SOUTH 2, EAST 3
 _MOVES = {0: (1, 0), 1: (0, -1), 2: (-1, 0), 3: (0, 1)}
@@ -91,7 +95,7 @@ class RevolveBot:
     def load_yaml(self, text: str) -> None:
         """Parse a robot YAML document (body and brain), validating it against itself."""
         try:
-            data = yaml.safe_load(text)
+            data = yaml.load(text, Loader=_YAML_LOADER)
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None)
             where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""
@@ -110,7 +114,7 @@ class RevolveBot:
         document: dict[str, Any] = {"id": self._id, "body": body_to_yaml(self.body)}
         if self._brain is not None:
             document["brain"] = self._brain.to_yaml()
-        return yaml.safe_dump(document, sort_keys=False)
+        return yaml.dump(document, Dumper=_YAML_DUMPER, sort_keys=False)
 
     def save_file(self, path: str | os.PathLike[str], conf_type: str = "yaml") -> None:
         """Save as ``yaml``, ``sdf`` (Revolve's robot SDF), ``urdf`` or ``mjcf``."""

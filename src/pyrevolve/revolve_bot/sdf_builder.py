@@ -11,6 +11,7 @@ centre of mass, which is not repeated here). The controller configuration goes i
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -52,20 +53,26 @@ SERVO_P_GAIN = 0.9
 ROBOT_SURFACE = E.Surface(mu=1.0, mu2=1.0, kp=9.0e4, kd=1.0e7 / 3)
 
 
+@functools.lru_cache(maxsize=256)
+def _slot_frame(
+    normal: Vector3, tangent: Vector3, orientation_deg: float, flip: bool
+) -> Quaternion:
+    """The rotation taking the x and y axes to (±normal, tangent turned about the normal)."""
+    tangent = Quaternion.from_angle_axis(math.radians(orientation_deg), normal).rotate(tangent)
+    n = -normal if flip else normal
+    basis = np.column_stack([n.to_array(), tangent.to_array(), n.cross(tangent).to_array()])
+    return Quaternion.from_matrix(basis)
+
+
 def attach(x_parent: Pose, parent_slot: Slot, child_slot: Slot, orientation_deg: float) -> Pose:
     """The pose of a child whose ``child_slot`` sits on ``parent_slot`` of a part at
     ``x_parent``: normals opposed, tangents aligned after turning the child's tangent by
-    ``orientation_deg`` about its slot normal."""
-    rot = x_parent.rotation
-    n_p = rot.rotate(parent_slot.normal)
-    t_p = rot.rotate(parent_slot.tangent)
+    ``orientation_deg`` about its slot normal. (R = R₂·R₁ᵀ with R₁ = [n_c, t_c, n_c×t_c] and
+    R₂ = [−n_p, t_p, −n_p×t_p], as Revolve's ``align``.)"""
+    r2 = _slot_frame(parent_slot.normal, parent_slot.tangent, 0.0, True)
+    r1 = _slot_frame(child_slot.normal, child_slot.tangent, float(orientation_deg), False)
+    rotation = (x_parent.rotation * r2 * r1.conjugate()).normalized()
     p_p = x_parent.transform(parent_slot.position)
-    n_c = child_slot.normal
-    t_c = Quaternion.from_angle_axis(math.radians(orientation_deg), n_c).rotate(child_slot.tangent)
-    r1 = np.column_stack([n_c.to_array(), t_c.to_array(), n_c.cross(t_c).to_array()])
-    target_n = -n_p
-    r2 = np.column_stack([target_n.to_array(), t_p.to_array(), target_n.cross(t_p).to_array()])
-    rotation = Quaternion.from_matrix(r2 @ r1.T)
     return Pose(p_p - rotation.rotate(child_slot.position), rotation)
 
 

@@ -146,8 +146,9 @@ def _quat_between(a: Vector3, b: Vector3) -> Quaternion:
 
 
 def _set_pose(element: object, pose: Pose) -> None:
-    element.pos = list(pose.position)  # type: ignore[attr-defined]
-    element.quat = list(pose.rotation.normalized())  # type: ignore[attr-defined]
+    p, q = pose.position, pose.rotation  # MuJoCo normalises quaternions when it compiles
+    element.pos = [p.x, p.y, p.z]  # type: ignore[attr-defined]
+    element.quat = [q.w, q.x, q.y, q.z]  # type: ignore[attr-defined]
 
 
 class _Builder:

@@ -627,7 +627,7 @@ class World(ClosesOnExit):
         self,
         path: str | os.PathLike[str],
         *,
-        fps: int = 30,
+        fps: float = 30,
         width: int = 640,
         height: int = 480,
         camera: str | int | None = None,

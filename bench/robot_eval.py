@@ -1,0 +1,139 @@
+"""Robot benchmarks (issue 3).
+
+1. Build time: YAML → RevolveBot → SDF object model → compiled MuJoCo model, for spider and a
+   30-module robot (target: under 10 ms).
+2. A 30 s evaluation of spider with its CPG in the World, versus bare ``mj_step`` on the same
+   compiled model replaying the same control sequence (target: controller and bookkeeping under
+   10 %). The replay must reproduce our trajectory bit for bit, which is checked.
+3. Timestep: spider's displacement over 20 random CPG weight sets at the default step of
+   Revolve's plane.world (5 ms) and at 1 ms, to show the finer step gives the same gait.
+
+    python bench/robot_eval.py
+"""
+
+from __future__ import annotations
+
+import copy
+import statistics
+import time
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from _common import best_of, machine_note
+from pyrevolve.revolve_bot import RevolveBot
+from pyrevolve.revolve_bot.controllers import RobotController
+from pyrevolve.SDF.math import Vector3
+from pyrevolve.simulation.compiler import add_model, assign_friction_priorities, new_spec
+from pyrevolve.simulation.world import World
+
+ROOT = Path(__file__).resolve().parents[1]
+SPIDER = ROOT / "experiments" / "examples" / "yaml" / "spider.yaml"
+BIG = ROOT / "experiments" / "examples" / "yaml" / "babyC.yaml"  # 32 modules
+PLANE = ROOT / "worlds" / "plane.world"
+MODELS = ROOT / "models"
+
+
+def build(path: Path) -> mujoco.MjModel:
+    robot = RevolveBot()
+    robot.load_file(path)
+    spec = new_spec(timestep=0.005)
+    record = add_model(spec, robot.to_sdf_model(Vector3(0, 0, 0.05)))
+    RobotController.prepare(spec, record, record.plugins[0][1])
+    assign_friction_priorities(spec)
+    return spec.compile()
+
+
+def evaluation(seconds: float = 30.0) -> None:
+    robot = RevolveBot()
+    robot.load_file(SPIDER)
+    world = World(PLANE, model_path=[MODELS])
+    world.insert_model(robot.to_sdf_model(Vector3(0, 0, 0.05)))
+    model, start = copy.copy(world.model), copy.deepcopy(world.data)
+    controls: list[tuple[float, np.ndarray]] = []
+    world.add_callback(lambda w: controls.append((w.time, w.data.ctrl.copy())), 0.125)
+
+    wall = time.process_time()
+    world.run_for(seconds)
+    ours = time.process_time() - wall
+
+    steps_per_tick = round(0.125 / model.opt.timestep)
+    total = round(seconds / model.opt.timestep)
+
+    def replay() -> mujoco.MjData:
+        data = mujoco.MjData(model)  # fresh: a deep-copied MjData steps slower
+        mujoco.mj_copyData(data, model, start)
+        done = 0
+        for _, ctrl in controls:
+            mujoco.mj_step(model, data, nstep=steps_per_tick)
+            done += steps_per_tick
+            data.ctrl[:] = ctrl
+        mujoco.mj_step(model, data, nstep=total - done)
+        return data
+
+    replayed = replay()
+    identical = np.array_equal(replayed.qpos, world.data.qpos)
+    bare = best_of(replay, repeat=3)
+    ours_best = min(ours, best_of(lambda: _rerun(robot, seconds), repeat=2))
+    print(f"30 s spider evaluation at dt={model.opt.timestep} s ({total} steps, 8 Hz CPG):")
+    print(
+        f"  World.run_for with the controller: {ours_best:.3f} s CPU "
+        f"({seconds / ours_best:,.0f} simulated s per CPU s)"
+    )
+    print(f"  bare mj_step replaying the controls: {bare:.3f} s CPU")
+    print(
+        f"  overhead: {100 * (ours_best / bare - 1):+.1f} % (target < 10 %); "
+        f"replay bitwise identical: {identical}"
+    )
+
+
+def _rerun(robot: RevolveBot, seconds: float) -> None:
+    world = World(PLANE, model_path=[MODELS])
+    world.insert_model(robot.to_sdf_model(Vector3(0, 0, 0.05)))
+    world.run_for(seconds)
+
+
+def displacement(weights: list[float], timestep: float) -> float:
+    robot = RevolveBot()
+    robot.load_file(SPIDER)
+    robot.brain.weights = weights
+    world = World(PLANE, model_path=[MODELS], timestep=timestep)
+    name = world.insert_model(robot.to_sdf_model(Vector3(0, 0, 0.05)))
+    world.run_for(1.0)
+    start = world.model_pose(name).position
+    world.run_for(29.0)
+    return (world.model_pose(name).position - start).norm()
+
+
+def timestep_study(n: int = 20) -> None:
+    rng = np.random.default_rng(2026)
+    sets = [rng.uniform(0, 1, 18).tolist() for _ in range(n)]
+    coarse = [displacement(w, 0.005) for w in sets]
+    fine = [displacement(w, 0.001) for w in sets]
+    corr = float(np.corrcoef(coarse, fine)[0, 1])
+    print(f"spider, {n} random CPG weight sets (seed 2026), displacement in 29 s:")
+    for label, values in (("dt = 5 ms", coarse), ("dt = 1 ms", fine)):
+        q = np.percentile(values, [25, 50, 75])
+        print(
+            f"  {label}: median {q[1]:.3f} m, quartiles {q[0]:.3f}–{q[2]:.3f} m, "
+            f"mean {statistics.mean(values):.3f} m"
+        )
+    print(f"  correlation between the two per weight set: {corr:.2f}")
+
+
+def main() -> None:
+    print(f"machine: {machine_note()}")
+    for path in (SPIDER, BIG):
+        model = build(path)
+        seconds = best_of(lambda p=path: build(p), repeat=10)
+        print(
+            f"build {path.name} ({model.nbody - 1} bodies, {model.nu} servos): "
+            f"{seconds * 1e3:.2f} ms (target < 10 ms)"
+        )
+    evaluation()
+    timestep_study()
+
+
+if __name__ == "__main__":
+    main()
