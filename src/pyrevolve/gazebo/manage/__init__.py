@@ -1,0 +1,5 @@
+"""``from pyrevolve.gazebo.manage import WorldManager``."""
+
+from .world import WorldManager
+
+__all__ = ["WorldManager"]

@@ -1,0 +1,159 @@
+"""`WorldManager`: Revolve's asyncio client of a running simulator (insert, delete, pause, reset).
+
+``world = await WorldManager.create(world_address=("127.0.0.1", 11345))`` connects to the
+simulator server (`pyrevolve.server`). Every request is answered by the server; a failed
+request raises `SimulationError` with the server's message.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import itertools
+import logging
+from collections.abc import Callable
+from typing import Any
+
+from ...errors import SimulationError
+from ...server.protocol import encode, read_frame
+
+__all__ = ["DEFAULT_ADDRESS", "WorldManager"]
+
+DEFAULT_ADDRESS = ("127.0.0.1", 11345)
+logger = logging.getLogger("revolve")
+
+
+class WorldManager:
+    """A connection to one simulator. Create it with ``await WorldManager.create(...)``."""
+
+    def __init__(self, world_address: tuple[str, int] = DEFAULT_ADDRESS, _private: object = None):
+        if _private is not _TOKEN:
+            raise RuntimeError("use `await WorldManager.create(...)` to connect")
+        self.world_address = (world_address[0], int(world_address[1]))
+        self._reader: asyncio.StreamReader | None = None
+        self._writer: asyncio.StreamWriter | None = None
+        self._pending: dict[int, asyncio.Future[dict[str, Any]]] = {}
+        self._ids = itertools.count(1)
+        self._event_handlers: dict[str, list[Callable[[dict[str, Any]], None]]] = {}
+        self._listener: asyncio.Task[None] | None = None
+        self.connected = False
+
+    @classmethod
+    async def create(
+        cls, world_address: tuple[str, int] | None = None, *, timeout: float = 10.0, **kwargs: Any
+    ) -> WorldManager:
+        """Connect (retrying until ``timeout`` seconds, as a simulator may still be starting)."""
+        self = cls(world_address or DEFAULT_ADDRESS, _TOKEN, **kwargs)
+        await self._connect(timeout)
+        await self._init()
+        return self
+
+    async def _connect(self, timeout: float) -> None:
+        host, port = self.world_address
+        deadline = asyncio.get_running_loop().time() + timeout
+        while True:
+            try:
+                self._reader, self._writer = await asyncio.open_connection(host, port)
+                break
+            except OSError as exc:
+                if asyncio.get_running_loop().time() > deadline:
+                    raise SimulationError(
+                        f"cannot connect to the simulator at {host}:{port}: {exc.strerror or exc}"
+                    ) from None
+                await asyncio.sleep(0.1)
+        self.connected = True
+        self._listener = asyncio.create_task(self._listen())
+
+    async def _init(self) -> None:
+        """Hook for subclasses (subscriptions); the base class needs nothing more."""
+
+    async def _listen(self) -> None:
+        assert self._reader is not None
+        try:
+            while True:
+                message = await read_frame(self._reader)
+                request_id = message.get("id")
+                if request_id is not None and request_id in self._pending:
+                    future = self._pending.pop(request_id)
+                    if not future.done():
+                        future.set_result(message)
+                elif "event" in message:
+                    for handler in self._event_handlers.get(message["event"], []):
+                        handler(message)
+                elif message.get("ok") is False:
+                    logger.error("simulator: %s", message.get("error"))
+        except (asyncio.IncompleteReadError, ConnectionError):
+            pass
+        finally:
+            self.connected = False
+            for future in self._pending.values():
+                if not future.done():
+                    future.set_exception(
+                        ConnectionResetError("the simulator closed the connection")
+                    )
+            self._pending.clear()
+
+    def on_event(self, event: str, handler: Callable[[dict[str, Any]], None]) -> None:
+        self._event_handlers.setdefault(event, []).append(handler)
+
+    async def request(
+        self, request: str, data: Any = None, dbl_data: Any = None, **fields: Any
+    ) -> dict[str, Any]:
+        """Send one request and wait for its reply (raises SimulationError on failure)."""
+        if not self.connected or self._writer is None:
+            raise ConnectionResetError("not connected to the simulator")
+        request_id = next(self._ids)
+        message: dict[str, Any] = {"id": request_id, "request": request, **fields}
+        if data is not None:
+            message["data"] = data
+        if dbl_data is not None:
+            message["dbl_data"] = dbl_data
+        future: asyncio.Future[dict[str, Any]] = asyncio.get_running_loop().create_future()
+        self._pending[request_id] = future
+        self._writer.write(encode(message))
+        await self._writer.drain()
+        reply = await future
+        if not reply.get("ok"):
+            raise SimulationError(f"simulator refused {request}: {reply.get('error')}")
+        return reply
+
+    # --- Revolve's API ---------------------------------------------------------------------------
+    async def insert_model(self, sdf: Any, timeout: float | None = None) -> dict[str, Any]:
+        """Insert SDF (text or an object with an SDF ``str()``); ``timeout`` is the life span
+        in simulated seconds after which the simulator removes the model."""
+        return await self.request("insert_sdf", data=str(sdf), dbl_data=timeout)
+
+    async def delete_model(self, name: str, req: str = "entity_delete") -> dict[str, Any]:
+        return await self.request(req, data=name)
+
+    async def pause(self, pause: bool = True) -> dict[str, Any]:
+        logger.info("Pausing the world." if pause else "Resuming the world.")
+        return await self.request("pause", data=bool(pause))
+
+    async def reset(
+        self, rall: bool = False, time_only: bool = True, model_only: bool = False
+    ) -> dict[str, Any]:
+        """Gazebo's WorldControl reset: ``rall`` everything, ``time_only`` the clock,
+        ``model_only`` the models' poses."""
+        return await self.request("reset", rall=rall, time_only=time_only, model_only=model_only)
+
+    async def world_sdf(self) -> str:
+        return (await self.request("world_sdf"))["data"]
+
+    async def model_list(self) -> list[dict[str, Any]]:
+        """Every model with its pose and link positions (not in Revolve; handy for checks)."""
+        return (await self.request("model_list"))["models"]
+
+    async def disconnect(self) -> None:
+        if self._writer is not None:
+            self._writer.close()
+            with contextlib.suppress(ConnectionError, OSError):
+                await self._writer.wait_closed()
+        if self._listener is not None:
+            self._listener.cancel()
+            with contextlib.suppress(asyncio.CancelledError):
+                await self._listener
+        self.connected = False
+
+
+_TOKEN = object()

@@ -1,0 +1,136 @@
+"""``revolve simulator WORLD --port P`` (also ``python -m pyrevolve.server``): the simulator
+process that `DynamicSimSupervisor` starts. Accepts gzserver's common flags (``--verbose``,
+``-u`` to start paused)."""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import signal
+import sys
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+
+from .. import __version__
+from ..errors import RevolveError
+
+__all__ = ["add_arguments", "main", "run"]
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("world", help="SDF world file, or 'default' for a ground plane and a sun")
+    parser.add_argument("--port", type=int, default=11345, help="TCP port (default 11345)")
+    parser.add_argument(
+        "--host",
+        default=None,
+        help="address to listen on (default 127.0.0.1; give another one explicitly "
+        "to accept remote clients)",
+    )
+    parser.add_argument("-u", "--paused", action="store_true", help="start paused")
+    parser.add_argument("--verbose", action="store_true", help="log every request")
+    parser.add_argument("--realtime", action="store_true", help="run at real time (default: fast)")
+    parser.add_argument(
+        "--gui", action="store_true", help="open the live viewer if there is a display"
+    )
+    parser.add_argument(
+        "--model-path",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="folder searched for model://NAME (repeatable)",
+    )
+    parser.add_argument("--timestep", type=float, default=None, help="physics step override (s)")
+    parser.add_argument(
+        "--state-frequency",
+        type=float,
+        default=5.0,
+        help="robot state updates per simulated second (default 5)",
+    )
+    parser.add_argument(
+        "--exit-with-parent",
+        action="store_true",
+        help="exit when the process that started this one ends",
+    )
+
+
+def _print(line: str) -> None:
+    print(line, flush=True)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..simulation.viewer import display_available
+    from ..simulation.world import World
+    from .simulator import SimulatorServer
+
+    _print(f"MuJoCo multi-robot simulator (Revolve on MuJoCo {__version__})")
+    host = args.host or "127.0.0.1"
+    model_path = [Path(p) for p in args.model_path] + [Path.cwd() / "models"]
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            if args.world.lower() in ("default", "empty"):
+                world = World(model_path=model_path, timestep=args.timestep)
+            else:
+                world = World(args.world, model_path=model_path, timestep=args.timestep)
+        for warning in caught:
+            _print(f"warning: {warning.message}")
+    except (RevolveError, OSError) as exc:
+        print(f"error: {exc}", file=sys.stderr, flush=True)
+        return 2
+    viewer = None
+    if args.gui:
+        if display_available():
+            from ..simulation.viewer import LiveViewer
+
+            try:
+                viewer = LiveViewer(world.model, world.data)
+            except RevolveError as exc:
+                _print(f"notice: {exc}; running headless")
+        else:
+            _print("notice: no display for the live viewer (DISPLAY is not set); running headless")
+    server = SimulatorServer(
+        world,
+        host=host,
+        port=args.port,
+        realtime=args.realtime,
+        paused=args.paused,
+        state_frequency=args.state_frequency,
+        verbose=args.verbose,
+        log=_print,
+        exit_with_parent=args.exit_with_parent,
+        viewer=viewer,
+    )
+
+    async def serve() -> None:
+        loop = asyncio.get_running_loop()
+        for sig in (signal.SIGTERM, signal.SIGINT):
+            loop.add_signal_handler(sig, server.stop)
+        try:
+            await server.start()
+        except OSError as exc:
+            print(
+                f"error: cannot listen on {host}:{args.port}: {exc.strerror}",
+                file=sys.stderr,
+                flush=True,
+            )
+            raise SystemExit(2) from None
+        _print(
+            f"listening on {host}:{args.port} ({'paused' if world.paused else 'running'}, "
+            f"{'real time' if args.realtime else 'as fast as possible'}, "
+            f"timestep {world.timestep} s)"
+        )
+        await server.serve()
+
+    try:
+        asyncio.run(serve())
+    except SystemExit as exc:
+        return int(exc.code or 0)
+    _print("simulator stopped")
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="revolve simulator", description=__doc__)
+    add_arguments(parser)
+    return run(parser.parse_args(argv))

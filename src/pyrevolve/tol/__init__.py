@@ -1,0 +1,1 @@
+"""Revolve's "triangle of life" client package, kept so manager scripts import as before."""
