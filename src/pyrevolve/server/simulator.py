@@ -90,6 +90,7 @@ class SimulatorServer:
         self.set_state_frequency(state_frequency)
         self._handlers: dict[str, Callable[[_Client, dict[str, Any]], dict[str, Any]]] = {
             "insert_sdf": self._insert,
+            "insert_robot": self._insert_robot,
             "delete_model": self._delete,
             "entity_delete": self._delete,
             "delete_robot": self._delete,
@@ -314,10 +315,26 @@ class SimulatorServer:
         sdf = message.get("data")
         if not isinstance(sdf, str) or not sdf.strip():
             raise RevolveError("insert_sdf needs the SDF text in 'data'")
+        model = load_model(sdf, model_path=self.world.model_path)
+        return self._place(model, message)
+
+    def _insert_robot(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
+        """A robot sent as its YAML: the server builds the SDF object model itself, which
+        saves writing and parsing the robot's SDF (about 30 ms for spider)."""
+        from ..revolve_bot import RevolveBot
+
+        text = message.get("data")
+        if not isinstance(text, str):
+            raise RevolveError("insert_robot needs the robot YAML in 'data'")
+        rate = float(message.get("update_rate", 8.0))
+        robot = RevolveBot(_id=message.get("name"))
+        robot.load_yaml(text)
+        return self._place(robot.to_sdf_model(update_rate=rate), message)
+
+    def _place(self, model: Any, message: dict[str, Any]) -> dict[str, Any]:
         lifetime = message.get("dbl_data")
         if lifetime is not None and not isinstance(lifetime, int | float):
-            raise RevolveError("insert_sdf 'dbl_data' (life timeout) must be a number")
-        model = load_model(sdf, model_path=self.world.model_path)
+            raise RevolveError("'dbl_data' (life timeout) must be a number")
         pose = message.get("pose")
         placement = None
         if pose is not None:

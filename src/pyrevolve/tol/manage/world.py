@@ -74,8 +74,17 @@ class World(WorldManager):
         if name in self.robots:
             raise ValueError(f"a robot named {name!r} is already in the world")
         rate = float(getattr(self.conf, "controller_update_rate", 8.0))
-        sdf = revolve_bot.to_sdf(pose, update_rate=rate)
-        reply = await self.insert_model(sdf, life_timeout)
+        placement = pose if isinstance(pose, Pose) else Pose(pose)
+        r, p, y = placement.rotation.get_rpy()
+        # the robot travels as YAML and the simulator builds it: no SDF text on the way
+        reply = await self.request(
+            "insert_robot",
+            data=revolve_bot.to_yaml(),
+            dbl_data=life_timeout,
+            name=name,
+            pose=[*placement.position, r, p, y],
+            update_rate=rate,
+        )
         position = Vector3.of(reply["position"])
         manager = RobotManager(self.conf, revolve_bot, position, reply["time"])
         self.robots[manager.name] = manager
