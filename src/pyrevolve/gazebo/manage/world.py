@@ -11,6 +11,7 @@ import asyncio
 import contextlib
 import itertools
 import logging
+import os
 from collections.abc import Callable
 from typing import Any
 
@@ -20,7 +21,18 @@ from ...server.protocol import encode, read_frame
 __all__ = ["DEFAULT_ADDRESS", "WorldManager"]
 
 DEFAULT_ADDRESS = ("127.0.0.1", 11345)
+ADDRESS_VARIABLE = "REVOLVE_WORLD_ADDRESS"  # host:port; revolve.py sets it from --port-start
 logger = logging.getLogger("revolve")
+
+
+def default_address() -> tuple[str, int]:
+    """Where ``create()`` without an address connects: ``$REVOLVE_WORLD_ADDRESS`` (set by the
+    launcher to the simulator it manages), else Revolve's 127.0.0.1:11345."""
+    text = os.environ.get(ADDRESS_VARIABLE, "")
+    host, _, port = text.rpartition(":")
+    if host and port.isdigit():
+        return host, int(port)
+    return DEFAULT_ADDRESS
 
 
 class WorldManager:
@@ -43,7 +55,7 @@ class WorldManager:
         cls, world_address: tuple[str, int] | None = None, *, timeout: float = 10.0, **kwargs: Any
     ) -> WorldManager:
         """Connect (retrying until ``timeout`` seconds, as a simulator may still be starting)."""
-        self = cls(world_address or DEFAULT_ADDRESS, _TOKEN, **kwargs)
+        self = cls(world_address or default_address(), _TOKEN, **kwargs)
         await self._connect(timeout)
         await self._init()
         return self

@@ -1,0 +1,1 @@
+"""Utilities around experiments; `pyrevolve.util.supervisor` starts and stops simulators."""
