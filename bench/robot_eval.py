@@ -45,53 +45,64 @@ def build(path: Path) -> mujoco.MjModel:
     return spec.compile()
 
 
-def evaluation(seconds: float = 30.0) -> None:
+def evaluation(seconds: float = 30.0, rounds: int = 5) -> None:
     robot = RevolveBot()
     robot.load_file(SPIDER)
     world = World(PLANE, model_path=[MODELS])
     world.insert_model(robot.to_sdf_model(Vector3(0, 0, 0.05)))
-    model, start = copy.copy(world.model), copy.deepcopy(world.data)
-    controls: list[tuple[float, np.ndarray]] = []
-    world.add_callback(lambda w: controls.append((w.time, w.data.ctrl.copy())), 0.125)
-
-    wall = time.process_time()
-    world.run_for(seconds)
-    ours = time.process_time() - wall
-
+    model = copy.copy(world.model)
+    start = mujoco.MjData(model)
+    mujoco.mj_copyData(start, model, world.data)
     steps_per_tick = round(0.125 / model.opt.timestep)
     total = round(seconds / model.opt.timestep)
+
+    # 1. record the controls the brain sets at each of its ticks (this run is not timed)
+    controls: list[np.ndarray] = []
+    remove = world.add_callback(lambda w: controls.append(w.data.ctrl.copy()), 0.125)
+    world.run_for(seconds)
+    remove()
+    final = world.data.qpos.copy()
+
+    def ours() -> None:
+        world.reset()
+        world.run_for(seconds)
 
     def replay() -> mujoco.MjData:
         data = mujoco.MjData(model)  # fresh: a deep-copied MjData steps slower
         mujoco.mj_copyData(data, model, start)
         done = 0
-        for _, ctrl in controls:
+        for ctrl in controls:
             mujoco.mj_step(model, data, nstep=steps_per_tick)
             done += steps_per_tick
             data.ctrl[:] = ctrl
         mujoco.mj_step(model, data, nstep=total - done)
         return data
 
-    replayed = replay()
-    identical = np.array_equal(replayed.qpos, world.data.qpos)
-    bare = best_of(replay, repeat=3)
-    ours_best = min(ours, best_of(lambda: _rerun(robot, seconds), repeat=2))
-    print(f"30 s spider evaluation at dt={model.opt.timestep} s ({total} steps, 8 Hz CPG):")
+    identical = np.array_equal(replay().qpos, final)
+    ratios, ours_times, bare_times = [], [], []
+    for _ in range(rounds):  # interleaved, each round gives a ratio
+        t0 = time.process_time()
+        ours()
+        t1 = time.process_time()
+        replay()
+        t2 = time.process_time()
+        ours_times.append(t1 - t0)
+        bare_times.append(t2 - t1)
+        ratios.append((t1 - t0) / (t2 - t1))
+    ratio = statistics.median(ratios)
     print(
-        f"  World.run_for with the controller: {ours_best:.3f} s CPU "
-        f"({seconds / ours_best:,.0f} simulated s per CPU s)"
+        f"30 s spider evaluation at dt={model.opt.timestep} s ({total} steps, 8 Hz CPG), "
+        f"median of {rounds} interleaved rounds:"
     )
-    print(f"  bare mj_step replaying the controls: {bare:.3f} s CPU")
     print(
-        f"  overhead: {100 * (ours_best / bare - 1):+.1f} % (target < 10 %); "
-        f"replay bitwise identical: {identical}"
+        f"  World.run_for with the controller: {statistics.median(ours_times):.3f} s CPU "
+        f"({seconds / statistics.median(ours_times):,.0f} simulated s per CPU s)"
     )
-
-
-def _rerun(robot: RevolveBot, seconds: float) -> None:
-    world = World(PLANE, model_path=[MODELS])
-    world.insert_model(robot.to_sdf_model(Vector3(0, 0, 0.05)))
-    world.run_for(seconds)
+    print(f"  bare mj_step replaying the same controls: {statistics.median(bare_times):.3f} s CPU")
+    print(
+        f"  overhead: {100 * (ratio - 1):+.1f} % (target < 10 %); "
+        f"replay bitwise identical to our run: {identical}"
+    )
 
 
 def displacement(weights: list[float], timestep: float) -> float:

@@ -92,9 +92,12 @@ class FramedPose:
 
     @property
     def transform(self) -> Pose:
-        return Pose(
-            Vector3(self.x, self.y, self.z), Quaternion.from_rpy(self.roll, self.pitch, self.yaw)
-        )
+        """The pose as a rigid transform (computed once: compiling asks for it often)."""
+        cached = self.__dict__.get("_transform")
+        if cached is None:
+            rotation = Quaternion.from_rpy(self.roll, self.pitch, self.yaw)
+            cached = self.__dict__["_transform"] = Pose(Vector3(self.x, self.y, self.z), rotation)
+        return cached
 
     @property
     def values(self) -> tuple[float, float, float, float, float, float]:

@@ -267,32 +267,30 @@ class _Builder:
 
 
 def _inertial(parts: list[_Part]) -> E.Inertial:
-    """Mass, centre of mass and inertia (about the centre of mass, link axes) of the boxes."""
-    masses = np.array([p.box.mass for p in parts])
-    centres = np.array([p.pose.transform(p.box.offset).to_array() for p in parts])
+    """Mass, centre of mass and inertia (about the centre of mass, link axes) of the boxes:
+    Σ R·I_box·Rᵀ + m·(|d|²·E − d·dᵀ), vectorised over the parts."""
+    solid = [p for p in parts if p.box.mass > 0.0]
+    masses = np.array([p.box.mass for p in solid])
+    centres = np.array([tuple(p.pose.transform(p.box.offset)) for p in solid])
+    sizes = np.array([tuple(p.box.size) for p in solid]) ** 2
+    rotations = np.array([p.pose.rotation.to_matrix() for p in solid])
     total = float(masses.sum())
-    com = (masses[:, None] * centres).sum(axis=0) / total
-    tensor = np.zeros((3, 3))
-    for part, mass, centre in zip(parts, masses, centres, strict=True):
-        if mass == 0.0:
-            continue
-        x, y, z = part.box.size
-        local = np.diag(
-            [mass / 12 * (y * y + z * z), mass / 12 * (x * x + z * z), mass / 12 * (x * x + y * y)]
-        )
-        r = part.pose.rotation.to_matrix()
-        d = centre - com
-        tensor += r @ local @ r.T + mass * (d @ d * np.eye(3) - np.outer(d, d))
+    com = masses @ centres / total
+    moments = masses[:, None] / 12 * (sizes.sum(axis=1)[:, None] - sizes)  # (y²+z², x²+z², x²+y²)
+    rotated = np.einsum("nij,nj,nkj->ik", rotations, moments, rotations)
+    d = centres - com
+    shift = masses @ (d * d).sum(axis=1) * np.eye(3) - np.einsum("n,ni,nj->ij", masses, d, d)
+    tensor = rotated + shift
     return E.Inertial(
         mass=total,
-        pose=E.FramedPose(*com),
+        pose=E.FramedPose(*com.tolist()),
         inertia=E.Inertia(
-            ixx=tensor[0, 0],
-            iyy=tensor[1, 1],
-            izz=tensor[2, 2],
-            ixy=tensor[0, 1],
-            ixz=tensor[0, 2],
-            iyz=tensor[1, 2],
+            ixx=float(tensor[0, 0]),
+            iyy=float(tensor[1, 1]),
+            izz=float(tensor[2, 2]),
+            ixy=float(tensor[0, 1]),
+            ixz=float(tensor[0, 2]),
+            iyz=float(tensor[1, 2]),
         ),
     )
 

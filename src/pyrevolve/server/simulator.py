@@ -37,6 +37,7 @@ class _Client:
     writer: asyncio.StreamWriter
     subscribed: bool = False
     peer: str = ""
+    task: asyncio.Task[Any] | None = None
 
     def send(self, message: dict[str, Any]) -> bool:
         if self.writer.is_closing():
@@ -131,8 +132,12 @@ class SimulatorServer:
             self._server.close()
             await self._server.wait_closed()
             self._server = None
-        for client in list(self.clients):
-            client.writer.close()
+        clients = list(self.clients)
+        for client in clients:
+            client.writer.close()  # their handlers see the end of the stream and return
+        tasks = [c.task for c in clients if c.task is not None and not c.task.done()]
+        if tasks:
+            await asyncio.wait(tasks, timeout=2.0)
         if self.viewer is not None:
             self.viewer.close()
 
@@ -248,7 +253,9 @@ class SimulatorServer:
         self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter
     ) -> None:
         peer = writer.get_extra_info("peername")
-        client = _Client(writer, peer=f"{peer[0]}:{peer[1]}" if peer else "?")
+        client = _Client(
+            writer, peer=f"{peer[0]}:{peer[1]}" if peer else "?", task=asyncio.current_task()
+        )
         self.clients.add(client)
         if self.verbose:
             self.log(f"client {client.peer} connected")
