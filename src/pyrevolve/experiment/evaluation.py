@@ -1,0 +1,130 @@
+"""One robot evaluation: a pure function of the robot's YAML and the simulation settings.
+
+Each evaluation builds a fresh world (the parsed world file is cached per process), so the
+result is bitwise the same in any process, in any order, on any worker — which is what makes
+experiments reproducible across evaluators and resumable.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import time
+import warnings
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from ..evolution import fitness as fitness_functions
+from ..evolution.measures import BehaviouralMeasurements
+from ..evolution.robot_manager import RobotManager
+from ..SDF import elements as E
+from ..SDF.math import Vector3
+
+__all__ = ["Evaluation", "SimulationSettings", "evaluate"]
+
+
+@dataclass(frozen=True)
+class SimulationSettings:
+    """How robots are evaluated (the ``simulation:`` section of an experiment file)."""
+
+    world: str = "worlds/plane.world"
+    model_path: tuple[str, ...] = ("models",)
+    evaluation_time: float = 30.0  # simulated seconds in the fitness window
+    grace_time: float = 0.0  # simulated seconds before the window starts (the robot settles)
+    timestep: float | None = None  # None: the world file's max_step_size
+    controller_update_rate: float = 8.0
+    pose_update_frequency: float = 5.0
+    z_start: float = 0.03  # height of the robot's lowest point when it is inserted
+    fitness: str = "displacement_velocity"
+    seed: int = 0  # for fitness functions that draw random numbers
+
+    @property
+    def warmup_time(self) -> float:  # what RobotManager reads
+        return self.grace_time
+
+
+@dataclass
+class Evaluation:
+    """What an evaluation gives: fitness (None if rejected or failed) and measures."""
+
+    fitness: float | None
+    status: str = "ok"  # ok | rejected (parts intersect) | failed
+    behaviour: dict[str, Any] = field(default_factory=dict)
+    final_position: tuple[float, float, float] | None = None
+    seconds: float = 0.0  # wall-clock time of the evaluation
+    message: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@functools.lru_cache(maxsize=8)
+def _parsed_world(path: str, model_path: tuple[str, ...]) -> E.World:
+    from ..SDF.parser import load_world
+    from ..SDF.resolver import ModelPath
+
+    world_file = Path(path)
+    search = ModelPath([world_file.parent, *model_path])
+    return load_world(world_file, model_path=search)
+
+
+def _stable_seed(*keys: object) -> int:
+    return int.from_bytes(hashlib.sha256(repr(keys).encode()).digest()[:8], "big")
+
+
+def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
+    """Simulate the robot for ``grace_time + evaluation_time`` and score it."""
+    from ..revolve_bot import RevolveBot
+    from ..revolve_bot.analyzer import analyze
+    from ..simulation.world import World
+
+    start = time.perf_counter()
+    robot = RevolveBot()
+    robot.load_yaml(robot_yaml)
+    analysis = analyze(robot)
+    if analysis.has_intersections:
+        return Evaluation(
+            None,
+            "rejected",
+            message=f"{analysis.intersections} intersecting parts",
+            seconds=time.perf_counter() - start,
+        )
+    robot.simulation_boundaries = analysis.bounding_box
+    z = settings.z_start - float(analysis.bounding_box.min.z)
+    model = robot.to_sdf_model(Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate)
+    sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
+        world = World(
+            replace(sdf_world, models=(*sdf_world.models, model)),
+            model_path=settings.model_path,
+            timestep=settings.timestep,
+        )
+        name = model.name
+        manager = RobotManager(settings, robot, world.model_pose(name).position, world.time)
+
+        def sample(w: World) -> None:
+            manager.update(w.time, w.model_pose(name))
+
+        world.add_callback(sample, 1.0 / settings.pose_update_frequency)
+        world.run_for(settings.grace_time + settings.evaluation_time)
+    if not world.stable:
+        return Evaluation(
+            None,
+            "failed",
+            message="; ".join(map(str, world.instabilities)),
+            seconds=time.perf_counter() - start,
+        )
+    fitness_functions.seed(_stable_seed(settings.seed, str(robot.id)))
+    value = fitness_functions.get(settings.fitness)(manager, robot)
+    robot.measure_body()
+    behaviour = BehaviouralMeasurements(manager, robot).to_dict()
+    position = world.model_pose(name).position
+    return Evaluation(
+        None if value is None else float(value),
+        "ok",
+        behaviour=behaviour,
+        final_position=(position.x, position.y, position.z),
+        seconds=time.perf_counter() - start,
+    )

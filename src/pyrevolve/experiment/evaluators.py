@@ -1,0 +1,229 @@
+"""Evaluators: run many robot evaluations, serially or on worker processes.
+
+Every evaluator takes a list of jobs (robot YAML texts) and returns their `Evaluation`s in
+the same order. The process evaluator gives each worker one job at a time and watches it: a
+worker that dies (a crash in native code, `os._exit`, SIGKILL) or that takes longer than the
+per-evaluation wall-clock timeout is killed and replaced, and the job is retried; after
+``max_attempts`` failed attempts the job's evaluation is ``status="failed"``. Because an
+evaluation is a pure function of its inputs, the results do not depend on the evaluator or
+the number of workers.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from multiprocessing.connection import Connection, wait
+from typing import Any
+
+from .evaluation import Evaluation, SimulationSettings, evaluate
+
+__all__ = ["Evaluator", "ProcessEvaluator", "SerialEvaluator", "make_evaluator"]
+
+EvaluateFunction = Callable[[str, SimulationSettings], Evaluation]
+
+
+class Evaluator:
+    """Base: ``evaluate_many(jobs, settings) -> evaluations`` (same order)."""
+
+    def evaluate_many(
+        self,
+        jobs: Sequence[str],
+        settings: SimulationSettings,
+        progress: Callable[[int, Evaluation], None] | None = None,
+    ) -> list[Evaluation]:
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Stop any workers."""
+
+    def __enter__(self) -> Evaluator:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class SerialEvaluator(Evaluator):
+    """Evaluations one after the other in this process."""
+
+    def __init__(self, function: EvaluateFunction = evaluate):
+        self.function = function
+
+    def evaluate_many(
+        self,
+        jobs: Sequence[str],
+        settings: SimulationSettings,
+        progress: Callable[[int, Evaluation], None] | None = None,
+    ) -> list[Evaluation]:
+        results = []
+        for index, job in enumerate(jobs):
+            try:
+                result = self.function(job, settings)
+            except Exception as exc:
+                result = Evaluation(None, "failed", message=f"{type(exc).__name__}: {exc}")
+            results.append(result)
+            if progress is not None:
+                progress(index, result)
+        return results
+
+
+def _worker_main(connection: Connection, function: EvaluateFunction) -> None:
+    """A worker process: receive (job, settings), send back the evaluation, until None."""
+    while True:
+        try:
+            message = connection.recv()
+        except EOFError:
+            return
+        if message is None:
+            return
+        job, settings = message
+        try:
+            result = function(job, settings)
+        except Exception as exc:
+            result = Evaluation(None, "failed", message=f"{type(exc).__name__}: {exc}")
+        connection.send(result)
+
+
+@dataclass
+class _Worker:
+    process: multiprocessing.process.BaseProcess
+    connection: Connection
+    job: int | None = None
+    started: float = 0.0
+
+
+class ProcessEvaluator(Evaluator):
+    """Evaluations on ``workers`` processes (default: all cores), with per-evaluation timeouts
+    and retries for crashed or hung workers."""
+
+    def __init__(
+        self,
+        workers: int | None = None,
+        *,
+        timeout: float = 600.0,
+        max_attempts: int = 3,
+        function: EvaluateFunction = evaluate,
+        start_method: str = "forkserver",
+    ):
+        if workers is not None and workers < 1:
+            raise ValueError(f"workers must be at least 1, got {workers}")
+        if not timeout > 0:
+            raise ValueError(f"timeout must be positive, got {timeout}")
+        self.size = workers or os.cpu_count() or 1
+        self.timeout = timeout
+        self.max_attempts = max_attempts
+        self.function = function
+        self.context = multiprocessing.get_context(start_method)
+        self.workers: list[_Worker] = []
+        self.replaced = 0  # workers killed or lost and started again
+
+    def _start_worker(self) -> _Worker:
+        parent, child = self.context.Pipe()
+        process = self.context.Process(
+            target=_worker_main, args=(child, self.function), daemon=True
+        )
+        process.start()
+        child.close()
+        return _Worker(process, parent)
+
+    def _stop_worker(self, worker: _Worker) -> None:
+        if worker.process.is_alive():
+            worker.process.kill()
+        worker.process.join(timeout=5)
+        worker.connection.close()
+
+    def evaluate_many(
+        self,
+        jobs: Sequence[str],
+        settings: SimulationSettings,
+        progress: Callable[[int, Evaluation], None] | None = None,
+    ) -> list[Evaluation]:
+        results: list[Evaluation | None] = [None] * len(jobs)
+        attempts = [0] * len(jobs)
+        pending = list(range(len(jobs)))[::-1]  # a stack: pop() gives the lowest index
+        while len(self.workers) < min(self.size, max(1, len(jobs))):
+            self.workers.append(self._start_worker())
+        done = 0
+
+        def finish(index: int, result: Evaluation) -> None:
+            nonlocal done
+            results[index] = result
+            done += 1
+            if progress is not None:
+                progress(index, result)
+
+        def fail(index: int, reason: str) -> None:
+            attempts[index] += 1
+            if attempts[index] >= self.max_attempts:
+                finish(
+                    index,
+                    Evaluation(None, "failed", message=f"{reason} ({attempts[index]} attempts)"),
+                )
+            else:
+                pending.append(index)
+
+        while done < len(jobs):
+            for worker in self.workers:
+                if worker.job is None and pending:
+                    index = pending.pop()
+                    worker.job, worker.started = index, time.monotonic()
+                    worker.connection.send((jobs[index], settings))
+            busy = [w for w in self.workers if w.job is not None]
+            if not busy:
+                continue
+            deadline = min(w.started for w in busy) + self.timeout
+            ready = wait(
+                [w.connection for w in busy] + [w.process.sentinel for w in busy],
+                timeout=max(0.0, deadline - time.monotonic()),
+            )
+            now = time.monotonic()
+            for i, worker in enumerate(self.workers):
+                if worker.job is None:
+                    continue
+                index = worker.job
+                if worker.connection in ready:
+                    try:
+                        result = worker.connection.recv()
+                    except (EOFError, OSError):
+                        result = None
+                    if result is not None:
+                        worker.job = None
+                        finish(index, result)
+                        continue
+                if worker.process.sentinel in ready or not worker.process.is_alive():
+                    reason = f"worker process died (exit code {worker.process.exitcode})"
+                elif now - worker.started >= self.timeout:
+                    reason = f"evaluation took longer than {self.timeout:g} s"
+                else:
+                    continue
+                self._stop_worker(worker)
+                self.workers[i] = self._start_worker()
+                self.replaced += 1
+                fail(index, reason)
+        return [r for r in results if r is not None]
+
+    def close(self) -> None:
+        for worker in self.workers:
+            try:
+                worker.connection.send(None)
+            except (OSError, BrokenPipeError):
+                pass
+        for worker in self.workers:
+            worker.process.join(timeout=2)
+            self._stop_worker(worker)
+        self.workers = []
+
+
+def make_evaluator(
+    kind: str, *, workers: int | None = None, timeout: float = 600.0, **options: Any
+) -> Evaluator:
+    """``serial`` or ``process`` (``dask`` comes with its own module)."""
+    if kind == "serial":
+        return SerialEvaluator(**options)
+    if kind == "process":
+        return ProcessEvaluator(workers, timeout=timeout, **options)
+    raise ValueError(f"unknown evaluator {kind!r} (serial, process)")

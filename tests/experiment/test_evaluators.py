@@ -1,0 +1,89 @@
+"""Evaluators: same results everywhere; crashed and hung workers are replaced and retried."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+from faulty import fake
+
+from pyrevolve.experiment.evaluation import SimulationSettings, evaluate
+from pyrevolve.experiment.evaluators import ProcessEvaluator, SerialEvaluator
+
+ROOT = Path(__file__).resolve().parents[2]
+SETTINGS = SimulationSettings(
+    world=str(ROOT / "worlds" / "plane.world"),
+    model_path=(str(ROOT / "models"),),
+    evaluation_time=3.0,
+)
+
+
+def robots() -> list[str]:
+    names = ("spider.yaml", "snake.yaml", "gecko.yaml", "Single_link.yaml")
+    return [(ROOT / "experiments" / "examples" / "yaml" / n).read_text() for n in names]
+
+
+def test_serial_and_process_evaluators_give_identical_results() -> None:
+    jobs = robots()
+    serial = SerialEvaluator().evaluate_many(jobs, SETTINGS)
+    with ProcessEvaluator(2) as pool:
+        parallel = pool.evaluate_many(jobs, SETTINGS)
+    assert [e.fitness for e in serial] == [e.fitness for e in parallel]
+    assert [e.final_position for e in serial] == [e.final_position for e in parallel]
+    assert all(e.status == "ok" for e in serial)
+
+
+def test_crashing_and_hanging_jobs_are_retried_then_failed(tmp_path: Path) -> None:
+    jobs = ["a", "crash", "bbb", "hang", f"flaky:{tmp_path / 'mark'}", "raise", "cc"]
+    seen = []
+    start = time.monotonic()
+    with ProcessEvaluator(2, timeout=1.0, function=fake) as pool:
+        results = pool.evaluate_many(jobs, SETTINGS, progress=lambda i, e: seen.append(i))
+        assert pool.replaced >= 3 + 3 + 1  # crash ×3, hang ×3, flaky ×1
+    assert time.monotonic() - start < 30
+    assert [r.status for r in results] == ["ok", "failed", "ok", "failed", "ok", "failed", "ok"]
+    assert results[0].fitness == 1.0 and results[2].fitness == 3.0 and results[6].fitness == 2.0
+    assert "died" in results[1].message and "3 attempts" in results[1].message
+    assert "longer than 1 s" in results[3].message
+    assert results[4].fitness == len(jobs[4])  # crashed once, then succeeded
+    assert "broken robot" in results[5].message
+    assert sorted(seen) == list(range(len(jobs)))
+
+
+def test_an_evaluation_is_a_pure_function_of_its_inputs() -> None:
+    job = robots()[0]
+    first, second = evaluate(job, SETTINGS), evaluate(job, SETTINGS)
+    assert first.fitness == second.fitness and first.behaviour == second.behaviour
+    assert first.fitness is not None and first.fitness > 0
+
+
+def test_intersecting_robots_are_rejected_before_simulation() -> None:
+    folded = """id: folded
+body:
+  id: core
+  type: Core
+  children:
+    1:
+      id: b1
+      type: FixedBrick
+      children:
+        2:
+          id: b2
+          type: FixedBrick
+          children:
+            2:
+              id: b3
+              type: FixedBrick
+              children:
+                2: {id: b4, type: FixedBrick}
+"""
+    result = evaluate(folded, SETTINGS)
+    assert result.status == "rejected" and result.fitness is None
+
+
+def test_bad_evaluator_arguments() -> None:
+    with pytest.raises(ValueError, match="workers"):
+        ProcessEvaluator(0)
+    with pytest.raises(ValueError, match="timeout"):
+        ProcessEvaluator(1, timeout=0)
