@@ -11,6 +11,7 @@ the number of workers.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
 import time
@@ -208,10 +209,8 @@ class ProcessEvaluator(Evaluator):
 
     def close(self) -> None:
         for worker in self.workers:
-            try:
+            with contextlib.suppress(OSError, BrokenPipeError):
                 worker.connection.send(None)
-            except (OSError, BrokenPipeError):
-                pass
         for worker in self.workers:
             worker.process.join(timeout=2)
             self._stop_worker(worker)

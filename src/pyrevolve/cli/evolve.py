@@ -1,0 +1,86 @@
+"""``revolve evolve EXPERIMENT.yaml`` and ``revolve report OUTPUT_DIR``."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import Any
+
+__all__ = ["add_parser", "run"]
+
+EPILOG = """\
+Killing a run (Ctrl-C or SIGKILL) and giving the same command again continues it exactly:
+what was evaluated is read back from the database, and the finished experiment equals an
+uninterrupted run with the same seed. A finished experiment says so and exits.
+
+exit status: 0 finished (or already finished), 2 bad experiment file"""
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    evolve = subparsers.add_parser(
+        "evolve",
+        help="run (or resume) an evolution experiment",
+        epilog=EPILOG,
+        description="Run the experiment an experiment file describes (see experiments/demo.yaml).",
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    evolve.add_argument("experiment", metavar="EXPERIMENT.yaml")
+    evolve.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    evolve.add_argument(
+        "--no-report", action="store_true", help="do not write the report at the end"
+    )
+    evolve.add_argument("--no-video", action="store_true", help="report without the MP4")
+    evolve.set_defaults(run=run)
+    report = subparsers.add_parser(
+        "report",
+        help="write an experiment's report (plots, best robot, video)",
+        description="Write OUTPUT_DIR/report/: fitness.png, best_individuals.txt, the best robot "
+        "as YAML, SDF and PNGs, and an MP4 of it when headless rendering works.",
+    )
+    report.add_argument("output", metavar="OUTPUT_DIR")
+    report.add_argument(
+        "--database", default=None, help="database URL (default: OUTPUT_DIR/experiment.sqlite)"
+    )
+    report.add_argument("--no-video", action="store_true")
+    report.set_defaults(run=run_report)
+    return evolve
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..experiment.config import load_experiment
+    from ..experiment.runner import ExperimentRun
+
+    config = load_experiment(args.experiment)
+    print(
+        f"experiment '{config.name}': population {config.population.size}, offspring "
+        f"{config.offspring_size}, {config.population.generations} generations, "
+        f"{config.simulation.evaluation_time:g} s evaluations, evaluator {config.evaluator.type}, "
+        f"output {config.output_dir}",
+        flush=True,
+    )
+    run = ExperimentRun(
+        config,
+        report=lambda line: print(line, flush=True),
+        progress=not args.quiet and sys.stderr.isatty(),
+    )
+    ran = run.run()
+    if ran and not args.no_report:
+        _report(str(config.output_dir), None, not args.no_video)
+    return 0
+
+
+def run_report(args: argparse.Namespace) -> int:
+    _report(args.output, args.database, not args.no_video)
+    return 0
+
+
+def _report(output: str, database: str | None, video: bool) -> None:
+    from ..experiment.report import write_report
+
+    files = write_report(output, database=database, video=video)
+    print(
+        f"report written to {output}/report: " + ", ".join(p.name for p in files.values()),
+        flush=True,
+    )
+    if video and "video" not in files:
+        print("note: no video (headless rendering is not available here)", flush=True)

@@ -1,0 +1,241 @@
+"""Experiment files: one YAML document describing a whole evolution run, validated up front.
+
+Every field has a default; unknown keys, wrong types and impossible values are errors naming
+the key, before anything runs. See ``experiments/demo.yaml`` for a complete example.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ..errors import RevolveError
+from .evaluation import SimulationSettings
+
+__all__ = ["ExperimentConfig", "load_experiment"]
+
+GENOTYPES = ("direct_tree",)
+MANAGEMENT = ("steady_state", "generational")
+EVALUATORS = ("serial", "process")
+
+
+class ExperimentError(RevolveError):
+    """An experiment file with a problem (names the key)."""
+
+
+@dataclass(frozen=True)
+class PopulationSection:
+    size: int = 10
+    offspring: int | None = None  # default: the population size
+    generations: int = 10
+    tournament_size: int = 2
+    management: str = "steady_state"
+    crossover_probability: float = 0.8
+
+
+@dataclass(frozen=True)
+class EvaluatorSection:
+    type: str = "process"
+    workers: int | None = None  # default: all cores
+    timeout: float = 600.0  # wall-clock seconds per evaluation before a worker is replaced
+    max_attempts: int = 3
+
+
+@dataclass(frozen=True)
+class ExperimentConfig:
+    name: str = "experiment"
+    seed: int = 0
+    output: str = ""  # default: output/<name>
+    database: str = ""  # default: an SQLite file in the output folder
+    genotype: str = "direct_tree"
+    genotype_config: Mapping[str, Any] = field(default_factory=dict)
+    population: PopulationSection = field(default_factory=PopulationSection)
+    simulation: SimulationSettings = field(default_factory=SimulationSettings)
+    evaluator: EvaluatorSection = field(default_factory=EvaluatorSection)
+    source: str = ""  # the file it was read from
+
+    @property
+    def output_dir(self) -> Path:
+        return Path(self.output or Path("output") / self.name)
+
+    @property
+    def database_url(self) -> str:
+        return self.database or f"sqlite:///{self.output_dir / 'experiment.sqlite'}"
+
+    @property
+    def offspring_size(self) -> int:
+        return self.population.offspring or self.population.size
+
+    def to_dict(self) -> dict[str, Any]:
+        """The settings that define the run (compared on resume)."""
+
+        def plain(obj: Any) -> Any:
+            if hasattr(obj, "__dataclass_fields__"):
+                return {f.name: plain(getattr(obj, f.name)) for f in fields(obj)}
+            if isinstance(obj, Mapping):
+                return {str(k): plain(v) for k, v in obj.items()}
+            if isinstance(obj, tuple | list):
+                return [plain(v) for v in obj]
+            return obj
+
+        data = plain(self)
+        for key in ("source", "output", "database"):
+            data.pop(key, None)
+        return data
+
+
+def _section(cls: type, data: Any, where: str) -> Any:
+    if data is None:
+        return cls()
+    if not isinstance(data, Mapping):
+        raise ExperimentError(f"{where}: expected a mapping, got {type(data).__name__}")
+    known = {f.name: f for f in fields(cls)}
+    values = {}
+    for key, value in data.items():
+        if key not in known:
+            raise ExperimentError(f"{where}.{key}: unknown key (known: {', '.join(sorted(known))})")
+        values[key] = _typed(value, known[key].type, f"{where}.{key}")
+    return cls(**values)
+
+
+def _typed(value: Any, annotation: Any, where: str) -> Any:
+    text = str(annotation)
+    if value is None:
+        if "None" in text:
+            return None
+        raise ExperimentError(f"{where}: must not be empty")
+    if text.startswith("int"):
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ExperimentError(f"{where}: expected an integer, got {value!r}")
+        return value
+    if text.startswith("float"):
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ExperimentError(f"{where}: expected a number, got {value!r}")
+        return float(value)
+    if text.startswith("str"):
+        if not isinstance(value, str):
+            raise ExperimentError(f"{where}: expected text, got {value!r}")
+        return value
+    if text.startswith("tuple"):
+        if isinstance(value, str):
+            value = [value]
+        if not isinstance(value, list | tuple) or not all(isinstance(v, str) for v in value):
+            raise ExperimentError(f"{where}: expected a list of folders, got {value!r}")
+        return tuple(value)
+    return value
+
+
+def _validate(config: ExperimentConfig) -> None:
+    from ..evolution import fitness
+
+    p, s, e = config.population, config.simulation, config.evaluator
+    checks = [
+        (
+            config.genotype in GENOTYPES,
+            f"genotype: unknown type {config.genotype!r} (one of {', '.join(GENOTYPES)})",
+        ),
+        (p.size >= 2, f"population.size: must be at least 2, got {p.size}"),
+        (
+            config.offspring_size >= 1,
+            f"population.offspring: must be at least 1, got {p.offspring}",
+        ),
+        (p.generations >= 1, f"population.generations: must be at least 1, got {p.generations}"),
+        (
+            p.tournament_size >= 1,
+            f"population.tournament_size: must be at least 1, got {p.tournament_size}",
+        ),
+        (
+            p.management in MANAGEMENT,
+            f"population.management: unknown {p.management!r} (one of {', '.join(MANAGEMENT)})",
+        ),
+        (
+            p.management != "generational" or config.offspring_size == p.size,
+            f"population.offspring: generational management replaces the whole population, so "
+            f"offspring ({config.offspring_size}) must equal size ({p.size})",
+        ),
+        (
+            0.0 <= p.crossover_probability <= 1.0,
+            f"population.crossover_probability: must be in [0, 1], got {p.crossover_probability}",
+        ),
+        (
+            s.evaluation_time > 0,
+            f"simulation.evaluation_time: must be positive, got {s.evaluation_time}",
+        ),
+        (s.grace_time >= 0, f"simulation.grace_time: must not be negative, got {s.grace_time}"),
+        (
+            s.timestep is None or s.timestep > 0,
+            f"simulation.timestep: must be positive, got {s.timestep}",
+        ),
+        (
+            s.controller_update_rate > 0,
+            f"simulation.controller_update_rate: must be positive, got {s.controller_update_rate}",
+        ),
+        (
+            s.pose_update_frequency > 0,
+            f"simulation.pose_update_frequency: must be positive, got {s.pose_update_frequency}",
+        ),
+        (
+            e.type in EVALUATORS,
+            f"evaluator.type: unknown {e.type!r} (one of {', '.join(EVALUATORS)})",
+        ),
+        (
+            e.workers is None or e.workers >= 1,
+            f"evaluator.workers: must be at least 1, got {e.workers}",
+        ),
+        (e.timeout > 0, f"evaluator.timeout: must be positive, got {e.timeout}"),
+        (e.max_attempts >= 1, f"evaluator.max_attempts: must be at least 1, got {e.max_attempts}"),
+    ]
+    for ok, message in checks:
+        if not ok:
+            raise ExperimentError(message)
+    try:
+        fitness.get(s.fitness)
+    except RevolveError as exc:
+        raise ExperimentError(f"simulation.fitness: {exc}") from None
+    if not Path(s.world).is_file():
+        raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
+
+
+def load_experiment(path: str | os.PathLike[str]) -> ExperimentConfig:
+    """Read and validate an experiment file; relative paths are relative to the working folder."""
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except OSError as exc:
+        raise ExperimentError(f"{path}: cannot read experiment file: {exc.strerror}") from None
+    except yaml.YAMLError as exc:
+        raise ExperimentError(f"{path}: malformed YAML: {exc}") from None
+    if not isinstance(data, Mapping):
+        raise ExperimentError(f"{path}: an experiment file is a mapping of sections")
+    try:
+        config = parse_experiment(data, source=str(path))
+    except ExperimentError as exc:
+        raise ExperimentError(f"{path}: {exc}") from None
+    return config
+
+
+def parse_experiment(data: Mapping[str, Any], source: str = "") -> ExperimentConfig:
+    top = {f.name for f in fields(ExperimentConfig)} - {"source"}
+    for key in data:
+        if key not in top:
+            raise ExperimentError(f"{key}: unknown key (known: {', '.join(sorted(top))})")
+    values: dict[str, Any] = {"source": source}
+    for key in ("name", "output", "database", "genotype"):
+        if key in data:
+            values[key] = _typed(data[key], "str", key)
+    if "seed" in data:
+        values["seed"] = _typed(data["seed"], "int", "seed")
+    if "genotype_config" in data:
+        if not isinstance(data["genotype_config"], Mapping):
+            raise ExperimentError("genotype_config: expected a mapping")
+        values["genotype_config"] = dict(data["genotype_config"])
+    values["population"] = _section(PopulationSection, data.get("population"), "population")
+    values["simulation"] = _section(SimulationSettings, data.get("simulation"), "simulation")
+    values["evaluator"] = _section(EvaluatorSection, data.get("evaluator"), "evaluator")
+    config = ExperimentConfig(**values)
+    _validate(config)
+    return config

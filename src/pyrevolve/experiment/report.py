@@ -1,0 +1,150 @@
+"""Experiment reports: fitness over generations (PNG), the best individuals (table), the best
+robot as YAML, SDF and pictures, and a video of it walking when headless rendering works."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+from sqlalchemy import create_engine, select
+from sqlalchemy.orm import Session
+
+from ..errors import RenderingUnavailable, RevolveError
+from .storage import ExperimentRow, ExperimentStore
+
+__all__ = ["open_store", "write_report"]
+
+
+def open_store(output_dir: Path, database: str | None = None) -> ExperimentStore:
+    """The experiment stored in ``output_dir`` (or at ``database``)."""
+    url = database or f"sqlite:///{Path(output_dir) / 'experiment.sqlite'}"
+    if url.startswith("sqlite:///") and not Path(url.removeprefix("sqlite:///")).is_file():
+        raise RevolveError(f"{output_dir}: no experiment database (experiment.sqlite) here")
+    engine = create_engine(url)
+    with Session(engine) as session:
+        row = session.scalars(select(ExperimentRow)).first()
+        if row is None:
+            raise RevolveError(f"{url}: the database holds no experiment")
+        name, seed, config = row.name, row.seed, row.config
+    engine.dispose()
+    return ExperimentStore(url, name, seed=seed, config=config)
+
+
+def _fitness_plot(store: ExperimentStore, path: Path) -> None:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    generations = store.generations()
+    numbers = [g.number for g in generations]
+    best = [g.best if g.best is not None else math.nan for g in generations]
+    mean = [g.mean if g.mean is not None else math.nan for g in generations]
+    worst = [g.worst if g.worst is not None else math.nan for g in generations]
+    figure = Figure(figsize=(7, 4.2), dpi=120)
+    FigureCanvasAgg(figure)
+    ax = figure.add_subplot()
+    ax.fill_between(numbers, worst, best, color="tab:blue", alpha=0.15, label="population range")
+    ax.plot(numbers, best, "o-", color="tab:blue", label="best")
+    ax.plot(numbers, mean, "s--", color="tab:orange", label="mean")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness")
+    ax.set_title(f"{store.name}: fitness of the survivors")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    figure.tight_layout()
+    figure.savefig(path)
+
+
+def write_report(
+    output_dir: str | Path,
+    *,
+    database: str | None = None,
+    video: bool = True,
+    video_seconds: float = 10.0,
+) -> dict[str, Path]:
+    """Write the report files into ``output_dir/report``; returns them by kind."""
+    from ..revolve_bot import RevolveBot
+
+    output = Path(output_dir)
+    store = open_store(output, database)
+    folder = output / "report"
+    folder.mkdir(parents=True, exist_ok=True)
+    files: dict[str, Path] = {}
+    individuals = [i for i in store.individuals() if i.fitness is not None]
+    if not store.generations() or not individuals:
+        raise RevolveError(f"{output}: the experiment has no evaluated generation yet")
+    files["fitness"] = folder / "fitness.png"
+    _fitness_plot(store, files["fitness"])
+    ranked = sorted(individuals, key=lambda i: (-i.fitness, i.id))
+    lines = [
+        f"{'rank':>4} {'id':>6} {'gen':>4} {'fitness':>12} {'modules':>7} {'hinges':>6}  parents"
+    ]
+    for rank, ind in enumerate(ranked[:10], start=1):
+        morphology = ind.morphology
+        lines.append(
+            f"{rank:>4} {ind.id:>6} {ind.generation:>4} {ind.fitness:>12.5f} "
+            f"{morphology.get('absolute_size', '?'):>7} {morphology.get('hinge_count', '?'):>6}  "
+            f"{','.join(map(str, ind.parents)) or '-'}"
+        )
+    files["best_table"] = folder / "best_individuals.txt"
+    files["best_table"].write_text("\n".join(lines) + "\n")
+    best = ranked[0]
+    robot = RevolveBot()
+    robot.load_yaml(best.phenotype)
+    files["best_yaml"] = folder / "best_robot.yaml"
+    files["best_yaml"].write_text(best.phenotype)
+    files["best_sdf"] = folder / "best_robot.sdf"
+    robot.save_file(files["best_sdf"], conf_type="sdf")
+    files["best_body"] = folder / "best_body.png"
+    robot.render2d(files["best_body"])
+    files["best_brain"] = folder / "best_brain.png"
+    robot.render_brain(files["best_brain"])
+    summary = {
+        "experiment": store.name,
+        "best_id": best.id,
+        "best_fitness": best.fitness,
+        "generations": len(store.generations()),
+        "individuals": len(store.individuals()),
+    }
+    files["summary"] = folder / "summary.json"
+    files["summary"].write_text(json.dumps(summary, indent=2))
+    if video:
+        path = folder / "best_robot.mp4"
+        try:
+            _walk_video(robot, store.config, path, video_seconds)
+            files["video"] = path
+        except RenderingUnavailable as exc:
+            (folder / "video_unavailable.txt").write_text(f"{exc}\n")
+    store.close()
+    return files
+
+
+def _walk_video(robot: Any, config: dict[str, Any], path: Path, seconds: float) -> None:
+    import mujoco
+
+    from ..revolve_bot.analyzer import analyze
+    from ..SDF.math import Vector3
+    from ..simulation.render import require_rendering
+    from ..simulation.world import World
+
+    require_rendering()
+    simulation = config.get("simulation", {})
+    world = World(
+        simulation.get("world", "worlds/plane.world"),
+        model_path=simulation.get("model_path", ["models"]),
+        timestep=simulation.get("timestep"),
+    )
+    z = float(simulation.get("z_start", 0.03)) - float(analyze(robot).bounding_box.min.z)
+    name = world.insert_model(robot.to_sdf_model(Vector3(0, 0, z)))
+    camera = mujoco.MjvCamera()
+    camera.distance, camera.elevation, camera.azimuth = 1.2, -30.0, 135.0
+
+    def follow(w: World) -> None:
+        camera.lookat[:] = w.model_pose(name).position.to_array()
+
+    follow(world)
+    world.add_callback(follow, 1 / 30)
+    stop = world.record_video(path, fps=30, camera=camera)
+    world.run_for(seconds)
+    stop()

@@ -1,0 +1,292 @@
+"""Run an experiment file: Revolve's Population on our evaluators, stored as it goes, resumable.
+
+Resume is exact: every random choice is drawn from a stream keyed by (seed, purpose, id), so
+re-running a generation regenerates the same offspring; those already evaluated are read from
+the database instead of simulated again. Killing the process at any moment and running the same
+command again therefore continues where it stopped and ends with the same experiment.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import replace
+from typing import Any
+
+from ..evolution import fitness as fitness_functions
+from ..evolution.measures import BehaviouralMeasurements
+from .config import ExperimentConfig
+from .evaluation import Evaluation, SimulationSettings
+from .evaluators import Evaluator, make_evaluator
+from .storage import ExperimentStore, StoredIndividual
+
+__all__ = ["ExperimentRun", "run_experiment"]
+
+Reporter = Callable[[str], None]
+
+
+class StoredEvaluator:
+    """The population's batch evaluator: results come from the database when the individual
+    was evaluated before (a resumed run), otherwise from the evaluator, and are stored at once."""
+
+    def __init__(
+        self,
+        store: ExperimentStore,
+        evaluator: Evaluator,
+        settings: SimulationSettings,
+        on_result: Callable[[StoredIndividual, bool], None] | None = None,
+    ):
+        self.store = store
+        self.evaluator = evaluator
+        self.settings = settings
+        self.generation = 0
+        self.on_result = on_result
+        self.evaluated = 0
+        self.reused = 0
+
+    async def evaluate_many(
+        self, pairs: Sequence[tuple[Any, Any]]
+    ) -> list[tuple[float | None, Any]]:
+        results: list[tuple[float | None, Any] | None] = [None] * len(pairs)
+        todo = []
+        for i, (individual, _robot) in enumerate(pairs):
+            stored = self.store.individual(individual.id)
+            if stored is not None:
+                self.reused += 1
+                results[i] = (stored.fitness, _measures(stored.behaviour))
+                if self.on_result is not None:
+                    self.on_result(stored, True)
+            else:
+                todo.append(i)
+        jobs = [pairs[i][1].to_yaml() for i in todo]
+
+        def store_result(k: int, evaluation: Evaluation) -> None:
+            i = todo[k]
+            individual, robot = pairs[i]
+            robot.measure_body()
+            row = StoredIndividual(
+                id=individual.id,
+                generation=self.generation,
+                genotype=individual.genotype.to_text(),
+                phenotype=jobs[k],
+                parents=tuple(_parent_ids(individual)),
+                fitness=evaluation.fitness,
+                status=evaluation.status,
+                message=evaluation.message,
+                behaviour=evaluation.behaviour,
+                morphology=robot._morphological_measurements.to_dict(),
+                seconds=evaluation.seconds,
+            )
+            self.store.save_individual(row)  # committed before the next one is looked at
+            self.evaluated += 1
+            results[i] = (evaluation.fitness, _measures(evaluation.behaviour))
+            if self.on_result is not None:
+                self.on_result(row, False)
+
+        # blocking is fine here: the population awaits this batch and nothing else runs
+        self.evaluator.evaluate_many(jobs, self.settings, store_result)
+        return [r for r in results if r is not None]
+
+
+def _parent_ids(individual: Any) -> list[int]:
+    return [p if isinstance(p, int) else p.id for p in (individual.parents or [])]
+
+
+def _measures(behaviour: dict[str, Any]) -> Any:
+    if not behaviour:
+        return None
+    try:
+        return BehaviouralMeasurements.from_dict(behaviour)
+    except (KeyError, TypeError, ValueError):
+        return behaviour
+
+
+class ExperimentRun:
+    """An experiment being run (or resumed) from its configuration."""
+
+    def __init__(
+        self, config: ExperimentConfig, *, report: Reporter = print, progress: bool = True
+    ):
+        self.config = config
+        self.report = report
+        self.progress = progress
+        self.settings = replace(config.simulation, seed=config.seed)
+        config.output_dir.mkdir(parents=True, exist_ok=True)
+        self.store = ExperimentStore(
+            config.database_url, config.name, seed=config.seed, config=config.to_dict()
+        )
+
+    def population_config(self, evaluator: StoredEvaluator) -> Any:
+        from ..evolution.pop_management.generational import generational_population_management
+        from ..evolution.pop_management.steady_state import steady_state_population_management
+        from ..evolution.population import PopulationConfig
+        from ..evolution.selection import multiple_selection, tournament_selection
+        from ..genotype.direct_tree import (
+            DirectTreeGenotypeConfig,
+            direct_tree_crossover,
+            direct_tree_mutation,
+            random_tree,
+        )
+
+        c = self.config
+        k = c.population.tournament_size
+        genotype_conf = DirectTreeGenotypeConfig(**{**c.genotype_config, "seed": c.seed})
+
+        def selection(individuals: list[Any], rng: Any = None) -> Any:
+            return tournament_selection(individuals, k, rng=rng)
+
+        def parent_selection(individuals: list[Any], rng: Any = None) -> list[Any]:
+            return multiple_selection(individuals, 2, selection, rng=rng)
+
+        management = (
+            generational_population_management
+            if c.population.management == "generational"
+            else steady_state_population_management
+        )
+        crossover = direct_tree_crossover if c.population.crossover_probability > 0 else None
+        return PopulationConfig(
+            population_size=c.population.size,
+            genotype_constructor=random_tree,
+            genotype_conf=genotype_conf,
+            fitness_function=fitness_functions.get(c.simulation.fitness),
+            mutation_operator=direct_tree_mutation,
+            mutation_conf=genotype_conf,
+            crossover_operator=crossover,
+            crossover_conf=c.population.crossover_probability,
+            selection=selection,
+            parent_selection=parent_selection,
+            population_management=management,
+            population_management_selector=selection,
+            evaluation_time=c.simulation.evaluation_time,
+            grace_time=c.simulation.grace_time,
+            experiment_name=c.name,
+            offspring_size=c.offspring_size,
+            seed=c.seed,
+        )
+
+    def run(self) -> bool:
+        """Run to the end; returns False if the experiment had already finished."""
+        if self.store.finished:
+            self.report(
+                f"experiment '{self.config.name}' has already finished "
+                f"({self.config.database_url}); `revolve report {self.config.output_dir}` "
+                f"shows its results"
+            )
+            return False
+        e = self.config.evaluator
+        evaluator = make_evaluator(
+            e.type,
+            workers=e.workers,
+            timeout=e.timeout,
+            **({"max_attempts": e.max_attempts} if e.type == "process" else {}),
+        )
+        try:
+            asyncio.run(self._run(evaluator))
+        finally:
+            evaluator.close()
+        self.store.mark_finished()
+        return True
+
+    async def _run(self, evaluator: Evaluator) -> None:
+        from ..evolution.individual import Individual
+        from ..evolution.population import Population
+        from ..genotype.direct_tree import DirectTreeGenotype
+
+        c = self.config
+        counter = _Progress(self, c.population.size)
+        batch = StoredEvaluator(self.store, evaluator, self.settings, counter.result)
+        population = Population(self.population_config(batch), None, evaluator=batch)
+        generations = self.store.generations()
+        if generations:
+            last = generations[-1]
+            gen_num = last.number
+            individuals = []
+            for member in last.members:
+                stored = self.store.individual(member)
+                individual = Individual(DirectTreeGenotype.from_text(stored.genotype, member))
+                individual.fitness = stored.fitness
+                individual.parents = list(stored.parents)
+                individual.develop()
+                individuals.append(individual)
+            population.individuals = individuals
+            population.next_robot_id = 1 + c.population.size + gen_num * c.offspring_size
+            self.report(
+                f"resuming experiment '{c.name}' after generation {gen_num} "
+                f"({len(self.store.individuals())} individuals stored)"
+            )
+        else:
+            gen_num = 0
+            batch.generation = 0
+            counter.start(0, c.population.size)
+            await population.init_pop()
+            self._finish_generation(0, population, counter)
+        while gen_num < c.population.generations - 1:
+            gen_num += 1
+            batch.generation = gen_num
+            counter.start(gen_num, c.offspring_size)
+            population = await population.next_gen(gen_num)
+            self._finish_generation(gen_num, population, counter)
+
+    def _finish_generation(self, number: int, population: Any, counter: _Progress) -> None:
+        members = [ind.id for ind in population.individuals]
+        fitnesses = [ind.fitness for ind in population.individuals]
+        seconds = counter.stop()
+        self.store.save_generation(number, members, fitnesses, counter.evaluated, seconds)
+        values = [f for f in fitnesses if f is not None]
+        rate = counter.evaluated / seconds if seconds > 0 else 0.0
+        best = max(values) if values else float("nan")
+        mean = sum(values) / len(values) if values else float("nan")
+        worst = min(values) if values else float("nan")
+        self.report(
+            f"generation {number}: best {best:.4f}  mean {mean:.4f}  worst {worst:.4f}  "
+            f"{counter.evaluated} evaluated ({rate:.1f}/s), {counter.reused} resumed, "
+            f"{counter.failed} failed, {counter.rejected} rejected"
+        )
+
+
+class _Progress:
+    """A progress bar per generation (rich, on stderr) plus counters for the summary line."""
+
+    def __init__(self, run: ExperimentRun, size: int):
+        self.run = run
+        self.bar: Any = None
+        self.task: Any = None
+
+    def start(self, generation: int, total: int) -> None:
+        self.evaluated = self.reused = self.failed = self.rejected = 0
+        self.started = time.perf_counter()
+        if self.run.progress:
+            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+            self.bar = Progress(
+                "[progress.description]{task.description}",
+                BarColumn(),
+                MofNCompleteColumn(),
+                TimeElapsedColumn(),
+                transient=True,
+            )
+            self.bar.start()
+            self.task = self.bar.add_task(f"generation {generation}", total=total)
+
+    def result(self, row: StoredIndividual, reused: bool) -> None:
+        if reused:
+            self.reused += 1
+        else:
+            self.evaluated += 1
+        self.failed += row.status == "failed"
+        self.rejected += row.status == "rejected"
+        if self.bar is not None:
+            self.bar.advance(self.task)
+
+    def stop(self) -> float:
+        if self.bar is not None:
+            self.bar.stop()
+            self.bar = None
+        return time.perf_counter() - self.started
+
+
+def run_experiment(config: ExperimentConfig, **options: Any) -> ExperimentRun:
+    run = ExperimentRun(config, **options)
+    run.run()
+    return run

@@ -1,0 +1,222 @@
+"""Experiment storage (SQLAlchemy 2): every individual is committed as soon as it is evaluated.
+
+Tables: ``experiment`` (name, seed, configuration, status), ``individual`` (genotype,
+phenotype YAML, parents, fitness, status, behavioural and morphological measures, timing) and
+``generation`` (the survivors of each generation and their fitness statistics). SQLite by
+default; any SQLAlchemy URL works (``postgresql+psycopg://...``). Each write is one transaction,
+so a process killed at any moment leaves either the whole row or none of it.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from typing import Any
+
+from sqlalchemy import (
+    JSON,
+    Float,
+    ForeignKey,
+    Integer,
+    String,
+    Text,
+    UniqueConstraint,
+    create_engine,
+    select,
+)
+from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
+
+from ..errors import RevolveError
+
+__all__ = ["ExperimentStore", "StoredIndividual"]
+
+
+class _Base(DeclarativeBase):
+    pass
+
+
+class ExperimentRow(_Base):
+    __tablename__ = "experiment"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    name: Mapped[str] = mapped_column(String(200), unique=True)
+    seed: Mapped[int] = mapped_column(Integer)
+    config: Mapped[dict[str, Any]] = mapped_column(JSON)
+    status: Mapped[str] = mapped_column(String(20), default="running")
+    created: Mapped[float] = mapped_column(Float)
+    finished: Mapped[float | None] = mapped_column(Float, nullable=True)
+
+
+class IndividualRow(_Base):
+    __tablename__ = "individual"
+    __table_args__ = (UniqueConstraint("experiment_id", "individual_id"),)
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"))
+    individual_id: Mapped[int] = mapped_column(Integer)
+    generation: Mapped[int] = mapped_column(Integer)
+    genotype: Mapped[str] = mapped_column(Text)
+    phenotype: Mapped[str] = mapped_column(Text)
+    parents: Mapped[list[int]] = mapped_column(JSON)
+    fitness: Mapped[float | None] = mapped_column(Float, nullable=True)
+    status: Mapped[str] = mapped_column(String(20))
+    message: Mapped[str] = mapped_column(Text, default="")
+    behaviour: Mapped[dict[str, Any]] = mapped_column(JSON)
+    morphology: Mapped[dict[str, Any]] = mapped_column(JSON)
+    seconds: Mapped[float] = mapped_column(Float, default=0.0)
+
+
+class GenerationRow(_Base):
+    __tablename__ = "generation"
+    __table_args__ = (UniqueConstraint("experiment_id", "number"),)
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"))
+    number: Mapped[int] = mapped_column(Integer)
+    members: Mapped[list[int]] = mapped_column(JSON)
+    best: Mapped[float | None] = mapped_column(Float, nullable=True)
+    mean: Mapped[float | None] = mapped_column(Float, nullable=True)
+    worst: Mapped[float | None] = mapped_column(Float, nullable=True)
+    evaluations: Mapped[int] = mapped_column(Integer, default=0)
+    seconds: Mapped[float] = mapped_column(Float, default=0.0)
+
+
+@dataclass(frozen=True)
+class StoredIndividual:
+    id: int
+    generation: int
+    genotype: str
+    phenotype: str
+    parents: tuple[int, ...]
+    fitness: float | None
+    status: str
+    message: str
+    behaviour: dict[str, Any]
+    morphology: dict[str, Any]
+    seconds: float
+
+
+def _stored(row: IndividualRow) -> StoredIndividual:
+    return StoredIndividual(
+        row.individual_id,
+        row.generation,
+        row.genotype,
+        row.phenotype,
+        tuple(row.parents),
+        row.fitness,
+        row.status,
+        row.message,
+        dict(row.behaviour),
+        dict(row.morphology),
+        row.seconds,
+    )
+
+
+class ExperimentStore:
+    """One experiment in a database (created on first use, found again on resume)."""
+
+    def __init__(self, url: str, name: str, *, seed: int, config: dict[str, Any]):
+        self.url = url
+        self.engine = create_engine(url)
+        _Base.metadata.create_all(self.engine)
+        self.name = name
+        canonical = json.loads(json.dumps(config, sort_keys=True))
+        with Session(self.engine) as session:
+            row = session.scalars(select(ExperimentRow).where(ExperimentRow.name == name)).first()
+            if row is None:
+                row = ExperimentRow(name=name, seed=seed, config=canonical, created=time.time())
+                session.add(row)
+                session.commit()
+                self.is_new = True
+            else:
+                if row.seed != seed or row.config != canonical:
+                    raise RevolveError(
+                        f"experiment '{name}' in {url} was started with a different configuration; "
+                        f"use a new name or output folder to start another one"
+                    )
+                self.is_new = False
+            self.experiment_id = row.id
+
+    @property
+    def finished(self) -> bool:
+        with Session(self.engine) as session:
+            return session.get(ExperimentRow, self.experiment_id).status == "finished"
+
+    def mark_finished(self) -> None:
+        with Session(self.engine) as session:
+            row = session.get(ExperimentRow, self.experiment_id)
+            row.status, row.finished = "finished", time.time()
+            session.commit()
+
+    def save_individual(self, individual: StoredIndividual) -> None:
+        with Session(self.engine) as session:
+            session.add(
+                IndividualRow(
+                    experiment_id=self.experiment_id,
+                    individual_id=individual.id,
+                    generation=individual.generation,
+                    genotype=individual.genotype,
+                    phenotype=individual.phenotype,
+                    parents=list(individual.parents),
+                    fitness=individual.fitness,
+                    status=individual.status,
+                    message=individual.message,
+                    behaviour=individual.behaviour,
+                    morphology=individual.morphology,
+                    seconds=individual.seconds,
+                )
+            )
+            session.commit()
+
+    def individual(self, individual_id: int) -> StoredIndividual | None:
+        with Session(self.engine) as session:
+            row = session.scalars(
+                select(IndividualRow).where(
+                    IndividualRow.experiment_id == self.experiment_id,
+                    IndividualRow.individual_id == individual_id,
+                )
+            ).first()
+            return None if row is None else _stored(row)
+
+    def individuals(self) -> list[StoredIndividual]:
+        with Session(self.engine) as session:
+            rows = session.scalars(
+                select(IndividualRow)
+                .where(IndividualRow.experiment_id == self.experiment_id)
+                .order_by(IndividualRow.individual_id)
+            )
+            return [_stored(r) for r in rows]
+
+    def save_generation(
+        self,
+        number: int,
+        members: list[int],
+        fitnesses: list[float | None],
+        evaluations: int,
+        seconds: float,
+    ) -> None:
+        values = [f for f in fitnesses if f is not None]
+        with Session(self.engine) as session:
+            session.add(
+                GenerationRow(
+                    experiment_id=self.experiment_id,
+                    number=number,
+                    members=list(members),
+                    best=max(values) if values else None,
+                    mean=sum(values) / len(values) if values else None,
+                    worst=min(values) if values else None,
+                    evaluations=evaluations,
+                    seconds=seconds,
+                )
+            )
+            session.commit()
+
+    def generations(self) -> list[GenerationRow]:
+        with Session(self.engine) as session:
+            rows = session.scalars(
+                select(GenerationRow)
+                .where(GenerationRow.experiment_id == self.experiment_id)
+                .order_by(GenerationRow.number)
+            )
+            return list(rows)
+
+    def close(self) -> None:
+        self.engine.dispose()
