@@ -87,3 +87,16 @@ def test_bad_evaluator_arguments() -> None:
         ProcessEvaluator(0)
     with pytest.raises(ValueError, match="timeout"):
         ProcessEvaluator(1, timeout=0)
+
+
+def test_dask_local_cluster_gives_the_same_results_as_the_process_pool() -> None:
+    pytest.importorskip("dask.distributed")
+    from pyrevolve.experiment.dask_evaluator import DaskEvaluator
+
+    jobs = robots()[:3]
+    with ProcessEvaluator(2) as pool:
+        expected = pool.evaluate_many(jobs, SETTINGS)
+    with DaskEvaluator(workers=2) as cluster:
+        got = cluster.evaluate_many(jobs, SETTINGS)
+    assert [e.fitness for e in got] == [e.fitness for e in expected]
+    assert [e.final_position for e in got] == [e.final_position for e in expected]

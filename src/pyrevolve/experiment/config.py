@@ -21,7 +21,7 @@ __all__ = ["ExperimentConfig", "load_experiment"]
 
 GENOTYPES = ("direct_tree",)
 MANAGEMENT = ("steady_state", "generational")
-EVALUATORS = ("serial", "process")
+EVALUATORS = ("serial", "process", "dask")
 
 
 class ExperimentError(RevolveError):
@@ -44,6 +44,7 @@ class EvaluatorSection:
     workers: int | None = None  # default: all cores
     timeout: float = 600.0  # wall-clock seconds per evaluation before a worker is replaced
     max_attempts: int = 3
+    address: str | None = None  # dask: a scheduler address; none starts a local cluster
 
 
 @dataclass(frozen=True)

@@ -220,9 +220,16 @@ class ProcessEvaluator(Evaluator):
 def make_evaluator(
     kind: str, *, workers: int | None = None, timeout: float = 600.0, **options: Any
 ) -> Evaluator:
-    """``serial`` or ``process`` (``dask`` comes with its own module)."""
+    """``serial``, ``process`` or ``dask`` (``address=`` a scheduler; none: a local cluster)."""
     if kind == "serial":
+        options.pop("max_attempts", None)
         return SerialEvaluator(**options)
     if kind == "process":
         return ProcessEvaluator(workers, timeout=timeout, **options)
-    raise ValueError(f"unknown evaluator {kind!r} (serial, process)")
+    if kind == "dask":
+        from .dask_evaluator import DaskEvaluator
+
+        return DaskEvaluator(
+            options.pop("address", None), workers=workers, timeout=timeout, **options
+        )
+    raise ValueError(f"unknown evaluator {kind!r} (serial, process, dask)")

@@ -175,12 +175,10 @@ class ExperimentRun:
             )
             return False
         e = self.config.evaluator
-        evaluator = make_evaluator(
-            e.type,
-            workers=e.workers,
-            timeout=e.timeout,
-            **({"max_attempts": e.max_attempts} if e.type == "process" else {}),
-        )
+        options: dict[str, Any] = {"max_attempts": e.max_attempts}
+        if e.type == "dask":
+            options["address"] = e.address
+        evaluator = make_evaluator(e.type, workers=e.workers, timeout=e.timeout, **options)
         try:
             asyncio.run(self._run(evaluator))
         finally:
