@@ -17,7 +17,7 @@ WORLD = str(ROOT / "worlds" / "plane.world")
 
 def test_the_demo_experiment_file_is_valid() -> None:
     config = load_experiment(ROOT / "experiments" / "demo.yaml")
-    assert config.name == "demo" and config.population.size == 12
+    assert config.name == "demo" and config.population.size == 20
     assert config.database_url.endswith("output/demo/experiment.sqlite")
 
 

@@ -223,6 +223,7 @@ def make_evaluator(
     """``serial``, ``process`` or ``dask`` (``address=`` a scheduler; none: a local cluster)."""
     if kind == "serial":
         options.pop("max_attempts", None)
+        options.pop("address", None)
         return SerialEvaluator(**options)
     if kind == "process":
         return ProcessEvaluator(workers, timeout=timeout, **options)

@@ -106,12 +106,18 @@ class ExperimentRun:
     """An experiment being run (or resumed) from its configuration."""
 
     def __init__(
-        self, config: ExperimentConfig, *, report: Reporter = print, progress: bool = True
+        self,
+        config: ExperimentConfig,
+        *,
+        report: Reporter = print,
+        progress: bool = True,
+        evaluate_function: Any = None,
     ):
         self.config = config
         self.report = report
         self.progress = progress
         self.settings = replace(config.simulation, seed=config.seed)
+        self.evaluate_function = evaluate_function  # tests inject faulty evaluations here
         config.output_dir.mkdir(parents=True, exist_ok=True)
         self.store = ExperimentStore(
             config.database_url, config.name, seed=config.seed, config=config.to_dict()
@@ -121,8 +127,9 @@ class ExperimentRun:
         from ..evolution.pop_management.generational import generational_population_management
         from ..evolution.pop_management.steady_state import steady_state_population_management
         from ..evolution.population import PopulationConfig
-        from ..evolution.selection import multiple_selection, tournament_selection
+        from ..evolution.selection import fitness_key, multiple_selection, tournament_selection
         from ..genotype.direct_tree import (
+            DirectTreeCrossoverConfig,
             DirectTreeGenotypeConfig,
             direct_tree_crossover,
             direct_tree_mutation,
@@ -139,6 +146,10 @@ class ExperimentRun:
         def parent_selection(individuals: list[Any], rng: Any = None) -> list[Any]:
             return multiple_selection(individuals, 2, selection, rng=rng)
 
+        def best(individuals: list[Any], rng: Any = None) -> Any:
+            """Survivor selection: the fittest first (μ+λ keeps the best μ; ties by id)."""
+            return max(individuals, key=lambda i: (fitness_key(i), -i.id))
+
         management = (
             generational_population_management
             if c.population.management == "generational"
@@ -153,11 +164,11 @@ class ExperimentRun:
             mutation_operator=direct_tree_mutation,
             mutation_conf=genotype_conf,
             crossover_operator=crossover,
-            crossover_conf=c.population.crossover_probability,
+            crossover_conf=DirectTreeCrossoverConfig(c.population.crossover_probability),
             selection=selection,
             parent_selection=parent_selection,
             population_management=management,
-            population_management_selector=selection,
+            population_management_selector=best,
             evaluation_time=c.simulation.evaluation_time,
             grace_time=c.simulation.grace_time,
             experiment_name=c.name,
@@ -176,6 +187,8 @@ class ExperimentRun:
             return False
         e = self.config.evaluator
         options: dict[str, Any] = {"max_attempts": e.max_attempts}
+        if self.evaluate_function is not None:
+            options["function"] = self.evaluate_function
         if e.type == "dask":
             options["address"] = e.address
         evaluator = make_evaluator(e.type, workers=e.workers, timeout=e.timeout, **options)

@@ -119,6 +119,7 @@ class ExperimentStore:
         _Base.metadata.create_all(self.engine)
         self.name = name
         canonical = json.loads(json.dumps(config, sort_keys=True))
+        self.config = canonical
         with Session(self.engine) as session:
             row = session.scalars(select(ExperimentRow).where(ExperimentRow.name == name)).first()
             if row is None:

@@ -1,0 +1,7 @@
+"""``python -m pyrevolve.cli``: the ``revolve`` command."""
+
+import sys
+
+from . import main
+
+sys.exit(main())

@@ -1,0 +1,170 @@
+"""Whole experiments: μ+λ keeps its best, every individual is stored with its parents, the seed
+fixes the result for any evaluator, a killed run resumes to the same result, faults are retried."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+from faulty_robots import crash_or_hang
+
+from pyrevolve.experiment.config import parse_experiment
+from pyrevolve.experiment.report import open_store, write_report
+from pyrevolve.experiment.runner import ExperimentRun
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def experiment(
+    tmp: Path,
+    *,
+    evaluator: str = "serial",
+    workers: int | None = None,
+    generations: int = 3,
+    size: int = 6,
+    evaluation_time: float = 1.5,
+    name: str = "small",
+) -> dict:
+    return {
+        "name": name,
+        "seed": 11,
+        "output": str(tmp),
+        "genotype_config": {
+            "min_parts": 4,
+            "max_parts": 9,
+            "init_n_parts_mu": 6,
+            "init_n_parts_sigma": 2,
+            "mutation_p_mutate_oscillators": 0.8,
+            "mutation_p_duplicate_subtree": 0.2,
+        },
+        "population": {"size": size, "offspring": size, "generations": generations},
+        "simulation": {
+            "world": str(ROOT / "worlds" / "plane.world"),
+            "model_path": [str(ROOT / "models")],
+            "evaluation_time": evaluation_time,
+            "grace_time": 0.5,
+        },
+        "evaluator": {"type": evaluator, "workers": workers, "timeout": 60},
+    }
+
+
+def run(data: dict, **options: object) -> ExperimentRun:
+    runner = ExperimentRun(
+        parse_experiment(data), report=lambda line: None, progress=False, **options
+    )
+    runner.run()
+    return runner
+
+
+def contents(output: Path) -> list[tuple]:
+    store = open_store(output)
+    rows = [
+        (i.id, i.generation, i.genotype, i.parents, i.fitness, i.status)
+        for i in store.individuals()
+    ]
+    generations = [(g.number, tuple(g.members), g.best) for g in store.generations()]
+    store.close()
+    return [*rows, *generations]
+
+
+def test_steady_state_keeps_its_best_and_stores_everyone(tmp_path: Path) -> None:
+    run(experiment(tmp_path))
+    store = open_store(tmp_path)
+    generations = store.generations()
+    assert [g.number for g in generations] == [0, 1, 2]
+    best = [g.best for g in generations]
+    assert best == sorted(best)  # never worse from one generation to the next
+    individuals = store.individuals()
+    assert [i.id for i in individuals] == list(range(1, 19))  # 6 + 2 × 6, all stored
+    assert all(i.parents == () for i in individuals if i.generation == 0)
+    ids = {i.id for i in individuals}
+    assert all(i.parents and set(i.parents) <= ids for i in individuals if i.generation > 0)
+    assert store.finished
+    files = write_report(tmp_path, video=False)
+    assert files["fitness"].stat().st_size > 10_000 and files["best_yaml"].read_text().startswith(
+        "id:"
+    )
+
+
+def test_same_seed_same_experiment_serially_and_with_two_processes(tmp_path: Path) -> None:
+    run(experiment(tmp_path / "serial"))
+    run(experiment(tmp_path / "process", evaluator="process", workers=2))
+    assert contents(tmp_path / "serial") == contents(tmp_path / "process")
+
+
+def test_dask_gives_the_same_experiment(tmp_path: Path) -> None:
+    pytest.importorskip("dask.distributed")
+    run(experiment(tmp_path / "process", evaluator="process", workers=2, generations=2))
+    run(experiment(tmp_path / "dask", evaluator="dask", workers=2, generations=2))
+    assert contents(tmp_path / "process") == contents(tmp_path / "dask")
+
+
+def test_a_finished_experiment_says_so(tmp_path: Path) -> None:
+    data = experiment(tmp_path, generations=1, size=3)
+    run(data)
+    lines: list[str] = []
+    again = ExperimentRun(parse_experiment(data), report=lines.append, progress=False)
+    assert again.run() is False and "already finished" in lines[0]
+
+
+def test_killed_runs_resume_to_the_uninterrupted_result(tmp_path: Path) -> None:
+    reference, killed = tmp_path / "reference", tmp_path / "killed"
+    data = experiment(reference, evaluator="process", workers=2, generations=4, evaluation_time=4.0)
+    run(data)
+    data["output"] = str(killed)
+    path = tmp_path / "killed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
+    for stop_after in (3, 9, 16):  # individuals stored: in generation 0, 1 and 2
+        process = subprocess.Popen(
+            command,
+            cwd=ROOT,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            start_new_session=True,
+        )
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and process.poll() is None:
+            db = killed / "experiment.sqlite"
+            if db.exists() and _count(db) >= stop_after:
+                break
+            time.sleep(0.005)
+        os.killpg(process.pid, signal.SIGKILL)  # the runner and its workers, at once
+        process.wait()
+        store = open_store(killed)
+        assert not store.finished and len(store.individuals()) < 24  # really killed mid-run
+        store.close()
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert contents(killed) == contents(reference)
+
+
+def _count(db: Path) -> int:
+    import sqlite3
+
+    try:
+        with sqlite3.connect(db, timeout=0.1) as connection:
+            return connection.execute("select count(*) from individual").fetchone()[0]
+    except sqlite3.Error:
+        return 0
+
+
+def test_crashing_and_hanging_robots_are_recorded_as_failed_and_the_run_completes(
+    tmp_path: Path,
+) -> None:
+    data = experiment(tmp_path, evaluator="process", workers=2, generations=2, size=4)
+    data["evaluator"]["timeout"] = 3
+    runner = run(data, evaluate_function=crash_or_hang)
+    store = open_store(tmp_path)
+    status = {i.id: (i.status, i.message) for i in store.individuals()}
+    assert status[2][0] == "failed" and "died" in status[2][1] and "3 attempts" in status[2][1]
+    assert status[3][0] == "failed" and "longer than 3 s" in status[3][1]
+    assert all(s == "ok" for i, (s, _) in status.items() if i not in (2, 3))
+    assert store.finished and len(store.generations()) == 2
+    assert runner.store.finished
