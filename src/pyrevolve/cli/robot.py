@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 import argparse
-import contextlib
 import itertools
 import math
 import sys
-import warnings
 from collections import Counter
-from collections.abc import Iterator
 from pathlib import Path
 from types import SimpleNamespace
-from typing import TYPE_CHECKING, Any, TextIO
+from typing import TYPE_CHECKING, Any
 
 from ._common import (
     EXIT_ERROR,
@@ -25,7 +22,6 @@ from ._common import (
     fmt,
     non_negative_float,
     positive_float,
-    warning,
 )
 
 if TYPE_CHECKING:
@@ -209,32 +205,6 @@ def _robot_argument(parser: argparse.ArgumentParser) -> None:
 # --- shared -----------------------------------------------------------------------------------
 
 
-@contextlib.contextmanager
-def _robot_warnings_as_lines() -> Iterator[None]:
-    """Show RobotWarnings (unknown keys, brains that cannot run) as one ``warning:`` line."""
-    from ..errors import RobotWarning
-
-    with warnings.catch_warnings():
-        previous = warnings.showwarning
-
-        def show(
-            message: Warning | str,
-            category: type[Warning],
-            filename: str,
-            lineno: int,
-            file: TextIO | None = None,
-            line: str | None = None,
-        ) -> None:
-            if issubclass(category, RobotWarning):
-                warning(str(message))
-            else:
-                previous(message, category, filename, lineno, file, line)
-
-        warnings.showwarning = show
-        warnings.simplefilter("default", RobotWarning)
-        yield
-
-
 def load_robot(path: str) -> RevolveBot:
     """The robot in a YAML file; raises RevolveError (one line) for anything wrong with it."""
     from ..revolve_bot import RevolveBot
@@ -260,20 +230,19 @@ def run_check(args: argparse.Namespace) -> int:
     from ..SDF.math import Vector3
     from ..simulation.world import World
 
-    with _robot_warnings_as_lines():
-        robot = load_robot(args.robot)
-        model = robot.to_sdf_model(Vector3(0.0, 0.0, 0.25))
-        world = World()
-        try:
-            name = world.insert_model(model)
-            mass = world.total_mass(name)
-            m = world.model
-            compiled = (
-                f"{_plural(len(world.record(name).bodies), 'body', 'bodies')}, "
-                f"{_plural(m.njnt - 1, 'hinge joint')}, {_plural(m.nu, 'actuator')}"
-            )
-        finally:
-            world.close()
+    robot = load_robot(args.robot)
+    model = robot.to_sdf_model(Vector3(0.0, 0.0, 0.25))
+    world = World()
+    try:
+        name = world.insert_model(model)
+        mass = world.total_mass(name)
+        m = world.model
+        compiled = (
+            f"{_plural(len(world.record(name).bodies), 'body', 'bodies')}, "
+            f"{_plural(m.njnt - 1, 'hinge joint')}, {_plural(m.nu, 'actuator')}"
+        )
+    finally:
+        world.close()
 
     modules = list(robot.body.walk())
     print(f"robot '{robot.id}' ({args.robot})")
@@ -377,49 +346,48 @@ def run_simulate(args: argparse.Namespace) -> int:
             raise FileNotFoundError(2, "no such folder for the video", str(args.video.parent))
     world_name = args.world or (str(DEFAULT_WORLD) if DEFAULT_WORLD.is_file() else "default")
 
-    with _robot_warnings_as_lines():
-        robot = load_robot(args.robot)
-        model = robot.to_sdf_model(Vector3(0.0, 0.0, args.z), update_rate=args.update_rate)
-        world = build_world(world_name, [], args.model_path, args.timestep)
+    robot = load_robot(args.robot)
+    model = robot.to_sdf_model(Vector3(0.0, 0.0, args.z), update_rate=args.update_rate)
+    world = build_world(world_name, [], args.model_path, args.timestep)
+    try:
+        name = world.insert_model(model)
+        conf = SimpleNamespace(
+            evaluation_time=args.duration,
+            pose_update_frequency=POSE_SAMPLE_RATE,
+            warmup_time=0.0,
+        )
+        start = world.link_pose(name, "Core")
+        manager = RobotManager(conf, robot, start.position, world.time)
+        samples = [start.position]
+
+        def sample(w: Any) -> None:
+            pose = w.link_pose(name, "Core")
+            manager.update(w.time, pose)
+            samples.append(pose.position)
+
+        manager.update(world.time, start)
+        world.add_callback(sample, 1.0 / POSE_SAMPLE_RATE)
+        stop_video = None
+        if args.video is not None:
+            stop_video = world.record_video(args.video, fps=args.fps, width=640, height=480)
+        start_time = world.time
         try:
-            name = world.insert_model(model)
-            conf = SimpleNamespace(
-                evaluation_time=args.duration,
-                pose_update_frequency=POSE_SAMPLE_RATE,
-                warmup_time=0.0,
+            wall, interrupted = run_with_progress(
+                world, args.duration, realtime=args.realtime, quiet=args.quiet
             )
-            start = world.link_pose(name, "Core")
-            manager = RobotManager(conf, robot, start.position, world.time)
-            samples = [start.position]
-
-            def sample(w: Any) -> None:
-                pose = w.link_pose(name, "Core")
-                manager.update(w.time, pose)
-                samples.append(pose.position)
-
-            manager.update(world.time, start)
-            world.add_callback(sample, 1.0 / POSE_SAMPLE_RATE)
-            stop_video = None
-            if args.video is not None:
-                stop_video = world.record_video(args.video, fps=args.fps, width=640, height=480)
-            start_time = world.time
-            try:
-                wall, interrupted = run_with_progress(
-                    world, args.duration, realtime=args.realtime, quiet=args.quiet
-                )
-            finally:
-                if stop_video is not None:
-                    frames = stop_video()
-                    print(
-                        f"video: {args.video} ({frames} frames at {args.fps:g} fps)",
-                        file=sys.stderr,
-                    )
-            simulated = world.time - start_time
-            end = world.link_pose(name, "Core")
-            stable = world.stable
-            events = len(world.instabilities)
         finally:
-            world.close()
+            if stop_video is not None:
+                frames = stop_video()
+                print(
+                    f"video: {args.video} ({frames} frames at {args.fps:g} fps)",
+                    file=sys.stderr,
+                )
+        simulated = world.time - start_time
+        end = world.link_pose(name, "Core")
+        stable = world.stable
+        events = len(world.instabilities)
+    finally:
+        world.close()
 
     print(
         f"robot '{robot.id}' in {world_name}: simulated {simulated:.3f} s in {wall:.3f} s "
@@ -463,18 +431,17 @@ def run_export(args: argparse.Namespace) -> int:
         if target is not None and not target.parent.is_dir():
             raise FileNotFoundError(2, "no such folder for the output", str(target.parent))
 
-    with _robot_warnings_as_lines():
-        robot = load_robot(args.robot)
-        if args.to == "png":
-            if not _render(robot.render2d, out, "body"):
-                return EXIT_ERROR
-        else:
-            robot.save_file(out, args.to)
-        print(f"wrote {out} ({args.to})")
-        if brain_out is not None:
-            if not _render(robot.render_brain, brain_out, "brain"):
-                return EXIT_ERROR
-            print(f"wrote {brain_out} (brain png)")
+    robot = load_robot(args.robot)
+    if args.to == "png":
+        if not _render(robot.render2d, out, "body"):
+            return EXIT_ERROR
+    else:
+        robot.save_file(out, args.to)
+    print(f"wrote {out} ({args.to})")
+    if brain_out is not None:
+        if not _render(robot.render_brain, brain_out, "brain"):
+            return EXIT_ERROR
+        print(f"wrote {brain_out} (brain png)")
     return EXIT_OK
 
 

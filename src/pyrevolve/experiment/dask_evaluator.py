@@ -15,16 +15,9 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from .evaluation import Evaluation, SimulationSettings, evaluate
-from .evaluators import EvaluateFunction, Evaluator
+from .evaluators import EvaluateFunction, Evaluator, safe_evaluate
 
 __all__ = ["DaskEvaluator"]
-
-
-def _safe(function: EvaluateFunction, job: str, settings: SimulationSettings) -> Evaluation:
-    try:
-        return function(job, settings)
-    except Exception as exc:
-        return Evaluation(None, "failed", message=f"{type(exc).__name__}: {exc}")
 
 
 class DaskEvaluator(Evaluator):
@@ -67,7 +60,8 @@ class DaskEvaluator(Evaluator):
         from dask.distributed import as_completed
 
         futures = [
-            self.client.submit(_safe, self.function, job, settings, pure=False) for job in jobs
+            self.client.submit(safe_evaluate, self.function, job, settings, pure=False)
+            for job in jobs
         ]
         index = {f.key: i for i, f in enumerate(futures)}
         results: list[Evaluation | None] = [None] * len(jobs)

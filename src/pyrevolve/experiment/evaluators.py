@@ -27,6 +27,15 @@ __all__ = ["Evaluator", "ProcessEvaluator", "SerialEvaluator", "make_evaluator"]
 EvaluateFunction = Callable[[str, SimulationSettings], Evaluation]
 
 
+def safe_evaluate(function: EvaluateFunction, job: str, settings: SimulationSettings) -> Evaluation:
+    """``function(job, settings)``, with an exception turned into a failed evaluation: one
+    broken robot must not stop an experiment."""
+    try:
+        return function(job, settings)
+    except Exception as exc:  # a broken robot is a failed evaluation, not a failed experiment
+        return Evaluation(None, "failed", message=f"{type(exc).__name__}: {exc}")
+
+
 class Evaluator:
     """Base: ``evaluate_many(jobs, settings) -> evaluations`` (same order)."""
 
@@ -62,10 +71,7 @@ class SerialEvaluator(Evaluator):
     ) -> list[Evaluation]:
         results = []
         for index, job in enumerate(jobs):
-            try:
-                result = self.function(job, settings)
-            except Exception as exc:
-                result = Evaluation(None, "failed", message=f"{type(exc).__name__}: {exc}")
+            result = safe_evaluate(self.function, job, settings)
             results.append(result)
             if progress is not None:
                 progress(index, result)
@@ -82,11 +88,7 @@ def _worker_main(connection: Connection, function: EvaluateFunction) -> None:
         if message is None:
             return
         job, settings = message
-        try:
-            result = function(job, settings)
-        except Exception as exc:
-            result = Evaluation(None, "failed", message=f"{type(exc).__name__}: {exc}")
-        connection.send(result)
+        connection.send(safe_evaluate(function, job, settings))
 
 
 @dataclass
