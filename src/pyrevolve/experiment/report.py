@@ -138,7 +138,8 @@ def _walk_video(robot: Any, config: dict[str, Any], path: Path, seconds: float) 
     z = float(simulation.get("z_start", 0.03)) - float(analyze(robot).bounding_box.min.z)
     name = world.insert_model(robot.to_sdf_model(Vector3(0, 0, z)))
     camera = mujoco.MjvCamera()
-    camera.distance, camera.elevation, camera.azimuth = 1.2, -30.0, 135.0
+    extent = float(analyze(robot).bounding_box.size.norm())
+    camera.distance, camera.elevation, camera.azimuth = max(0.5, 2.2 * extent), -30.0, 135.0
 
     def follow(w: World) -> None:
         camera.lookat[:] = w.model_pose(name).position.to_array()

@@ -571,6 +571,8 @@ class _Builder:
         rgba = list(_visual_rgba(visual.material))
         rgba[3] *= 1.0 - visual.transparency
         geom.rgba = rgba
+        if isinstance(visual.geometry, E.Plane) and not _has_colour(visual.material):
+            geom.material = _ground_material(self.spec)  # a checker shows motion in videos
 
     def _add_shape(
         self,
@@ -786,6 +788,32 @@ def _balanced_inertia(inertia: E.Inertia) -> tuple[list[float], str | None]:
     t = axes @ np.diag(fixed) @ axes.T
     note = f"largest principal moment {moments[2]:.6g} lowered to {fixed[2]:.6g}"
     return [t[0, 0], t[1, 1], t[2, 2], t[0, 1], t[0, 2], t[1, 2]], note
+
+
+GROUND_MATERIAL = "__revolve_ground"
+
+
+def _has_colour(material: E.Material | None) -> bool:
+    return material is not None and any(
+        tuple(c[:3]) != (0.0, 0.0, 0.0) for c in (material.diffuse, material.ambient)
+    )
+
+
+def _ground_material(spec: mujoco.MjSpec) -> str:
+    """A grey checker (12.5 cm squares) for ground planes that give no colour of their own."""
+    if spec.material(GROUND_MATERIAL) is None:
+        spec.add_texture(
+            name=f"{GROUND_MATERIAL}_checker",
+            type=mujoco.mjtTexture.mjTEXTURE_2D,
+            builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+            width=256,
+            height=256,
+            rgb1=[0.62, 0.62, 0.62],
+            rgb2=[0.5, 0.5, 0.5],
+        )
+        material = spec.add_material(name=GROUND_MATERIAL, texrepeat=[4.0, 4.0], texuniform=True)
+        material.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = f"{GROUND_MATERIAL}_checker"
+    return GROUND_MATERIAL
 
 
 def _visual_rgba(material: E.Material | None) -> tuple[float, float, float, float]:
