@@ -168,3 +168,21 @@ def test_crashing_and_hanging_robots_are_recorded_as_failed_and_the_run_complete
     assert all(s == "ok" for i, (s, _) in status.items() if i not in (2, 3))
     assert store.finished and len(store.generations()) == 2
     assert runner.store.finished
+
+
+def test_plasticoding_experiments_run_and_are_reproducible(tmp_path: Path) -> None:
+    def plasticoding(out: Path, evaluator: str) -> dict:
+        data = experiment(out, evaluator=evaluator, workers=2, generations=2, size=4)
+        data["genotype"] = "plasticoding"
+        data["genotype_config"] = {"max_structural_modules": 15, "i_iterations": 2}
+        return data
+
+    run(plasticoding(tmp_path / "serial", "serial"))
+    run(plasticoding(tmp_path / "process", "process"))
+    assert contents(tmp_path / "serial") == contents(tmp_path / "process")
+    store = open_store(tmp_path / "serial")
+    # Revolve's grammar text: one line per letter, the core's rule among them
+    assert all(
+        any(line.split()[0] == "C" for line in i.genotype.splitlines()) for i in store.individuals()
+    )
+    assert len(store.generations()) == 2

@@ -19,7 +19,7 @@ from .evaluation import SimulationSettings
 
 __all__ = ["ExperimentConfig", "load_experiment"]
 
-GENOTYPES = ("direct_tree",)
+GENOTYPES = ("direct_tree", "plasticoding")
 MANAGEMENT = ("steady_state", "generational")
 EVALUATORS = ("serial", "process", "dask")
 
@@ -36,6 +36,7 @@ class PopulationSection:
     tournament_size: int = 2
     management: str = "steady_state"
     crossover_probability: float = 0.8
+    mutation_probability: float = 0.8  # plasticoding (direct_tree has per-operator chances)
 
 
 @dataclass(frozen=True)
@@ -198,6 +199,19 @@ def _validate(config: ExperimentConfig) -> None:
         fitness.get(s.fitness)
     except RevolveError as exc:
         raise ExperimentError(f"simulation.fitness: {exc}") from None
+    if not 0.0 <= p.mutation_probability <= 1.0:
+        raise ExperimentError(
+            f"population.mutation_probability: must be in [0, 1], got {p.mutation_probability}"
+        )
+    from .genotypes import genotype_operators
+
+    genotype_operators(
+        config.genotype,
+        config.genotype_config,
+        seed=config.seed,
+        crossover_probability=p.crossover_probability,
+        mutation_probability=p.mutation_probability,
+    )  # checks genotype_config
     if not Path(s.world).is_file():
         raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
 

@@ -19,6 +19,7 @@ from ..evolution.measures import BehaviouralMeasurements
 from .config import ExperimentConfig
 from .evaluation import Evaluation, SimulationSettings
 from .evaluators import Evaluator, make_evaluator
+from .genotypes import genotype_operators
 from .storage import ExperimentStore, StoredIndividual
 
 __all__ = ["ExperimentRun", "run_experiment"]
@@ -118,6 +119,13 @@ class ExperimentRun:
         self.progress = progress
         self.settings = replace(config.simulation, seed=config.seed)
         self.evaluate_function = evaluate_function  # tests inject faulty evaluations here
+        self.operators = genotype_operators(
+            config.genotype,
+            config.genotype_config,
+            seed=config.seed,
+            crossover_probability=config.population.crossover_probability,
+            mutation_probability=config.population.mutation_probability,
+        )
         config.output_dir.mkdir(parents=True, exist_ok=True)
         self.store = ExperimentStore(
             config.database_url, config.name, seed=config.seed, config=config.to_dict()
@@ -128,17 +136,10 @@ class ExperimentRun:
         from ..evolution.pop_management.steady_state import steady_state_population_management
         from ..evolution.population import PopulationConfig
         from ..evolution.selection import fitness_key, multiple_selection, tournament_selection
-        from ..genotype.direct_tree import (
-            DirectTreeCrossoverConfig,
-            DirectTreeGenotypeConfig,
-            direct_tree_crossover,
-            direct_tree_mutation,
-            random_tree,
-        )
 
         c = self.config
         k = c.population.tournament_size
-        genotype_conf = DirectTreeGenotypeConfig(**{**c.genotype_config, "seed": c.seed})
+        ops = self.operators
 
         def selection(individuals: list[Any], rng: Any = None) -> Any:
             return tournament_selection(individuals, k, rng=rng)
@@ -155,16 +156,15 @@ class ExperimentRun:
             if c.population.management == "generational"
             else steady_state_population_management
         )
-        crossover = direct_tree_crossover if c.population.crossover_probability > 0 else None
         return PopulationConfig(
             population_size=c.population.size,
-            genotype_constructor=random_tree,
-            genotype_conf=genotype_conf,
+            genotype_constructor=ops.constructor,
+            genotype_conf=ops.conf,
             fitness_function=fitness_functions.get(c.simulation.fitness),
-            mutation_operator=direct_tree_mutation,
-            mutation_conf=genotype_conf,
-            crossover_operator=crossover,
-            crossover_conf=DirectTreeCrossoverConfig(c.population.crossover_probability),
+            mutation_operator=ops.mutation,
+            mutation_conf=ops.mutation_conf,
+            crossover_operator=ops.crossover if c.population.crossover_probability > 0 else None,
+            crossover_conf=ops.crossover_conf,
             selection=selection,
             parent_selection=parent_selection,
             population_management=management,
@@ -202,7 +202,6 @@ class ExperimentRun:
     async def _run(self, evaluator: Evaluator) -> None:
         from ..evolution.individual import Individual
         from ..evolution.population import Population
-        from ..genotype.direct_tree import DirectTreeGenotype
 
         c = self.config
         counter = _Progress(self, c.population.size)
@@ -215,7 +214,7 @@ class ExperimentRun:
             individuals = []
             for member in last.members:
                 stored = self.store.individual(member)
-                individual = Individual(DirectTreeGenotype.from_text(stored.genotype, member))
+                individual = Individual(self.operators.from_text(stored.genotype, member))
                 individual.fitness = stored.fitness
                 individual.parents = list(stored.parents)
                 individual.develop()
