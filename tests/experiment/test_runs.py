@@ -186,3 +186,15 @@ def test_plasticoding_experiments_run_and_are_reproducible(tmp_path: Path) -> No
         any(line.split()[0] == "C" for line in i.genotype.splitlines()) for i in store.individuals()
     )
     assert len(store.generations()) == 2
+
+
+def test_learning_records_the_learned_fitness_and_weights(tmp_path: Path) -> None:
+    data = experiment(tmp_path, generations=1, size=3, evaluation_time=2.0)
+    data["learning"] = {"type": "cmaes", "budget": 8, "popsize": 4}
+    run(data)
+    store = open_store(tmp_path)
+    learned = [i for i in store.individuals() if "learned over" in i.message]
+    assert learned, [i.message for i in store.individuals()]
+    for individual in learned:
+        initial = float(individual.message.split("fitness ")[1].split(" ->")[0])
+        assert individual.fitness >= initial  # learning keeps the best, the initial included

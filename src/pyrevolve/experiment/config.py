@@ -16,6 +16,7 @@ import yaml
 
 from ..errors import RevolveError
 from .evaluation import SimulationSettings
+from .learning import LearningSettings
 
 __all__ = ["ExperimentConfig", "load_experiment"]
 
@@ -59,6 +60,7 @@ class ExperimentConfig:
     population: PopulationSection = field(default_factory=PopulationSection)
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
     evaluator: EvaluatorSection = field(default_factory=EvaluatorSection)
+    learning: LearningSettings = field(default_factory=LearningSettings)
     source: str = ""  # the file it was read from
 
     @property
@@ -199,6 +201,11 @@ def _validate(config: ExperimentConfig) -> None:
         fitness.get(s.fitness)
     except RevolveError as exc:
         raise ExperimentError(f"simulation.fitness: {exc}") from None
+    learning = config.learning
+    if learning.type not in ("none", "cmaes"):
+        raise ExperimentError(f"learning.type: unknown {learning.type!r} (none, cmaes)")
+    if learning.budget < 1 or not learning.sigma > 0:
+        raise ExperimentError("learning: budget must be at least 1 and sigma positive")
     if not 0.0 <= p.mutation_probability <= 1.0:
         raise ExperimentError(
             f"population.mutation_probability: must be in [0, 1], got {p.mutation_probability}"
@@ -251,6 +258,7 @@ def parse_experiment(data: Mapping[str, Any], source: str = "") -> ExperimentCon
     values["population"] = _section(PopulationSection, data.get("population"), "population")
     values["simulation"] = _section(SimulationSettings, data.get("simulation"), "simulation")
     values["evaluator"] = _section(EvaluatorSection, data.get("evaluator"), "evaluator")
+    values["learning"] = _section(LearningSettings, data.get("learning"), "learning")
     config = ExperimentConfig(**values)
     _validate(config)
     return config

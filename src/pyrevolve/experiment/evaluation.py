@@ -54,6 +54,7 @@ class Evaluation:
     final_position: tuple[float, float, float] | None = None
     seconds: float = 0.0  # wall-clock time of the evaluation
     message: str = ""
+    phenotype: str | None = None  # the robot as evaluated, if it differs (learned weights)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

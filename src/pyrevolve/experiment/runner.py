@@ -9,6 +9,7 @@ command again therefore continues where it stopped and ends with the same experi
 from __future__ import annotations
 
 import asyncio
+import functools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
@@ -70,7 +71,7 @@ class StoredEvaluator:
                 id=individual.id,
                 generation=self.generation,
                 genotype=individual.genotype.to_text(),
-                phenotype=jobs[k],
+                phenotype=evaluation.phenotype or jobs[k],
                 parents=tuple(_parent_ids(individual)),
                 fitness=evaluation.fitness,
                 status=evaluation.status,
@@ -189,6 +190,8 @@ class ExperimentRun:
         options: dict[str, Any] = {"max_attempts": e.max_attempts}
         if self.evaluate_function is not None:
             options["function"] = self.evaluate_function
+        elif self.config.learning.type != "none":
+            options["function"] = functools.partial(_learn, learning=self.config.learning)
         if e.type == "dask":
             options["address"] = e.address
         evaluator = make_evaluator(e.type, workers=e.workers, timeout=e.timeout, **options)
@@ -253,6 +256,12 @@ class ExperimentRun:
             f"{counter.evaluated} evaluated ({rate:.1f}/s), {counter.reused} resumed, "
             f"{counter.failed} failed, {counter.rejected} rejected"
         )
+
+
+def _learn(job: str, settings: SimulationSettings, learning: Any) -> Evaluation:
+    from .learning import learn_and_evaluate
+
+    return learn_and_evaluate(job, settings, learning)
 
 
 class _Progress:

@@ -1,0 +1,61 @@
+"""CMA-ES learning of CPG weights: the batched evaluation equals the one-at-a-time one."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from pyrevolve.experiment.evaluation import SimulationSettings, evaluate
+from pyrevolve.experiment.learning import evaluate_weights_batch, learn_cpg_weights
+from pyrevolve.revolve_bot.modules import RobotError
+
+REPO = Path(__file__).resolve().parents[2]
+SPIDER = (REPO / "experiments/examples/yaml/spider.yaml").read_text()
+SETTINGS = SimulationSettings(
+    world=str(REPO / "worlds/plane.world"), model_path=(str(REPO / "models"),), evaluation_time=5
+)
+
+
+def _spider_weights() -> list[float]:
+    return [float(w) for w in yaml.safe_load(SPIDER)["brain"]["controller"]["weights"]]
+
+
+def test_batch_equals_one_at_a_time_and_evaluate() -> None:
+    n = len(_spider_weights())
+    weight_sets = np.random.default_rng(7).uniform(0.0, 1.0, (4, n)).tolist()
+    batched = evaluate_weights_batch(SPIDER, SETTINGS, weight_sets, nthread=2)
+    single = evaluate_weights_batch(SPIDER, SETTINGS, weight_sets, batch=False)
+    assert all(v is not None for v in batched)
+    assert batched == single  # bitwise
+    assert len(set(batched)) == 4  # the weights matter
+    # and both are what `evaluate` gives for the robot file's own weights
+    (own,) = evaluate_weights_batch(SPIDER, SETTINGS, [_spider_weights()])
+    assert own == evaluate(SPIDER, SETTINGS).fitness
+
+
+def test_learning_improves_and_is_deterministic() -> None:
+    first = learn_cpg_weights(SPIDER, SETTINGS, budget=40, popsize=8, seed=3, nthread=2)
+    assert first.initial_fitness == evaluate(SPIDER, SETTINGS).fitness
+    assert first.evaluations == 41  # 5 generations of 8, plus the initial weights
+    assert len(first.history) == 5
+    assert first.best_fitness is not None and first.initial_fitness is not None
+    assert first.best_fitness >= first.initial_fitness
+    assert first.history == sorted(first.history)  # best so far never drops
+    assert all(0.0 <= w <= 1.0 for w in first.best_weights)
+    (check,) = evaluate_weights_batch(SPIDER, SETTINGS, [first.best_weights])
+    assert check == first.best_fitness
+    again = learn_cpg_weights(SPIDER, SETTINGS, budget=40, popsize=8, seed=3, nthread=1)
+    assert again.best_weights == first.best_weights
+    assert again.history == first.history
+
+
+def test_robot_without_cpg_brain_is_an_error() -> None:
+    data = yaml.safe_load(SPIDER)
+    del data["brain"]
+    with pytest.raises(RobotError, match="needs a 'cpg' brain"):
+        learn_cpg_weights(yaml.safe_dump(data), SETTINGS, budget=8)
+    with pytest.raises(RobotError, match="needs a 'cpg' brain"):
+        evaluate_weights_batch(yaml.safe_dump(data), SETTINGS, [[0.5] * 18])
