@@ -15,7 +15,7 @@ from typing import Any
 import pytest
 from sqlalchemy import delete
 from sqlalchemy.orm import Session
-from test_export import run_tiny
+from test_experiment_export import run_tiny
 
 from pyrevolve.cli import main
 from pyrevolve.experiment.storage import (
