@@ -198,3 +198,64 @@ def test_learning_records_the_learned_fitness_and_weights(tmp_path: Path) -> Non
     for individual in learned:
         initial = float(individual.message.split("fitness ")[1].split(" ->")[0])
         assert individual.fitness >= initial  # learning keeps the best, the initial included
+
+
+KILL_IN_COMMIT = """
+import os, sys, time
+from sqlalchemy.orm import Session
+marker, count = sys.argv[1], int(sys.argv[2])
+original = Session.commit
+calls = []
+def slow_commit(self):
+    calls.append(1)
+    if len(calls) == count:  # inside this write: tell the test, then wait to be killed
+        self.flush()
+        open(marker, "w").close()
+        time.sleep(60)
+    return original(self)
+Session.commit = slow_commit
+from pyrevolve.cli import main
+sys.exit(main(sys.argv[3:]))
+"""
+
+
+def test_a_run_killed_during_a_database_write_resumes_to_the_same_result(tmp_path: Path) -> None:
+    reference, killed = tmp_path / "reference", tmp_path / "killed"
+    data = experiment(reference, evaluator="serial", generations=3, size=4, evaluation_time=1.0)
+    run(data)
+    data["output"] = str(killed)
+    path = tmp_path / "killed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    marker = tmp_path / "in_commit"
+    # commits: the experiment row, individuals 1-4, generation 0; no. 7 writes individual 5
+    process = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            KILL_IN_COMMIT,
+            str(marker),
+            "7",
+            "evolve",
+            str(path),
+            "-q",
+            "--no-report",
+        ],
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    deadline = time.monotonic() + 120
+    while not marker.exists() and time.monotonic() < deadline and process.poll() is None:
+        time.sleep(0.01)
+    assert marker.exists(), "the run never reached the write"
+    os.killpg(process.pid, signal.SIGKILL)  # mid-transaction: the row was flushed, not committed
+    process.wait()
+    store = open_store(killed)
+    # the half-written row of individual 5 is not there; the four before it are
+    assert [i.id for i in store.individuals()] == [1, 2, 3, 4] and not store.finished
+    store.close()
+    command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "-q", "--no-report"]
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert contents(killed) == contents(reference)
