@@ -84,25 +84,60 @@ def compiled(robot_yaml: str) -> World:
 
 
 class BareRollout:
-    """The robots' compiled models stepped by ``mujoco.rollout`` (no controller, no sampling)."""
+    """The robots' compiled models stepped by ``mujoco.rollout``, replaying the very controls
+    their brains produced in a real evaluation (so the same walking physics, without our
+    controller, sampling or model building). The replay is checked to end where the
+    evaluation ended."""
 
     def __init__(self, jobs: list[str], threads: int = 2):
-        worlds = [compiled(job) for job in jobs]
-        self.models = [w.model for w in worlds]
-        self.nstep = round((SETTINGS.grace_time + SETTINGS.evaluation_time) / worlds[0].timestep)
-        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
-        states = []
-        for world in worlds:
-            state = np.empty(mujoco.mj_stateSize(world.model, spec))
-            mujoco.mj_getState(world.model, world.data, state, spec)
+        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS  # what rollout takes (no warm start yet here)
+        self.models, states, controls, finals = [], [], [], []
+        seconds = SETTINGS.grace_time + SETTINGS.evaluation_time
+        for job in jobs:
+            world = compiled(job)
+            model = world.model
+            self.nstep = round(seconds / model.opt.timestep)
+            state = np.empty(mujoco.mj_stateSize(model, spec))
+            mujoco.mj_getState(model, world.data, state, spec)
+            ticks: list[tuple[int, np.ndarray]] = []
+
+            def record(w: World, ticks: list[tuple[int, np.ndarray]] = ticks) -> None:
+                ticks.append((round(w.time / w.timestep), w.data.ctrl.copy()))
+
+            # registered after the controller's own tick, so it sees the new ctrl
+            world.add_callback(record, 1.0 / SETTINGS.controller_update_rate)
+            world.run_for(seconds)
+            control = np.zeros((self.nstep, model.nu))
+            for step, ctrl in ticks:
+                control[step:] = ctrl
+            self.models.append(model)
             states.append(state)
+            controls.append(control)
+            finals.append(world.data.qpos.copy())
         self.initial = np.array(states)
+        self.control = np.array(controls)
+        self.finals = finals
         self.datas = [mujoco.MjData(self.models[0]) for _ in range(threads)]
 
     def run(self) -> float:
         start = time.perf_counter()
-        rollout.rollout(self.models, self.datas, self.initial, nstep=self.nstep)
-        return time.perf_counter() - start
+        state, _ = rollout.rollout(
+            self.models, self.datas, self.initial, self.control, nstep=self.nstep
+        )
+        wall = time.perf_counter() - start
+        self.last_state = state
+        return wall
+
+    def replays_exactly(self) -> bool:
+        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+        data = mujoco.MjData(self.models[0])
+        for model, final, state in zip(
+            self.models, self.finals, self.last_state[:, -1], strict=True
+        ):
+            mujoco.mj_setState(model, data, state, spec)
+            if not np.array_equal(data.qpos, final):
+                return False
+        return True
 
 
 def timed(evaluator: ProcessEvaluator, jobs: list[str]) -> tuple[float, list[float]]:
@@ -145,8 +180,9 @@ def throughput() -> float:
     for key, label in (("1", "ProcessEvaluator(1)"), ("2", "ProcessEvaluator(2)")):
         print(f"  {label}: {', '.join(f'{r:.2f}' for r in rates[key])} evaluations/s")
     print(
-        f"  mujoco.rollout, 2 threads, zero control: "
-        f"{', '.join(f'{r:.2f}' for r in rates['bare'])} robots/s"
+        f"  mujoco.rollout, 2 threads, replaying each robot's own controls: "
+        f"{', '.join(f'{r:.2f}' for r in rates['bare'])} robots/s "
+        f"(replay ends bitwise where the evaluation ended: {bare.replays_exactly()})"
     )
     print(
         f"  scaling efficiency rate2/(2·rate1): median {100 * statistics.median(scaling):.1f} % "
