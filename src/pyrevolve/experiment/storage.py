@@ -23,6 +23,7 @@ from sqlalchemy import (
     Text,
     UniqueConstraint,
     create_engine,
+    event,
     select,
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
@@ -110,12 +111,23 @@ def _stored(row: IndividualRow) -> StoredIndividual:
     )
 
 
+def _sqlite_pragmas(connection: Any, _record: Any) -> None:
+    """Write-ahead logging with normal syncs: a commit survives the process being killed (the
+    case resume handles) without waiting for the disk on every row."""
+    cursor = connection.cursor()
+    cursor.execute("PRAGMA journal_mode=WAL")
+    cursor.execute("PRAGMA synchronous=NORMAL")
+    cursor.close()
+
+
 class ExperimentStore:
     """One experiment in a database (created on first use, found again on resume)."""
 
     def __init__(self, url: str, name: str, *, seed: int, config: dict[str, Any]):
         self.url = url
         self.engine = create_engine(url)
+        if self.engine.dialect.name == "sqlite":
+            event.listen(self.engine, "connect", _sqlite_pragmas)
         _Base.metadata.create_all(self.engine)
         self.name = name
         canonical = json.loads(json.dumps(config, sort_keys=True))
