@@ -85,9 +85,11 @@ def test_revolve_layout_matches_the_database(experiment_dir: Path, tmp_path: Pat
     failed = {i.id for i in individuals if i.status == "failed"}
     assert {int(p.stem) for p in (data / "failed_eval_robots").glob("*.yaml")} == failed
     for generation in generations:
-        images = sorted((dest / f"selectedpop_{generation.number}").glob("body_*.png"))
-        assert {int(p.stem.removeprefix("body_")) for p in images} == set(generation.members)
-        assert all(p.read_bytes().startswith(b"\x89PNG") for p in images)
+        folder = dest / f"selectedpop_{generation.number}"
+        for kind in ("body", "brain"):
+            images = sorted(folder.glob(f"{kind}_*.png"))
+            assert {int(p.stem.removeprefix(f"{kind}_")) for p in images} == set(generation.members)
+            assert all(p.read_bytes().startswith(b"\x89PNG") for p in images)
 
 
 def test_no_images_and_the_default_destination(experiment_dir: Path, tmp_path: Path) -> None:

@@ -9,7 +9,8 @@ __all__ = ["add_parser", "run"]
 
 EPILOG = """\
 revolve: DEST/data_fullevolution/{fitness.csv, phenotypes/, genotypes/, descriptors/,
-failed_eval_robots/} and DEST/selectedpop_{gen}/body_{id}.png (default DEST: OUTPUT_DIR/revolve)
+failed_eval_robots/} and DEST/selectedpop_{gen}/{body,brain}_{id}.png
+(default DEST: OUTPUT_DIR/revolve)
 csv: one row per individual (default DEST: OUTPUT_DIR/individuals.csv)"""
 
 
@@ -34,7 +35,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     parser.add_argument("-o", "--dest", default=None, metavar="DEST", help="where to write")
     parser.add_argument(
-        "--no-images", action="store_true", help="revolve format: skip the body PNGs"
+        "--no-images", action="store_true", help="revolve format: skip the body and brain PNGs"
     )
     parser.set_defaults(run=run)
     return parser

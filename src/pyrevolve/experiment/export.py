@@ -8,7 +8,7 @@
     DEST/data_fullevolution/descriptors/phenotype_measurements_{id}.txt   key value lines
     DEST/data_fullevolution/descriptors/behavioural/behavior_desc_{id}.txt  key value lines
     DEST/data_fullevolution/failed_eval_robots/               genotype + phenotype of failed ones
-    DEST/selectedpop_{gen}/body_{id}.png                      one per survivor of generation gen
+    DEST/selectedpop_{gen}/body_{id}.png, brain_{id}.png      per survivor of generation gen
 
 ``csv`` format: one row per individual with its id, generation, parents, fitness, status,
 timing, flattened behaviour (``displacement.x``) and morphology, and ``survived_generations``.
@@ -123,27 +123,35 @@ def export_revolve(store: ExperimentStore, dest: str | Path, *, images: bool = T
             (folders["failed"] / f"{ind.id}.yaml").write_text(ind.phenotype)
             (folders["failed"] / f"{ind.id}.txt").write_text(f"{ind.message}\n")
     by_id = {i.id: i for i in individuals}
-    rendered: dict[int, Path] = {}
+    rendered: dict[int, Path] = {}  # member id -> the folder its pictures were first drawn in
     for generation in store.generations():
         folder = root / f"selectedpop_{generation.number}"
         folder.mkdir(exist_ok=True)
-        if images:
-            for member in generation.members:
-                path = folder / f"body_{member}.png"
-                if member in rendered:  # drawn once, copied for later generations
-                    shutil.copyfile(rendered[member], path)
-                elif member in by_id:
-                    _render_body(by_id[member], path)
-                    rendered[member] = path
+        if not images:
+            continue
+        for member in generation.members:
+            if member in rendered:  # drawn once, copied for later generations
+                for name in _picture_names(member):
+                    shutil.copyfile(rendered[member] / name, folder / name)
+            elif member in by_id:
+                _render_pictures(by_id[member], folder)
+                rendered[member] = folder
     return root
 
 
-def _render_body(individual: StoredIndividual, path: Path) -> None:
+def _picture_names(member: int) -> tuple[str, str]:
+    return f"body_{member}.png", f"brain_{member}.png"
+
+
+def _render_pictures(individual: StoredIndividual, folder: Path) -> None:
+    """Draw the body and the brain of a stored individual, as Revolve's selectedpop folders hold."""
     from ..revolve_bot import RevolveBot
 
     robot = RevolveBot()
     robot.load_yaml(individual.phenotype)
-    robot.render2d(path)
+    body, brain = _picture_names(individual.id)
+    robot.render2d(folder / body)
+    robot.render_brain(folder / brain)
 
 
 def _columns(rows: Iterable[dict[str, Any]]) -> list[str]:
