@@ -11,6 +11,7 @@ the number of workers.
 
 from __future__ import annotations
 
+import abc
 import contextlib
 import multiprocessing
 import os
@@ -36,18 +37,19 @@ def safe_evaluate(function: EvaluateFunction, job: str, settings: SimulationSett
         return Evaluation(None, "failed", message=f"{type(exc).__name__}: {exc}")
 
 
-class Evaluator:
+class Evaluator(abc.ABC):
     """Base: ``evaluate_many(jobs, settings) -> evaluations`` (same order)."""
 
+    @abc.abstractmethod
     def evaluate_many(
         self,
         jobs: Sequence[str],
         settings: SimulationSettings,
         progress: Callable[[int, Evaluation], None] | None = None,
     ) -> list[Evaluation]:
-        raise NotImplementedError
+        """Evaluate every job; ``progress(index, evaluation)`` is called as each finishes."""
 
-    def close(self) -> None:
+    def close(self) -> None:  # noqa: B027 (a no-op by default: not every evaluator has workers)
         """Stop any workers."""
 
     def __enter__(self) -> Evaluator:

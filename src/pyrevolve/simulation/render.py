@@ -14,6 +14,7 @@ Facts this module is built on (see shared/reference/mujoco.md §4):
 
 from __future__ import annotations
 
+import abc
 import atexit
 import contextlib
 import math
@@ -58,11 +59,12 @@ _probe_error: str | None = None
 _Self = TypeVar("_Self", bound="ClosesOnExit")
 
 
-class ClosesOnExit:
+class ClosesOnExit(abc.ABC):
     """``with obj:`` closes ``obj`` on exit (renderers, recorders, viewers)."""
 
+    @abc.abstractmethod
     def close(self) -> None:
-        raise NotImplementedError
+        """Release what the object holds."""
 
     def __enter__(self: _Self) -> _Self:
         return self

@@ -7,6 +7,7 @@ simulation runs it through `pyrevolve.revolve_bot.controllers`, which reads the 
 
 from __future__ import annotations
 
+import abc
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
@@ -59,7 +60,12 @@ def clean_value(value: Any) -> Any:
     return int(number) if number.is_integer() and "." not in text and "e" not in low else number
 
 
-class Brain:
+def brain_type(data: Mapping[str, Any]) -> str:
+    """The YAML ``brain.type``; Revolve's default is a neural network."""
+    return str(data.get("type", "neural-network"))
+
+
+class Brain(abc.ABC):
     """Base class; ``TYPE`` is the YAML ``brain.type`` a subclass reads."""
 
     TYPE: ClassVar[str] = ""
@@ -79,20 +85,19 @@ class Brain:
             return None
         if not isinstance(data, Mapping):
             raise RobotError(f"{path}: expected a mapping, got {type(data).__name__}")
-        kind = str(data.get("type", "neural-network"))  # Revolve's default
-        cls = Brain.REGISTRY.get(kind)
-        if cls is None:
-            return UnsupportedBrain(kind, dict(data))
-        return cls.parse(data, path)
+        kind = brain_type(data)
+        return Brain.REGISTRY.get(kind, UnsupportedBrain).parse(data, path)
 
     @classmethod
+    @abc.abstractmethod
     def parse(cls, data: Mapping[str, Any], path: str) -> Brain:
-        raise NotImplementedError
+        """The brain a YAML mapping describes (``path`` names it in errors)."""
 
+    @abc.abstractmethod
     def to_yaml(self) -> dict[str, Any]:
-        raise NotImplementedError
+        """The brain as a YAML mapping, as ``parse`` reads it."""
 
-    def validate(self, robot: RevolveBot) -> None:
+    def validate(self, robot: RevolveBot) -> None:  # noqa: B027 (most brains fit any body)
         """Check the brain against the body (e.g. the CPG weight count); raises RobotError."""
 
     def learner_element(self) -> etree._Element:
@@ -123,6 +128,10 @@ class UnsupportedBrain(Brain):
     def __init__(self, kind: str, data: dict[str, Any]):
         self.kind = kind
         self.data = data
+
+    @classmethod
+    def parse(cls, data: Mapping[str, Any], path: str) -> UnsupportedBrain:
+        return cls(brain_type(data), dict(data))
 
     def to_yaml(self) -> dict[str, Any]:
         return dict(self.data)

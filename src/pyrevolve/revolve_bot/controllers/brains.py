@@ -7,6 +7,7 @@ Each brain maps sensor inputs and simulated time to one output per motor in [0, 
 
 from __future__ import annotations
 
+import abc
 import math
 import zlib
 from collections.abc import Sequence
@@ -22,15 +23,16 @@ from ..modules import RobotError
 __all__ = ["CPGBrain", "FixedOutputBrain", "NeuralNetworkBrain", "RuntimeBrain", "oscillator"]
 
 
-class RuntimeBrain:
+class RuntimeBrain(abc.ABC):
     """Outputs for the motors, given the inputs, the time since start and the step length."""
 
     needs_inputs = False
 
+    @abc.abstractmethod
     def update(self, inputs: np.ndarray, time: float, step: float) -> np.ndarray:
-        raise NotImplementedError
+        """The motor outputs at ``time``."""
 
-    def reset(self) -> None:
+    def reset(self) -> None:  # noqa: B027 (stateless brains have nothing to reset)
         """Back to the initial state."""
 
 
