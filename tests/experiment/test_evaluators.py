@@ -100,3 +100,23 @@ def test_dask_local_cluster_gives_the_same_results_as_the_process_pool() -> None
         got = cluster.evaluate_many(jobs, SETTINGS)
     assert [e.fitness for e in got] == [e.fitness for e in expected]
     assert [e.final_position for e in got] == [e.final_position for e in expected]
+
+
+def test_a_cached_body_gives_the_same_evaluation_as_a_fresh_build() -> None:
+    from pyrevolve.experiment import evaluation
+    from pyrevolve.revolve_bot import RevolveBot
+
+    spider = robots()[0]
+    other = RevolveBot()
+    other.load_yaml(spider)
+    other._id = "other"
+    other.brain.weights = [0.25 + 0.5 * (i % 2) for i in range(len(other.brain.weights))]
+    evaluation._body_worlds.clear()
+    fresh = evaluate(other.to_yaml(), SETTINGS)  # builds the body's world from this robot
+    assert len(evaluation._body_worlds) == 1
+    evaluation._body_worlds.clear()
+    evaluate(spider, SETTINGS)  # builds it from spider's brain...
+    cached = evaluate(other.to_yaml(), SETTINGS)  # ...and other's evaluation forks it
+    assert len(evaluation._body_worlds) == 1
+    assert cached.to_dict() | {"seconds": 0} == fresh.to_dict() | {"seconds": 0}
+    assert cached.fitness != evaluate(spider, SETTINGS).fitness

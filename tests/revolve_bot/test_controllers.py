@@ -225,3 +225,25 @@ def test_unsupported_brain_warns_once_and_holds_position() -> None:
 def test_learner_that_is_not_run_is_said_once() -> None:
     with pytest.warns(RobotWarning, match="learner 'bo' is not run"):
         robot_world("spider_cpg_bo.yaml")
+
+
+def test_a_fork_with_another_brain_runs_as_a_world_built_for_that_brain() -> None:
+    from pyrevolve.revolve_bot.sdf_builder import plugin_with_brain
+
+    first, second = load("spider.yaml"), load("spider.yaml")
+    rng = np.random.default_rng(5)
+    second.brain.weights = rng.uniform(0, 1, len(second.brain.weights)).tolist()
+    template = World()
+    template.insert_model(first.to_sdf_model(Vector3(0, 0, 0.05)), name="spider")
+    own = second.to_sdf_model(Vector3(0, 0, 0.05))
+    assert plugin_with_brain(template.record("spider").model.plugins[0], second) == own.plugins[0]
+    built = World()
+    built.insert_model(own, name="spider")
+    fork = template.fork(plugins={"spider": [own.plugins[0]]})
+    assert fork.plugins("spider")[0].brain.jacobian.tolist() != (
+        template.plugins("spider")[0].brain.jacobian.tolist()
+    )
+    for world in (fork, built, template):
+        world.run_for(3.0)
+    np.testing.assert_array_equal(fork.data.qpos, built.data.qpos)
+    assert not np.array_equal(fork.data.qpos, template.data.qpos)

@@ -286,3 +286,43 @@ def test_no_warnings_for_a_clean_model() -> None:
         warnings.simplefilter("error")
         world.insert_model(TUTORIAL_SPHERE)
         world.run_for(0.5)
+
+
+def test_pose_queries_match_a_full_forward() -> None:
+    world = moving_world()
+    world.step(7)
+    pose = world.model_pose("ball")  # body poses only (mj_kinematics)
+    world.forward()
+    np.testing.assert_array_equal(list(pose.position), world.data.xpos[-1])
+
+
+def test_a_fork_runs_the_same_trajectory_and_leaves_the_original_alone() -> None:
+    world = moving_world()
+    before = state(world)
+    fork = world.fork()
+    times: list[float] = []
+    world.add_callback(lambda w: times.append(w.time), period=0.1)
+    fork.run_for(0.5)
+    assert state(world)[0].tolist() == before[0].tolist() and world.time == before[2]
+    assert fork.time == pytest.approx(before[2] + 0.5)
+    world.run_for(0.5)
+    np.testing.assert_array_equal(fork.data.qpos, world.data.qpos)
+    np.testing.assert_array_equal(fork.data.qvel, world.data.qvel)
+    assert len(times) == 5  # the original's callback did not run in the fork
+    fork.model.opt.gravity[:] = 0.0  # the compiled model is the fork's own
+    assert world.model.opt.gravity[2] == pytest.approx(-9.8)
+
+
+def test_models_inserted_into_a_fork_are_not_in_the_original() -> None:
+    world = moving_world()
+    fork = world.fork()
+    fork.insert_model(TUTORIAL_SPHERE)
+    assert fork.model_names() == ["ground_plane", "ball", "sphere"]
+    assert world.model_names() == ["ground_plane", "ball"]
+    world.insert_model(TUTORIAL_SPHERE, Vector3(0, 3, 0))  # the original's spec lacks it too
+    assert world.model_pose("sphere").position.y == pytest.approx(3.0)
+
+
+def test_fork_of_an_unknown_model_plugin_is_an_error() -> None:
+    with pytest.raises(SimulationError, match="fork: no model named 'nobody'"):
+        World().fork(plugins={"nobody": []})

@@ -27,8 +27,8 @@ class Vector3:
     @classmethod
     def of(cls, values: Iterable[float]) -> Vector3:
         """Build from any 3-element iterable (list, tuple, numpy array)."""
-        x, y, z = (float(v) for v in values)
-        return cls(x, y, z)
+        x, y, z = values
+        return cls(float(x), float(y), float(z))
 
     def __iter__(self) -> Iterator[float]:
         yield self.x
@@ -92,8 +92,8 @@ class Quaternion:
 
     @classmethod
     def of(cls, wxyz: Iterable[float]) -> Quaternion:
-        w, x, y, z = (float(v) for v in wxyz)
-        return cls(w, x, y, z)
+        w, x, y, z = wxyz
+        return cls(float(w), float(x), float(y), float(z))
 
     @classmethod
     def from_rpy(cls, roll: float, pitch: float, yaw: float) -> Quaternion:

@@ -1,25 +1,33 @@
 """One robot evaluation: a pure function of the robot's YAML and the simulation settings.
 
-Each evaluation builds a fresh world (the parsed world file is cached per process), so the
-result is bitwise the same in any process, in any order, on any worker — which is what makes
-experiments reproducible across evaluators and resumable.
+Each evaluation steps a world of its own, forked from its body's compiled world (built once
+per process and body; the parsed world file is cached per process too), so the result is
+bitwise the same in any process, in any order, on any worker, cached or not — which is what
+makes experiments reproducible across evaluators and resumable.
 """
 
 from __future__ import annotations
 
 import functools
 import hashlib
+import json
 import time
 import warnings
+from collections import OrderedDict
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
 from ..evolution.robot_manager import RobotManager
 from ..SDF import elements as E
 from ..SDF.math import Vector3
+
+if TYPE_CHECKING:
+    from ..revolve_bot import RevolveBot
+    from ..revolve_bot.analyzer import BodyAnalysis
+    from ..simulation.world import World
 
 __all__ = ["Evaluation", "SimulationSettings", "evaluate"]
 
@@ -74,17 +82,75 @@ def _stable_seed(*keys: object) -> int:
     return int.from_bytes(hashlib.sha256(repr(keys).encode()).digest()[:8], "big")
 
 
-def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
-    """Simulate the robot for ``grace_time + evaluation_time`` and score it."""
-    from ..revolve_bot import RevolveBot
+ROBOT_MODEL = "robot"  # the robot's model name in every evaluation world
+_BODY_WORLDS_KEPT = 32  # compiled bodies kept per process (a few hundred kB each)
+
+
+@dataclass(frozen=True)
+class _BodyWorld:
+    """One body, analysed and (unless its parts intersect) compiled into the evaluation world,
+    never stepped: every evaluation of a robot with this body forks it."""
+
+    analysis: BodyAnalysis
+    world: World | None = None
+    plugin: E.Plugin | None = None  # the controller plugin it was compiled with
+
+
+_body_worlds: OrderedDict[tuple[str, bool, SimulationSettings], _BodyWorld] = OrderedDict()
+
+
+def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
+    """The compiled world of ``robot``'s body, from this process's cache when the body (same
+    modules, ids, orientations and colours) was seen with the same settings."""
     from ..revolve_bot.analyzer import analyze
+    from ..revolve_bot.yaml_format import body_to_yaml
     from ..simulation.world import World
+
+    key = (json.dumps(body_to_yaml(robot.body), sort_keys=True), robot.self_collide, settings)
+    cached = _body_worlds.get(key)
+    if cached is not None:
+        _body_worlds.move_to_end(key)
+        return cached
+    analysis = analyze(robot)
+    if analysis.has_intersections:
+        entry = _BodyWorld(analysis)
+    else:
+        z = settings.z_start - float(analysis.bounding_box.min.z)
+        model = replace(
+            robot.to_sdf_model(Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate),
+            name=ROBOT_MODEL,
+        )
+        sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
+            world = World(
+                replace(sdf_world, models=(*sdf_world.models, model)),
+                model_path=settings.model_path,
+                timestep=settings.timestep,
+            )
+        entry = _BodyWorld(analysis, world, model.plugins[0])
+    _body_worlds[key] = entry
+    while len(_body_worlds) > _BODY_WORLDS_KEPT:
+        _body_worlds.popitem(last=False)
+    return entry
+
+
+def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
+    """Simulate the robot for ``grace_time + evaluation_time`` and score it.
+
+    The body's compiled world is built once per process and forked for each evaluation
+    (`World.fork`, with this robot's brain in the controller plugin): bitwise the same
+    simulation as building it afresh, without the ~25 ms build.
+    """
+    from ..revolve_bot import RevolveBot
+    from ..revolve_bot.sdf_builder import plugin_with_brain
 
     start = time.perf_counter()
     robot = RevolveBot()
     robot.load_yaml(robot_yaml)
-    analysis = analyze(robot)
-    if analysis.has_intersections:
+    body = _body_world(robot, settings)
+    analysis = body.analysis
+    if body.world is None or body.plugin is None:
         return Evaluation(
             None,
             "rejected",
@@ -92,17 +158,10 @@ def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
             seconds=time.perf_counter() - start,
         )
     robot.simulation_boundaries = analysis.bounding_box
-    z = settings.z_start - float(analysis.bounding_box.min.z)
-    model = robot.to_sdf_model(Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate)
-    sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
-        world = World(
-            replace(sdf_world, models=(*sdf_world.models, model)),
-            model_path=settings.model_path,
-            timestep=settings.timestep,
-        )
-        name = model.name
+        world = body.world.fork(plugins={ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]})
+        name = ROBOT_MODEL
         manager = RobotManager(settings, robot, world.model_pose(name).position, world.time)
 
         def sample(w: World) -> None:

@@ -43,6 +43,7 @@ __all__ = [
     "DEFAULT_UPDATE_RATE",
     "PartBox",
     "collision_boxes",
+    "plugin_with_brain",
     "robot_to_model",
 ]
 
@@ -310,12 +311,7 @@ def robot_to_model(
     config = rv("robot_config")
     etree.SubElement(config, f"{{{RV_NS}}}update_rate").text = repr(float(update_rate))
     brain = etree.SubElement(config, f"{{{RV_NS}}}brain")
-    if robot.brain is None:
-        brain.append(rv("learner", type="offline"))
-        brain.append(rv("controller", type="none"))
-    else:
-        brain.append(robot.brain.learner_element())
-        brain.append(robot.brain.controller_element(robot))
+    brain.extend(_brain_elements(robot))
     sensors = etree.SubElement(brain, f"{{{RV_NS}}}sensors")
     sensors.extend(builder.sensors)
     actuators = etree.SubElement(brain, f"{{{RV_NS}}}actuators")
@@ -332,6 +328,31 @@ def robot_to_model(
         joints=tuple(joints),
         plugins=(E.Plugin(CONTROLLER_PLUGIN, CONTROLLER_FILENAME, canonical_xml(plugin)),),
     )
+
+
+def _brain_elements(robot: RevolveBot) -> list[etree._Element]:
+    """The ``rv:learner`` and ``rv:controller`` of the robot's brain."""
+    if robot.brain is None:
+        return [rv("learner", type="offline"), rv("controller", type="none")]
+    return [robot.brain.learner_element(), robot.brain.controller_element(robot)]
+
+
+def plugin_with_brain(plugin: E.Plugin, robot: RevolveBot) -> E.Plugin:
+    """A controller plugin made by `robot_to_model` for a robot of the same body as ``robot``,
+    with ``robot``'s brain in place of its own: equal to ``robot_to_model(robot)``'s plugin,
+    without building the body again."""
+    element = plugin.element
+    brain = element.find(f"{{{RV_NS}}}robot_config/{{{RV_NS}}}brain")
+    if brain is None:
+        raise ValueError(f"plugin {plugin.name!r} has no rv:robot_config/rv:brain")
+    for tag in ("learner", "controller"):
+        old = brain.find(f"{{{RV_NS}}}{tag}")
+        if old is not None:
+            brain.remove(old)
+    for index, new in enumerate(_brain_elements(robot)):
+        brain.insert(index, new)
+    etree.cleanup_namespaces(element, top_nsmap={"rv": RV_NS})
+    return E.Plugin(plugin.name, plugin.filename, canonical_xml(element))
 
 
 @dataclass(frozen=True)

@@ -7,11 +7,12 @@ the state of every other model bitwise. Simulated time is the only clock.
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 import time as wallclock
 import warnings
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -70,6 +71,7 @@ _DIVERGENCE = (
     mujoco.mjtWarning.mjWARN_BADQVEL,
     mujoco.mjtWarning.mjWARN_BADQACC,
 )
+_IDENTITY = Pose()
 _CHECK_EVERY = 100  # steps between stability checks (a check costs about one microsecond)
 _CAPACITY = (mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
 
@@ -160,7 +162,6 @@ class World(ClosesOnExit):
         for light in sdf_world.lights:
             add_light(self.spec.worldbody, light, "")
         self._records: dict[str, CompiledModel] = {}
-        self._plugins: dict[str, list[ModelPlugin]] = {}
         for model in sdf_world.models:
             if model.name in self._records:
                 raise SDFError(f"world '{sdf_world.name}': duplicate model name '{model.name}'")
@@ -171,19 +172,64 @@ class World(ClosesOnExit):
         except ValueError as exc:
             raise SimulationError(f"world '{sdf_world.name}' does not compile: {exc}") from None
         self.data = mujoco.MjData(self.model)
-        self.paused = False
-        self._realtime_anchor: tuple[float, float] | None = None  # (wall, simulated) time
-        self._stale = False  # True when positions moved since the last mj_forward
-        self.instabilities: list[Instability] = []
-        self._callbacks: list[_Callback] = []
-        self._renderer = None
-        self._reindex()
+        self._init_runtime()
         for record in self._records.values():
             self._apply_initial_positions(record)
         mujoco.mj_forward(self.model, self.data)
         self._warning_counts = self._read_warnings()
         for name in self._records:
             self._start_plugins(name)
+
+    def _init_runtime(self) -> None:
+        """The state a world has besides its model and data: clocks, callbacks, indices."""
+        self.paused = False
+        self._realtime_anchor: tuple[float, float] | None = None  # (wall, simulated) time
+        self._stale = False  # True when positions moved since the last mj_forward
+        self._kinematics_stale = False  # True when body poses are behind qpos
+        self.instabilities: list[Instability] = []
+        self._callbacks: list[_Callback] = []
+        self._renderer = None
+        self._plugins: dict[str, list[ModelPlugin]] = {}
+        self._reindex()
+
+    def fork(self, *, plugins: Mapping[str, Sequence[E.Plugin]] | None = None) -> World:
+        """A new world with this world's models in their current state, and its own copy of
+        the compiled model and data: stepping one never changes the other.
+
+        No callbacks are carried over; every model's plugins start afresh in the new world.
+        ``plugins`` gives a model other top-level plugin elements (e.g. another brain for the
+        same body), in place of its own; they must need what the replaced ones prepared
+        (the same actuators). Forking costs about 1.5 ms against ~10 ms for building a
+        robot's world, which is what lets evaluations of one body with many brains reuse it.
+        """
+        replaced = dict(plugins or {})
+        unknown = sorted(set(replaced) - set(self._records))
+        if unknown:
+            raise SimulationError(f"fork: no model named {', '.join(map(repr, unknown))}")
+        world = World.__new__(World)
+        world.model_path = self.model_path
+        world.sdf, world.timestep = self.sdf, self.timestep
+        world.real_time_factor = self.real_time_factor
+        world.spec = self.spec.copy()
+        world.model = copy.copy(self.model)
+        world.data = mujoco.MjData(world.model)
+        mujoco.mj_copyData(world.data, world.model, self.data)
+        world._records = {}
+        for name, record in self._records.items():
+            if name in replaced:
+                new = tuple(replaced[name])
+                record = replace(
+                    record,
+                    model=replace(record.model, plugins=new),
+                    plugins=[(s, p) for s, p in record.plugins if s] + [("", p) for p in new],
+                )
+            world._records[name] = replace(record, actuators=list(record.actuators))
+        world._init_runtime()
+        world._stale, world._kinematics_stale = self._stale, self._kinematics_stale
+        world._warning_counts = world._read_warnings()
+        for name in world._records:
+            world._start_plugins(name)
+        return world
 
     # --- structure -----------------------------------------------------------------------------
     def model_names(self) -> list[str]:
@@ -295,6 +341,7 @@ class World(ClosesOnExit):
         self._body_owner: dict[int, tuple[str, str]] = {}
         self._model_dofs: dict[str, np.ndarray] = {}
         self._model_qpos: dict[str, np.ndarray] = {}
+        self._canonical_ids: dict[str, int] = {}
         dof_owner = np.full(m.nv, -1)
         names = list(self._records)
         for index, (model_name, record) in enumerate(self._records.items()):
@@ -306,6 +353,10 @@ class World(ClosesOnExit):
                     width_q, width_v = _joint_widths(m.jnt_type[j])
                     qpos.extend(range(m.jnt_qposadr[j], m.jnt_qposadr[j] + width_q))
                     dofs.extend(range(m.jnt_dofadr[j], m.jnt_dofadr[j] + width_v))
+            if record.canonical_body:
+                self._canonical_ids[model_name] = mujoco.mj_name2id(
+                    m, mujoco.mjtObj.mjOBJ_BODY, record.canonical_body
+                )
             self._model_dofs[model_name] = np.array(dofs, dtype=int)
             self._model_qpos[model_name] = np.array(qpos, dtype=int)
             dof_owner[dofs] = index
@@ -337,7 +388,7 @@ class World(ClosesOnExit):
         while remaining > 0:
             chunk = min(remaining, self._steps_to_next_callback(), _CHECK_EVERY)
             mujoco.mj_step(self.model, self.data, nstep=chunk)
-            self._stale = True
+            self._stale = self._kinematics_stale = True
             remaining -= chunk
             self._check_stability()
             self._run_due_callbacks()
@@ -484,7 +535,14 @@ class World(ClosesOnExit):
         """
         if self._stale:
             mujoco.mj_forward(self.model, self.data)
-            self._stale = False
+            self._stale = self._kinematics_stale = False
+
+    def _kinematics(self) -> None:
+        """Recompute body poses only (``mj_kinematics``, the first stage of ``mj_forward``,
+        a fifth of its cost): what pose queries need, e.g. a fitness sample every 0.2 s."""
+        if self._kinematics_stale:
+            mujoco.mj_kinematics(self.model, self.data)
+            self._kinematics_stale = False
 
     def _body_id(self, model: str, link: str) -> int:
         record = self.record(model)
@@ -498,18 +556,22 @@ class World(ClosesOnExit):
 
     def link_pose(self, model: str, link: str) -> Pose:
         """World pose of a link frame."""
-        self.forward()
+        self._kinematics()
         bid = self._body_id(model, link)
         return Pose(Vector3.of(self.data.xpos[bid]), Quaternion.of(self.data.xquat[bid]))
 
     def model_pose(self, name: str) -> Pose:
         """World pose of the model frame (it moves with the canonical link)."""
-        self.forward()
+        self._kinematics()
         record = self.record(name)
         if not record.canonical_body:
             return record.pose
-        bid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, record.canonical_body)
-        x_wc = Pose(Vector3.of(self.data.xpos[bid]), Quaternion.of(self.data.xquat[bid]))
+        bid = self._canonical_ids[name]
+        x_wc = Pose(
+            Vector3(*self.data.xpos[bid].tolist()), Quaternion(*self.data.xquat[bid].tolist())
+        )
+        if record.canonical_to_model == _IDENTITY:  # the usual case (robots): no product
+            return x_wc
         return x_wc * record.canonical_to_model
 
     def link_velocity(self, model: str, link: str) -> tuple[Vector3, Vector3]:

@@ -101,6 +101,8 @@ class CPGBrain(RuntimeBrain):
             )
         else:
             self.factors = np.full(n, signal_factor_all)
+        self._scale = self.factors * abs_output_bound  # sf·b, as (sf·b)·(…) in the formula
+        self._motor_to_cpg = np.argsort(self.order)  # out[order[i]] = sorted_out[i]
         self._rng = np.random.default_rng(seed)
         self._seed = seed
         self._step_matrix: tuple[float, np.ndarray] | None = None
@@ -153,10 +155,8 @@ class CPGBrain(RuntimeBrain):
         self.state = self.rk4_matrix(step) @ self.state
         a = self.state[1::2]
         b = self.bound
-        sorted_out = self.factors * b * (2.0 / (1.0 + 2.718 ** (-2.0 * a / b)) - 1.0)
-        out = np.empty_like(sorted_out)
-        out[self.order] = sorted_out
-        return out
+        sorted_out = self._scale * (2.0 / (1.0 + 2.718 ** (-2.0 * a / b)) - 1.0)
+        return sorted_out[self._motor_to_cpg]
 
 
 def oscillator(time: float, period: float, phase_offset: float, amplitude: float) -> float:

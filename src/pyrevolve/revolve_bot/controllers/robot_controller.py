@@ -41,6 +41,8 @@ MOTOR_GAIN = 5.0  # N·m·s/rad: how hard the velocity actuator tracks its targe
 # (0.65 and 0.59 m in 29 s; see bench/RESULTS.md).
 SERVO_ARMATURE = 1e-3
 MAX_SERVO_SPEED = 1.0  # rad/s, the PID command clamp of Revolve's motors
+_NO_INPUTS = np.zeros(0)
+_NO_INPUTS.flags.writeable = False
 
 
 def _config(plugin: E.Plugin, model: str) -> etree._Element:
@@ -271,19 +273,19 @@ class RobotController:
         """One brain tick: sensors → brain → motor velocity targets."""
         if world.model is not self._model:
             self._bind()
-        inputs = self.read_sensors() if self.brain.needs_inputs else np.zeros(0)
-        outputs = self.brain.update(inputs, world.time - self.start_time, self.period)
+        inputs = self.read_sensors() if self.brain.needs_inputs else _NO_INPUTS
+        outputs = self.brain.update(inputs, world.data.time - self.start_time, self.period)
         self.last_outputs = np.asarray(outputs, dtype=float)
         self.apply(self.last_outputs)
 
     def apply(self, outputs: np.ndarray) -> None:
         """Set each motor's velocity target from brain outputs in [0, 1]."""
+        # np.minimum/np.maximum: the same numbers as np.clip at a third of its call overhead
+        # (this runs 8 times per simulated second for every robot)
         d = self.world.data
-        target = self._low + np.clip(outputs, 1e-5, 0.99999) * self._span
-        command = np.clip(
-            self._gain * (target - d.qpos[self._qpos]), -MAX_SERVO_SPEED, MAX_SERVO_SPEED
-        )
-        d.ctrl[self._ctrl] = command
+        target = self._low + np.minimum(np.maximum(outputs, 1e-5), 0.99999) * self._span
+        command = self._gain * (target - d.qpos[self._qpos])
+        d.ctrl[self._ctrl] = np.minimum(np.maximum(command, -MAX_SERVO_SPEED), MAX_SERVO_SPEED)
 
     def reset(self) -> None:
         self.brain.reset()
