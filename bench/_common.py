@@ -56,3 +56,32 @@ def best_of(fn: Callable[[], object], repeat: int = 5) -> float:
 def machine_note() -> str:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     return f"{os.cpu_count()} cores, load average {load:.2f} at start"
+
+
+class StealMeter:
+    """The share of this machine's CPU time the hypervisor gave to other guests (``steal`` in
+    /proc/stat) while the block ran: parallel timings on a shared 2-core VM swing with it."""
+
+    def __init__(self) -> None:
+        self.fraction = float("nan")
+
+    @staticmethod
+    def _ticks() -> tuple[int, int] | None:
+        try:
+            with open("/proc/stat") as stat:
+                fields = [int(v) for v in stat.readline().split()[1:]]
+        except (OSError, ValueError):
+            return None
+        return (fields[7] if len(fields) > 7 else 0), sum(fields)
+
+    def __enter__(self) -> StealMeter:
+        self._start = self._ticks()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        end = self._ticks()
+        if self._start is not None and end is not None and end[1] > self._start[1]:
+            self.fraction = (end[0] - self._start[0]) / (end[1] - self._start[1])
+
+    def __str__(self) -> str:
+        return f"{100 * self.fraction:.1f} % of CPU time stolen by other guests"

@@ -1,16 +1,22 @@
-"""CMA-ES learning of spider's CPG weights: one Batch per generation vs one World at a time.
+"""CMA-ES learning of spider's CPG weights: the batch path (one single-threaded Batch per
+thread for each generation) against one evaluation at a time (`evaluate`'s own path).
 
 Both runs do the same CMA-ES (same seed, so the same candidates and fitnesses); the script
-checks that they agree bitwise and prints both wall-clock times and the speed-up.
+checks that they agree bitwise, and prints both wall-clock times and the speed-up for each of
+``--rounds`` interleaved rounds, with the share of CPU time the hypervisor stole meanwhile.
+
+    cd bench && python learning.py
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import time
 from pathlib import Path
 
+from _common import StealMeter
 from pyrevolve.experiment.evaluation import SimulationSettings
 from pyrevolve.experiment.learning import LearningResult, learn_cpg_weights
 
@@ -23,6 +29,7 @@ def main() -> None:
     parser.add_argument("--popsize", type=int, default=8)
     parser.add_argument("--seconds", type=float, default=30.0, help="evaluation time")
     parser.add_argument("--nthread", type=int, default=2)
+    parser.add_argument("--rounds", type=int, default=3)
     args = parser.parse_args()
 
     robot = (REPO / "experiments/examples/yaml/spider.yaml").read_text()
@@ -51,17 +58,26 @@ def main() -> None:
         )
         return result, time.perf_counter() - wall, time.process_time() - cpu
 
-    batched, batch_wall, batch_cpu = run(True)
-    single, single_wall, single_cpu = run(False)
+    walls: dict[bool, list[float]] = {True: [], False: []}
+    results: dict[bool, LearningResult] = {}
+    with StealMeter() as steal:
+        for _ in range(args.rounds):  # interleaved, so that load on the machine hits both alike
+            for batch in (True, False):
+                result, wall, cpu = run(batch)
+                walls[batch].append(wall)
+                results[batch] = result
+                label = f"batch (nthread={args.nthread})" if batch else "one at a time"
+                print(
+                    f"  {label}: {wall:.2f} s wall, {cpu:.2f} s CPU, "
+                    f"{result.evaluations} evaluations"
+                )
+    print(f"  during the runs: {steal}")
+    ratios = [s / b for b, s in zip(walls[True], walls[False], strict=True)]
     print(
-        f"batch (Batch, nthread={args.nthread}): {batch_wall:.2f} s wall, {batch_cpu:.2f} s CPU, "
-        f"{batched.evaluations} evaluations"
+        f"speed-up (wall, one at a time / batch): median {statistics.median(ratios):.2f}x "
+        f"(rounds {', '.join(f'{r:.2f}' for r in ratios)}; target >= 1.8x on 2 cores)"
     )
-    print(
-        f"one at a time (World + RobotController): {single_wall:.2f} s wall, "
-        f"{single_cpu:.2f} s CPU, {single.evaluations} evaluations"
-    )
-    print(f"speed-up (wall): {single_wall / batch_wall:.2f}x (target >= 1.8x on 2 cores)")
+    batched, single = results[True], results[False]
     print(f"initial fitness {batched.initial_fitness!r}, best {batched.best_fitness!r}")
     same = batched.history == single.history and batched.best_weights == single.best_weights
     print(f"both paths bitwise identical (history and best weights): {same}")

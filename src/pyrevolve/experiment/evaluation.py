@@ -29,7 +29,7 @@ if TYPE_CHECKING:
     from ..revolve_bot.analyzer import BodyAnalysis
     from ..simulation.world import World
 
-__all__ = ["Evaluation", "SimulationSettings", "evaluate"]
+__all__ = ["Evaluation", "SimulationSettings", "evaluate", "evaluate_robot", "score"]
 
 
 @dataclass(frozen=True)
@@ -143,11 +143,25 @@ def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
     simulation as building it afresh, without the ~25 ms build.
     """
     from ..revolve_bot import RevolveBot
-    from ..revolve_bot.sdf_builder import plugin_with_brain
 
     start = time.perf_counter()
     robot = RevolveBot()
     robot.load_yaml(robot_yaml)
+    return evaluate_robot(robot, settings, started=start)
+
+
+def evaluate_robot(
+    robot: RevolveBot,
+    settings: SimulationSettings,
+    *,
+    measures: bool = True,
+    started: float | None = None,
+) -> Evaluation:
+    """`evaluate` for a robot already loaded (e.g. one whose CPG weights a learner sets);
+    ``measures=False`` skips the behavioural measures (only the fitness is wanted)."""
+    from ..revolve_bot.sdf_builder import plugin_with_brain
+
+    start = time.perf_counter() if started is None else started
     body = _body_world(robot, settings)
     analysis = body.analysis
     if body.world is None or body.plugin is None:
@@ -176,15 +190,24 @@ def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
             message="; ".join(map(str, world.instabilities)),
             seconds=time.perf_counter() - start,
         )
-    fitness_functions.seed(_stable_seed(settings.seed, str(robot.id)))
-    value = fitness_functions.get(settings.fitness)(manager, robot)
-    robot.measure_body()
-    behaviour = BehaviouralMeasurements(manager, robot).to_dict()
+    value = score(manager, robot, settings)
+    behaviour: dict[str, Any] = {}
+    if measures:
+        robot.measure_body()
+        behaviour = BehaviouralMeasurements(manager, robot).to_dict()
     position = world.model_pose(name).position
     return Evaluation(
-        None if value is None else float(value),
+        value,
         "ok",
         behaviour=behaviour,
         final_position=(position.x, position.y, position.z),
         seconds=time.perf_counter() - start,
     )
+
+
+def score(manager: RobotManager, robot: RevolveBot, settings: SimulationSettings) -> float | None:
+    """The fitness of a finished simulation (fitness functions that draw random numbers get
+    a seed from the experiment seed and the robot's id)."""
+    fitness_functions.seed(_stable_seed(settings.seed, str(robot.id)))
+    value = fitness_functions.get(settings.fitness)(manager, robot)
+    return None if value is None else float(value)

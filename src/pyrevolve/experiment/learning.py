@@ -1,39 +1,44 @@
 """CMA-ES "infancy" learning of a robot's CPG weights (`reference/revolve.md` §4.2).
 
-Every CMA generation is evaluated as one `mujoco.batch.Batch` of the robot's compiled model:
-all candidates step in lockstep, and at every brain tick their CPGs (one RK4 matrix each) and
-servo commands are computed together in numpy. The result is bitwise what `evaluate` gives
-for the same weights (the one-at-a-time path, ``batch=False``, runs the ordinary `World`
-with its `RobotController`): same insertion height, CPG reset state, tick times (first tick
-at ``t = period``), servo rule and pose samples for the fitness.
+Every CMA generation is evaluated as `mujoco.batch.Batch`es of the robot's compiled model
+(the one `evaluate` forks), one per thread: a group's candidates step in lockstep, and at
+every brain tick their CPGs (one RK4 matrix each) and servo commands are computed together in
+numpy. The result is bitwise what `evaluate` gives for the same weights (the one-at-a-time
+path, ``batch=False``, is `evaluate`'s own: a fork of the world with its `RobotController`):
+same insertion height, CPG reset state, tick times (first tick at ``t = period``), servo rule
+and pose samples for the fitness.
 """
-
 from __future__ import annotations
 
 import math
 import os
-import queue
 import threading
 import time
-import warnings
 from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
-from pathlib import Path
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import mujoco
 import mujoco.batch
 import numpy as np
 
-from ..evolution import fitness as fitness_functions
 from ..evolution.robot_manager import RobotManager
 from ..revolve_bot.brain.base import RV
 from ..revolve_bot.brain.cpg import BrainCPG
 from ..revolve_bot.controllers.brains import CPGBrain, stable_seed
 from ..revolve_bot.controllers.robot_controller import MAX_SERVO_SPEED, RobotController
 from ..revolve_bot.modules import RobotError
-from ..SDF.math import Pose, Quaternion, Vector3
-from .evaluation import Evaluation, SimulationSettings, _parsed_world, _stable_seed, evaluate
+from ..simulation.world import model_frame_pose
+from .evaluation import (
+    ROBOT_MODEL,
+    Evaluation,
+    SimulationSettings,
+    _body_world,
+    _stable_seed,
+    evaluate,
+    evaluate_robot,
+    score,
+)
 
 if TYPE_CHECKING:
     from ..revolve_bot import RevolveBot
@@ -63,11 +68,11 @@ class LearningResult:
 
 
 class _Setup:
-    """A robot with a CPG brain, compiled once into a world, ready to evaluate weight sets."""
+    """A robot with a CPG brain and its body's compiled world (the one `evaluate` forks),
+    ready to evaluate weight sets."""
 
     def __init__(self, robot_yaml: str, settings: SimulationSettings):
         from ..revolve_bot import RevolveBot
-        from ..revolve_bot.analyzer import analyze
 
         self.settings = settings
         robot = RevolveBot()
@@ -84,39 +89,21 @@ class _Setup:
         self.robot: RevolveBot = robot
         self.brain: BrainCPG = brain
         self.initial_weights = [float(w) for w in brain.weights]
-        analysis = analyze(robot)
-        self.rejected = bool(analysis.has_intersections)
-        robot.simulation_boundaries = analysis.bounding_box
-        self.z = settings.z_start - float(analysis.bounding_box.min.z)
-        self.world = self.new_world()
-        self.name = self.world.model_names()[-1]
+        body = _body_world(robot, settings)
+        self.rejected = body.world is None
+        if body.world is None:
+            return
+        robot.simulation_boundaries = body.analysis.bounding_box
+        self.world: World = body.world  # never stepped: batches start from its state
+        self.name = ROBOT_MODEL
         self.record: CompiledModel = self.world.record(self.name)
         controllers = [p for p in self.world.plugins(self.name) if isinstance(p, RobotController)]
-        if len(controllers) != 1 or not isinstance(controllers[0].brain, CPGBrain):
-            raise RobotError(f"robot '{robot.id}': no CPG robot controller in its model")
-        self.controller = controllers[0]
+        if len(controllers) != 1:
+            raise RobotError(f"robot '{robot.id}': no robot controller in its model")
+        self.controller = controllers[0]  # its motors and joint ranges: the body's
         self.coordinates = self._coordinates()
         self.start_position = self.world.model_pose(self.name).position
         self.start_time = self.world.time
-
-    def new_world(self, weights: Sequence[float] | None = None) -> World:
-        """A fresh world with the robot inserted as `evaluate` does (optionally new weights)."""
-        from ..simulation.world import World
-
-        settings = self.settings
-        if weights is not None:
-            self.brain.weights = [float(w) for w in weights]
-        model = self.robot.to_sdf_model(
-            Vector3(0.0, 0.0, self.z), update_rate=settings.controller_update_rate
-        )
-        sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            return World(
-                replace(sdf_world, models=(*sdf_world.models, model)),
-                model_path=settings.model_path,
-                timestep=settings.timestep,
-            )
 
     def _coordinates(self) -> list[tuple[int, int]]:
         from ..simulation.plugins import plugin_class
@@ -137,57 +124,71 @@ class _Setup:
         element = self.brain.controller_element(self.robot)
         return CPGBrain.from_element(element, self.coordinates, seed=stable_seed(self.name))
 
-    def score(self, manager: RobotManager) -> float | None:
-        fitness_functions.seed(_stable_seed(self.settings.seed, str(self.robot.id)))
-        value = fitness_functions.get(self.settings.fitness)(manager, self.robot)
-        return None if value is None else float(value)
-
     def duration(self) -> float:
         return self.settings.grace_time + self.settings.evaluation_time
 
-    # --- one at a time: the ordinary World + RobotController ----------------------------------
+    # --- one at a time: `evaluate`'s own path (a fork of the world, its RobotController) -------
     def evaluate_one(self, weights: Sequence[float]) -> float | None:
-        if self.rejected:
-            return None
-        settings = self.settings
-        world = self.new_world(weights)
-        name = self.name
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            manager = RobotManager(
-                settings, self.robot, world.model_pose(name).position, world.time
-            )
+        self.brain.weights = [float(w) for w in weights]
+        return evaluate_robot(self.robot, self.settings, measures=False).fitness
 
-            def sample(w: World) -> None:
-                manager.update(w.time, w.model_pose(name))
-
-            world.add_callback(sample, 1.0 / settings.pose_update_frequency)
-            world.run_for(self.duration())
-        if not world.stable:
-            return None
-        return self.score(manager)
-
-    # --- all together: one Batch ---------------------------------------------------------------
+    # --- all together: Batches, one per thread -------------------------------------------------
     def evaluate_batch(
         self, weight_sets: Sequence[Sequence[float]], nthread: int | None = None
     ) -> list[float | None]:
+        """Every weight set's fitness. The candidates are split into one group per thread;
+        each thread steps its group as one single-threaded `mujoco.batch.Batch` (GIL released)
+        and computes the group's CPGs and servo commands together in numpy. The threads never
+        wait for each other: one Batch stepping all candidates on two threads had to meet
+        at every brain tick and pose sample, and scaled 1.4–1.6× where this scales ~1.9×."""
         n = len(weight_sets)
         if n == 0:
             return []
         if self.rejected:
             return [None] * n
+        brains = [self.cpg(w) for w in weight_sets]
+        managers = [
+            RobotManager(self.settings, self.robot, self.start_position, self.start_time)
+            for _ in range(n)
+        ]
+        threads = max(1, min(n, nthread if nthread is not None else os.cpu_count() or 1))
+        groups = [g.tolist() for g in np.array_split(np.arange(n), threads)]
+        failed = np.zeros(n, dtype=bool)
+        errors: list[BaseException] = []
+
+        def run(group: list[int]) -> None:
+            try:
+                failed[group] = self._run_group(
+                    [brains[i] for i in group], [managers[i] for i in group]
+                )
+            except BaseException as exc:  # re-raised in the calling thread
+                errors.append(exc)
+
+        workers = [threading.Thread(target=run, args=(g,), daemon=True) for g in groups[1:]]
+        for worker in workers:
+            worker.start()
+        run(groups[0])
+        for worker in workers:
+            worker.join()
+        if errors:
+            raise errors[0]
+        return [
+            None if failed[i] else score(managers[i], self.robot, self.settings) for i in range(n)
+        ]
+
+    def _run_group(self, brains: list[CPGBrain], managers: list[RobotManager]) -> np.ndarray:
+        """Simulate one group in lockstep on this thread; returns which ones diverged."""
+        n = len(brains)
         settings, ctl = self.settings, self.controller
         model, data = self.world.model, self.world.data
-        brains = [self.cpg(w) for w in weight_sets]
         period = ctl.period
         steps = np.stack([b.rk4_matrix(period) for b in brains])  # (n, 2k, 2k)
         state = np.stack([b.state for b in brains])  # (n, 2k)
-        factors = np.stack([b.factors for b in brains])
+        scale = np.stack([b._scale for b in brains])  # sf·b per oscillator
         bounds = np.array([b.bound for b in brains])[:, None]
-        order = brains[0].order
+        motor_to_cpg = brains[0]._motor_to_cpg
 
-        threads = nthread if nthread is not None else min(n, os.cpu_count() or 1)
-        batch = mujoco.batch.Batch(model, n, max(1, threads), persistent=True)
+        batch = mujoco.batch.Batch(model, n, 1, persistent=True)
         initial = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_INTEGRATION))
         mujoco.mj_getState(model, data, initial, mujoco.mjtState.mjSTATE_INTEGRATION)
         batch.state[:] = initial
@@ -196,11 +197,6 @@ class _Setup:
         xpos, xquat, qacc = batch.bind("xpos"), batch.bind("xquat"), batch.bind("qacc")
         counts = batch.warning[..., 1]  # mjWarningStat: (lastinfo, number)
         start_counts = counts[:, _DIVERGENCE].copy()
-
-        managers = [
-            RobotManager(settings, self.robot, self.start_position, self.start_time)
-            for _ in range(n)
-        ]
         record = self.record
         body = (
             mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, record.canonical_body)
@@ -208,20 +204,6 @@ class _Setup:
             else -1
         )
         failed = np.zeros(n, dtype=bool)
-        # RobotManager.update is pure Python: it runs in a thread while Batch steps (GIL released)
-        samples: queue.Queue[tuple[np.ndarray, ...] | None] = queue.Queue()
-
-        def consume() -> None:
-            while (item := samples.get()) is not None:
-                for i, t, p, q in zip(*item, strict=True):
-                    if body < 0:
-                        pose = record.pose
-                    else:
-                        pose = Pose(Vector3.of(p), Quaternion.of(q)) * record.canonical_to_model
-                    managers[i].update(float(t), pose)
-
-        consumer = threading.Thread(target=consume, daemon=True)
-        consumer.start()
         sample_period = 1.0 / settings.pose_update_frequency
         # [period, next time, kind] in World's callback order: the controller, then the sampler
         callbacks = [
@@ -231,51 +213,46 @@ class _Setup:
         dt = model.opt.timestep
         remaining = round(self.duration() / dt)
         ids = np.arange(n)
-        try:
-            while remaining > 0:
-                now_time = float(sim_time[ids[0]]) if len(ids) else 0.0
-                nearest = min(c[1] for c in callbacks)
-                to_next = max(1, math.ceil((nearest - now_time) / dt - 1e-9))
-                chunk = min(remaining, to_next, _CHECK_EVERY)
-                if len(ids):
-                    batch.step(ids if len(ids) < n else None, chunk, mujoco.mjtStage.mjSTAGE_POS)
-                remaining -= chunk
-                failed |= (counts[:, _DIVERGENCE] > start_counts).any(axis=1)
-                failed |= ~np.isfinite(qpos).all(axis=1) | ~np.isfinite(qvel).all(axis=1)
-                failed |= ~np.isfinite(qacc).all(axis=1)
-                ids = np.flatnonzero(~failed)
-                if not len(ids):
-                    break
-                t = float(sim_time[ids[0]])
-                due = t + 0.5 * dt
-                for callback in callbacks:
-                    cb_period, next_time, kind = callback
-                    if next_time > due:
-                        continue
-                    callback[1] = next_time + cb_period * max(
-                        1, math.floor((due - next_time) / cb_period) + 1
-                    )
-                    if kind == 0:  # brain tick: CPG step, output mapping, servo rule
-                        state = np.matmul(steps, state[:, :, None])[:, :, 0]
-                        a = state[:, 1::2]
-                        sorted_out = (
-                            factors * bounds * (2.0 / (1.0 + 2.718 ** (-2.0 * a / bounds)) - 1.0)
+        while remaining > 0:
+            now_time = float(sim_time[ids[0]])
+            nearest = min(c[1] for c in callbacks)
+            to_next = max(1, math.ceil((nearest - now_time) / dt - 1e-9))
+            chunk = min(remaining, to_next, _CHECK_EVERY)
+            batch.step(ids if len(ids) < n else None, chunk, mujoco.mjtStage.mjSTAGE_POS)
+            remaining -= chunk
+            failed |= (counts[:, _DIVERGENCE] > start_counts).any(axis=1)
+            failed |= ~np.isfinite(qpos).all(axis=1) | ~np.isfinite(qvel).all(axis=1)
+            failed |= ~np.isfinite(qacc).all(axis=1)
+            ids = np.flatnonzero(~failed)
+            if not len(ids):
+                break
+            t = float(sim_time[ids[0]])
+            due = t + 0.5 * dt
+            for callback in callbacks:
+                cb_period, next_time, kind = callback
+                if next_time > due:
+                    continue
+                callback[1] = next_time + cb_period * max(
+                    1, math.floor((due - next_time) / cb_period) + 1
+                )
+                if kind == 0:  # brain tick: CPGBrain.update and RobotController.apply, n at once
+                    state = np.matmul(steps, state[:, :, None])[:, :, 0]
+                    a = state[:, 1::2]
+                    sorted_out = scale * (2.0 / (1.0 + 2.718 ** (-2.0 * a / bounds)) - 1.0)
+                    out = sorted_out[:, motor_to_cpg]
+                    target = ctl._low + np.minimum(np.maximum(out, 1e-5), 0.99999) * ctl._span
+                    command = ctl._gain * (target - qpos[:, ctl._qpos])
+                    command = np.minimum(np.maximum(command, -MAX_SERVO_SPEED), MAX_SERVO_SPEED)
+                    ctrl[np.ix_(ids, ctl._ctrl)] = command[ids]
+                else:  # pose sample (mjSTAGE_POS made the body poses current)
+                    for i in ids:
+                        pose = (
+                            record.pose
+                            if body < 0
+                            else model_frame_pose(record, xpos[i, body], xquat[i, body])
                         )
-                        out = np.empty_like(sorted_out)
-                        out[:, order] = sorted_out
-                        target = ctl._low + np.clip(out, 1e-5, 0.99999) * ctl._span
-                        command = np.clip(
-                            ctl._gain * (target - qpos[:, ctl._qpos]),
-                            -MAX_SERVO_SPEED,
-                            MAX_SERVO_SPEED,
-                        )
-                        ctrl[np.ix_(ids, ctl._ctrl)] = command[ids]
-                    else:  # pose sample: copied now, fed to the managers by the consumer thread
-                        samples.put((ids, sim_time[ids].copy(), xpos[ids, body], xquat[ids, body]))
-        finally:
-            samples.put(None)
-            consumer.join()
-        return [None if failed[i] else self.score(managers[i]) for i in range(n)]
+                        managers[i].update(float(sim_time[i]), pose)
+        return failed
 
     def evaluate(
         self, weight_sets: Sequence[Sequence[float]], *, batch: bool, nthread: int | None
@@ -298,7 +275,8 @@ def evaluate_weights_batch(
 ) -> list[float | None]:
     """Fitness of the robot with each CPG weight set (None: rejected or unstable).
 
-    ``batch=True`` runs them all as one `mujoco.batch.Batch`; ``batch=False`` one `World` each.
+    ``batch=True`` runs them as `mujoco.batch.Batch`es, one per thread; ``batch=False`` one
+    `World` fork each.
     Both give what `evaluate` gives for the robot with those weights.
     """
     setup = _Setup(robot_yaml, settings)
@@ -320,7 +298,8 @@ def learn_cpg_weights(
 
     ``budget`` is CMA's evaluation budget (whole generations: the last may pass it). The initial
     weights are evaluated too, in the first generation's batch, so the best never falls
-    below them. With ``batch`` each generation is one Batch; otherwise one World per candidate.
+    below them. With ``batch`` a generation runs as one Batch per thread; otherwise one World
+    fork per candidate.
     """
     import cma
 

@@ -35,7 +35,14 @@ from .compiler import (
 from .plugins import ModelPlugin, plugin_class
 from .render import ClosesOnExit
 
-__all__ = ["DEFAULT_WORLD_SDF", "Contact", "Instability", "ModelSummary", "World"]
+__all__ = [
+    "DEFAULT_WORLD_SDF",
+    "Contact",
+    "Instability",
+    "ModelSummary",
+    "World",
+    "model_frame_pose",
+]
 
 DEFAULT_WORLD_SDF = """<sdf version="1.6">
   <world name="default">
@@ -567,12 +574,7 @@ class World(ClosesOnExit):
         if not record.canonical_body:
             return record.pose
         bid = self._canonical_ids[name]
-        x_wc = Pose(
-            Vector3(*self.data.xpos[bid].tolist()), Quaternion(*self.data.xquat[bid].tolist())
-        )
-        if record.canonical_to_model == _IDENTITY:  # the usual case (robots): no product
-            return x_wc
-        return x_wc * record.canonical_to_model
+        return model_frame_pose(record, self.data.xpos[bid], self.data.xquat[bid])
 
     def link_velocity(self, model: str, link: str) -> tuple[Vector3, Vector3]:
         """(linear, angular) velocity of a link frame origin, in world coordinates."""
@@ -720,6 +722,14 @@ class World(ClosesOnExit):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+
+
+def model_frame_pose(record: CompiledModel, xpos: np.ndarray, xquat: np.ndarray) -> Pose:
+    """The world pose of a model's frame from its canonical body's ``xpos``/``xquat``."""
+    x_wc = Pose(Vector3(*xpos.tolist()), Quaternion(*xquat.tolist()))
+    if record.canonical_to_model == _IDENTITY:  # the usual case (robots): no product
+        return x_wc
+    return x_wc * record.canonical_to_model
 
 
 def _joint_widths(jtype: int) -> tuple[int, int]:
