@@ -30,8 +30,14 @@ from mujoco import rollout
 from sqlalchemy import delete
 from sqlalchemy.orm import Session
 
-from _common import machine_note
-from pyrevolve.experiment.evaluation import SimulationSettings, _parsed_world, evaluate
+from _common import StealMeter, machine_note
+from pyrevolve.experiment import evaluation
+from pyrevolve.experiment.evaluation import (
+    Evaluation,
+    SimulationSettings,
+    _parsed_world,
+    evaluate,
+)
 from pyrevolve.experiment.evaluators import ProcessEvaluator
 from pyrevolve.experiment.storage import (
     ExperimentRow,
@@ -52,7 +58,7 @@ SETTINGS = SimulationSettings(
     evaluation_time=30.0,
 )
 POPULATION = 20
-ROUNDS = 4
+ROUNDS = 6
 
 
 def spiders(n: int = POPULATION, seed: int = 2026) -> list[str]:
@@ -140,6 +146,13 @@ class BareRollout:
         return True
 
 
+def evaluate_uncached(job: str, settings: SimulationSettings) -> Evaluation:
+    """`evaluate` with the worker's body-world cache emptied first: every evaluation builds
+    its world, as before the cache (the 20 spiders share one body, so the cache always hits)."""
+    evaluation._body_worlds.clear()
+    return evaluate(job, settings)
+
+
 def timed(evaluator: ProcessEvaluator, jobs: list[str]) -> tuple[float, list[float]]:
     start = time.perf_counter()
     results = evaluator.evaluate_many(jobs, SETTINGS)
@@ -153,23 +166,27 @@ def throughput() -> float:
     jobs = spiders()
     bare = BareRollout(jobs)
     one, two = ProcessEvaluator(1), ProcessEvaluator(2)
+    cold = ProcessEvaluator(2, function=evaluate_uncached)
     try:
-        for evaluator in (one, two):  # start the workers and warm their caches
+        for evaluator in (one, two, cold):  # start the workers and warm their caches
             evaluator.evaluate_many(jobs[:2], SETTINGS)
         bare.run()
-        rates: dict[str, list[float]] = {"1": [], "2": [], "bare": []}
+        rates: dict[str, list[float]] = {"1": [], "2": [], "bare": [], "cold": []}
         eval_seconds: list[float] = []
-        for _ in range(ROUNDS):
-            wall1, seconds = timed(one, jobs)
-            wall2, _ = timed(two, jobs)
-            wall_bare = bare.run()
-            eval_seconds += seconds
-            rates["1"].append(len(jobs) / wall1)
-            rates["2"].append(len(jobs) / wall2)
-            rates["bare"].append(len(jobs) / wall_bare)
+        with StealMeter() as steal:
+            for _ in range(ROUNDS):
+                wall1, seconds = timed(one, jobs)
+                wall2, _ = timed(two, jobs)
+                wall_bare = bare.run()
+                rates["cold"].append(len(jobs) / timed(cold, jobs)[0])
+                eval_seconds += seconds
+                rates["1"].append(len(jobs) / wall1)
+                rates["2"].append(len(jobs) / wall2)
+                rates["bare"].append(len(jobs) / wall_bare)
     finally:
         one.close()
         two.close()
+        cold.close()
     scaling = [r2 / (2 * r1) for r1, r2 in zip(rates["1"], rates["2"], strict=True)]
     to_bare = [r2 / rb for r2, rb in zip(rates["2"], rates["bare"], strict=True)]
     print(
@@ -192,6 +209,13 @@ def throughput() -> float:
         f"  rate2 / bare rollout rate: median {100 * statistics.median(to_bare):.1f} % "
         f"(rounds {', '.join(f'{100 * s:.1f}' for s in to_bare)}; target ≥ 85 %)"
     )
+    cold = [rc / rb for rc, rb in zip(rates["cold"], rates["bare"], strict=True)]
+    print(
+        f"  ProcessEvaluator(2) with the body-world cache off: "
+        f"{', '.join(f'{r:.2f}' for r in rates['cold'])} evaluations/s, "
+        f"median {100 * statistics.median(cold):.1f} % of bare"
+    )
+    print(f"  during the rounds: {steal}")
     best = {key: max(values) for key, values in rates.items()}
     print(
         f"  from the best round of each: scaling {100 * best['2'] / (2 * best['1']):.1f} %, "
