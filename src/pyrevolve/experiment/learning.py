@@ -8,6 +8,7 @@ path, ``batch=False``, is `evaluate`'s own: a fork of the world with its `RobotC
 same insertion height, CPG reset state, tick times (first tick at ``t = period``), servo rule
 and pose samples for the fitness.
 """
+
 from __future__ import annotations
 
 import math

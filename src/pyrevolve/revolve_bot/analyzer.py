@@ -134,16 +134,29 @@ def analyze(robot: RevolveBot, tolerance: float = TOLERANCE) -> BodyAnalysis:
     """
     boxes = collision_boxes(robot)
     chains = _chains(robot)
-    tested = []
-    for box in boxes:
-        chain = module_of_part(box.name)
-        module, parent = chains[chain]
-        tested.append((box, chain, parent, _box_arrays(box, _mating_size(module, box))))
+    names = [module_of_part(box.name) for box in boxes]
+    geoms = [
+        _box_arrays(box, _mating_size(chains[chain][0], box))
+        for box, chain in zip(boxes, names, strict=True)
+    ]
     pairs = []
-    for a, b in itertools.combinations(tested, 2):
-        (box_a, chain_a, parent_a, geom_a), (box_b, chain_b, parent_b, geom_b) = a, b
-        if chain_a == chain_b or parent_a == chain_b or parent_b == chain_a:
-            continue  # one module, or a module and its parent: attached by design
-        if penetration(geom_a, geom_b) > tolerance:
-            pairs.append((box_a.name, box_b.name))
+    if len(boxes) > 1:
+        # Attached pairs and pairs whose bounding spheres are apart (most of them) are sorted
+        # out for all pairs at once; the separating-axis test runs on the few that are left.
+        index = {chain: k for k, chain in enumerate(chains)}
+        module = np.array([index[c] for c in names])
+        parent = np.array([index.get(chains[c][1], -1) for c in names])  # type: ignore[arg-type]
+        centres = np.array([g[0] for g in geoms])
+        radii = np.sqrt(np.array([float(g[2] @ g[2]) for g in geoms]))
+        first, second = np.triu_indices(len(boxes), k=1)
+        attached = (
+            (module[first] == module[second])
+            | (parent[first] == module[second])
+            | (parent[second] == module[first])
+        )
+        d = centres[second] - centres[first]
+        near = np.einsum("ij,ij->i", d, d) < (radii[first] + radii[second]) ** 2
+        for i, j in zip(first[near & ~attached], second[near & ~attached], strict=True):
+            if penetration(geoms[i], geoms[j]) > tolerance:
+                pairs.append((boxes[i].name, boxes[j].name))
     return BodyAnalysis(len(pairs), _bounding_box(boxes), tuple(pairs))

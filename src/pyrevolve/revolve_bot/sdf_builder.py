@@ -105,6 +105,13 @@ class _Builder:
         self.actuators: list[etree._Element] = []
 
     def build(self) -> tuple[list[E.Link], list[E.Joint]]:
+        """The SDF links (with their summed inertials) and joints."""
+        self.place()
+        return [self._finish(b) for b in self.links], self.joints
+
+    def place(self) -> None:
+        """Lay out every part in the model frame, with the joints and controller sensors
+        (what the body analyzer needs; `build` then makes the links)."""
         core = self.robot.body
         if not isinstance(core, CoreModule):
             raise TypeError("the body's root must be a CoreModule")
@@ -128,7 +135,6 @@ class _Builder:
             )
         )
         self._children(core, link, Pose(), core.SLOTS, "")
-        return [self._finish(b) for b in self.links], self.joints
 
     def _children(
         self,
@@ -369,7 +375,7 @@ def collision_boxes(robot: RevolveBot) -> list[PartBox]:
     """Every collision box the builder places, with its pose in the model frame, in build
     order; the body analyzer and the renderer read the robot's geometry from here."""
     builder = _Builder(robot, self_collide=True)
-    builder.build()
+    builder.place()
     boxes = []
     for link in builder.links:
         for part in link.parts:
