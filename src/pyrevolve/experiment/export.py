@@ -1,14 +1,7 @@
 """Export a stored experiment: Revolve's folder layout, or one tidy CSV table.
 
-``revolve`` format (Revolve's tutorial-era ``experiment_management`` layout)::
-
-    DEST/data_fullevolution/fitness.csv                       id,fitness (None: no fitness)
-    DEST/data_fullevolution/phenotypes/{id}.yaml
-    DEST/data_fullevolution/genotypes/genotype_{id}.txt
-    DEST/data_fullevolution/descriptors/phenotype_measurements_{id}.txt   key value lines
-    DEST/data_fullevolution/descriptors/behavioural/behavior_desc_{id}.txt  key value lines
-    DEST/data_fullevolution/failed_eval_robots/               genotype + phenotype of failed ones
-    DEST/selectedpop_{gen}/body_{id}.png, brain_{id}.png      per survivor of generation gen
+``revolve`` format: Revolve's tutorial-era ``experiment_management`` folders, as described in
+`pyrevolve.experiment.revolve_layout`.
 
 ``csv`` format: one row per individual with its id, generation, parents, fitness, status,
 timing, flattened behaviour (``displacement.x``) and morphology, and ``survived_generations``.
@@ -17,8 +10,7 @@ timing, flattened behaviour (``displacement.x``) and morphology, and ``survived_
 from __future__ import annotations
 
 import csv
-import shutil
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +19,8 @@ from sqlalchemy.orm import Session
 
 from ..errors import RevolveError
 from .report import open_store
-from .storage import ExperimentRow, ExperimentStore, StoredIndividual
+from .revolve_layout import RevolveLayout, flatten, text
+from .storage import ExperimentRow, ExperimentStore
 
 __all__ = [
     "FORMATS",
@@ -63,18 +56,6 @@ def open_experiment(
     return ExperimentStore(url, name, seed=seed, config=config)
 
 
-def flatten(values: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
-    """Nested mappings become dotted keys: ``{"d": {"x": 1}}`` → ``{"d.x": 1}``."""
-    flat: dict[str, Any] = {}
-    for key, value in values.items():
-        name = f"{prefix}{key}"
-        if isinstance(value, Mapping):
-            flat.update(flatten(value, f"{name}."))
-        else:
-            flat[name] = value
-    return flat
-
-
 def survivals(store: ExperimentStore) -> dict[int, list[int]]:
     """For each individual id, the generations whose survivors it was among."""
     survived: dict[int, list[int]] = {}
@@ -84,74 +65,28 @@ def survivals(store: ExperimentStore) -> dict[int, list[int]]:
     return survived
 
 
-def _text(value: Any) -> str:
-    """Python's own spelling (``repr`` for floats: exact), ``None`` for missing values."""
-    return repr(value) if isinstance(value, float) else str(value)
-
-
-def _key_value_lines(values: Mapping[str, Any]) -> str:
-    return "".join(f"{key} {_text(value)}\n" for key, value in flatten(values).items())
-
-
 def export_revolve(store: ExperimentStore, dest: str | Path, *, images: bool = True) -> Path:
     """Write Revolve's experiment folder layout under ``dest``; returns ``dest``."""
-    root = Path(dest)
-    data = root / "data_fullevolution"
-    folders = {
-        "phenotypes": data / "phenotypes",
-        "genotypes": data / "genotypes",
-        "descriptors": data / "descriptors",
-        "behavioural": data / "descriptors" / "behavioural",
-        "failed": data / "failed_eval_robots",
-    }
-    for folder in folders.values():
-        folder.mkdir(parents=True, exist_ok=True)
+    layout = RevolveLayout(dest)
+    layout.create()
     individuals = store.individuals()
-    lines = [f"{i.id},{_text(i.fitness)}\n" for i in individuals]
-    (data / "fitness.csv").write_text("".join(lines))
+    layout.write_fitness((i.id, i.fitness) for i in individuals)
     for ind in individuals:
-        (folders["phenotypes"] / f"{ind.id}.yaml").write_text(ind.phenotype)
-        (folders["genotypes"] / f"genotype_{ind.id}.txt").write_text(ind.genotype)
-        (folders["descriptors"] / f"phenotype_measurements_{ind.id}.txt").write_text(
-            _key_value_lines(ind.morphology)
-        )
-        (folders["behavioural"] / f"behavior_desc_{ind.id}.txt").write_text(
-            _key_value_lines(ind.behaviour)
-        )
+        layout.write_phenotype(ind.id, ind.phenotype)
+        layout.write_genotype(ind.id, ind.genotype)
+        layout.write_measurements(ind.id, ind.morphology)
+        layout.write_behaviour(ind.id, ind.behaviour)
         if ind.status == "failed":
-            (folders["failed"] / f"genotype_{ind.id}.txt").write_text(ind.genotype)
-            (folders["failed"] / f"{ind.id}.yaml").write_text(ind.phenotype)
-            (folders["failed"] / f"{ind.id}.txt").write_text(f"{ind.message}\n")
+            layout.write_failed(ind.id, ind.genotype, ind.phenotype, ind.message)
     by_id = {i.id: i for i in individuals}
-    rendered: dict[int, Path] = {}  # member id -> the folder its pictures were first drawn in
     for generation in store.generations():
-        folder = root / f"selectedpop_{generation.number}"
-        folder.mkdir(exist_ok=True)
+        layout.generation_folder(generation.number).mkdir(exist_ok=True)
         if not images:
             continue
         for member in generation.members:
-            if member in rendered:  # drawn once, copied for later generations
-                for name in _picture_names(member):
-                    shutil.copyfile(rendered[member] / name, folder / name)
-            elif member in by_id:
-                _render_pictures(by_id[member], folder)
-                rendered[member] = folder
-    return root
-
-
-def _picture_names(member: int) -> tuple[str, str]:
-    return f"body_{member}.png", f"brain_{member}.png"
-
-
-def _render_pictures(individual: StoredIndividual, folder: Path) -> None:
-    """Draw the body and the brain of a stored individual, as Revolve's selectedpop folders hold."""
-    from ..revolve_bot import RevolveBot
-
-    robot = RevolveBot()
-    robot.load_yaml(individual.phenotype)
-    body, brain = _picture_names(individual.id)
-    robot.render2d(folder / body)
-    robot.render_brain(folder / brain)
+            if member in by_id:
+                layout.write_pictures(generation.number, member, by_id[member].phenotype)
+    return layout.root
 
 
 def _columns(rows: Iterable[dict[str, Any]]) -> list[str]:
@@ -185,7 +120,7 @@ def csv_rows(store: ExperimentStore) -> tuple[list[str], list[dict[str, Any]]]:
             **{renamed[k]: v for k, v in m.items()},
             "survived_generations": ";".join(map(str, survived.get(ind.id, []))),
         }
-        rows.append({k: "" if v is None else _text(v) for k, v in row.items()})
+        rows.append({k: "" if v is None else text(v) for k, v in row.items()})
     return header, rows
 
 

@@ -1,0 +1,179 @@
+"""Revolve's experiment folder layout (tutorial-era ``experiment_management``), written by the
+live `pyrevolve.experiment_management.ExperimentManagement` and by ``revolve export --format
+revolve`` from a database::
+
+    ROOT/data_fullevolution/fitness.csv                       id,fitness lines (None: no fitness)
+    ROOT/data_fullevolution/phenotypes/{id}.yaml
+    ROOT/data_fullevolution/genotypes/genotype_{id}.txt
+    ROOT/data_fullevolution/descriptors/phenotype_measurements_{id}.txt   key value lines
+    ROOT/data_fullevolution/descriptors/behavioural/behavior_desc_{id}.txt  key value lines
+    ROOT/data_fullevolution/failed_eval_robots/               genotype + phenotype of failed ones
+    ROOT/selectedpop_{gen}/body_{id}.png, brain_{id}.png      per survivor of generation gen
+
+Numbers are written with ``repr`` (floats round-trip exactly), so a run resumed from these files
+continues with the very fitness values it stored.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from ..revolve_bot import RevolveBot
+
+__all__ = ["RevolveLayout", "flatten", "parse_value", "text"]
+
+
+def flatten(values: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested mappings become dotted keys: ``{"d": {"x": 1}}`` → ``{"d.x": 1}``."""
+    flat: dict[str, Any] = {}
+    for key, value in values.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping):
+            flat.update(flatten(value, f"{name}."))
+        else:
+            flat[name] = value
+    return flat
+
+
+def text(value: Any) -> str:
+    """Python's own spelling (``repr`` for floats: exact), ``None`` for missing values."""
+    return repr(value) if isinstance(value, float) else str(value)
+
+
+def parse_value(word: str) -> Any:
+    """The inverse of `text` for what the layout holds: None, ints, floats, else the text."""
+    if word == "None":
+        return None
+    for kind in (int, float):
+        try:
+            return kind(word)
+        except ValueError:
+            pass
+    return word
+
+
+def key_value_lines(values: Mapping[str, Any]) -> str:
+    return "".join(f"{key} {text(value)}\n" for key, value in flatten(values).items())
+
+
+class RevolveLayout:
+    """The folders and files of one experiment under ``root``."""
+
+    def __init__(self, root: str | os.PathLike[str]):
+        self.root = Path(root)
+        self.data = self.root / "data_fullevolution"
+        self.phenotypes = self.data / "phenotypes"
+        self.genotypes = self.data / "genotypes"
+        self.descriptors = self.data / "descriptors"
+        self.behavioural = self.descriptors / "behavioural"
+        self.failed = self.data / "failed_eval_robots"
+        self.fitness_file = self.data / "fitness.csv"
+
+    def create(self) -> None:
+        for folder in (self.phenotypes, self.genotypes, self.behavioural, self.failed):
+            folder.mkdir(parents=True, exist_ok=True)
+
+    def generation_folder(self, gen_num: int) -> Path:
+        return self.root / f"selectedpop_{gen_num}"
+
+    # --- writing -------------------------------------------------------------------------------
+    def write_genotype(self, robot_id: Any, genotype_text: str) -> None:
+        (self.genotypes / f"genotype_{robot_id}.txt").write_text(genotype_text)
+
+    def write_phenotype(self, robot_id: Any, phenotype_yaml: str) -> None:
+        (self.phenotypes / f"{robot_id}.yaml").write_text(phenotype_yaml)
+
+    def write_measurements(self, robot_id: Any, morphology: Mapping[str, Any]) -> None:
+        path = self.descriptors / f"phenotype_measurements_{robot_id}.txt"
+        path.write_text(key_value_lines(morphology))
+
+    def write_behaviour(self, robot_id: Any, behaviour: Mapping[str, Any]) -> None:
+        path = self.behavioural / f"behavior_desc_{robot_id}.txt"
+        path.write_text(key_value_lines(behaviour))
+
+    def write_fitness(self, rows: Iterable[tuple[Any, Any]]) -> None:
+        """The whole fitness.csv at once."""
+        self.fitness_file.write_text("".join(f"{i},{text(f)}\n" for i, f in rows))
+
+    def append_fitness(self, robot_id: Any, fitness: Any) -> None:
+        """One line, written with a single call and flushed: a killed run leaves whole lines
+        (or, at worst, one cut-off last line, which `read_fitness` skips)."""
+        with open(self.fitness_file, "a") as file:
+            file.write(f"{robot_id},{text(fitness)}\n")
+
+    def write_failed(
+        self, robot_id: Any, genotype_text: str, phenotype_yaml: str, why: str
+    ) -> None:
+        (self.failed / f"genotype_{robot_id}.txt").write_text(genotype_text)
+        (self.failed / f"{robot_id}.yaml").write_text(phenotype_yaml)
+        (self.failed / f"{robot_id}.txt").write_text(f"{why}\n")
+
+    @staticmethod
+    def picture_names(robot_id: Any) -> tuple[str, str]:
+        return f"body_{robot_id}.png", f"brain_{robot_id}.png"
+
+    def write_pictures(self, gen_num: int, robot_id: Any, robot: RevolveBot | str) -> None:
+        """``body_{id}.png`` and ``brain_{id}.png`` in ``selectedpop_{gen_num}``; copied from the
+        latest earlier generation that has them (drawing takes ~0.1 s a robot)."""
+        folder = self.generation_folder(gen_num)
+        folder.mkdir(parents=True, exist_ok=True)
+        names = self.picture_names(robot_id)
+        for earlier in range(gen_num - 1, -1, -1):
+            source = self.generation_folder(earlier)
+            if all((source / name).is_file() for name in names):
+                for name in names:
+                    shutil.copyfile(source / name, folder / name)
+                return
+            if not source.is_dir():
+                break
+        if isinstance(robot, str):
+            from ..revolve_bot import RevolveBot
+
+            loaded = RevolveBot()
+            loaded.load_yaml(robot)
+            robot = loaded
+        robot.render2d(folder / names[0])
+        robot.render_brain(folder / names[1])
+
+    # --- reading -------------------------------------------------------------------------------
+    def read_fitness(self) -> dict[int, float | None]:
+        """id → fitness from fitness.csv; a later line for an id wins, broken lines are skipped."""
+        out: dict[int, float | None] = {}
+        if not self.fitness_file.is_file():
+            return out
+        for line in self.fitness_file.read_text().splitlines():
+            robot_id, _, value = line.partition(",")
+            try:
+                out[int(robot_id)] = None if value == "None" else float(value)
+            except ValueError:
+                continue
+        return out
+
+    def read_behaviour(self, robot_id: Any) -> dict[str, Any] | None:
+        path = self.behavioural / f"behavior_desc_{robot_id}.txt"
+        if not path.is_file():
+            return None
+        values = {}
+        for line in path.read_text().splitlines():
+            key, _, word = line.partition(" ")
+            if key:
+                values[key] = parse_value(word)
+        return values
+
+    def snapshot_ids(self, gen_num: int) -> list[int]:
+        """The ids whose body picture is in ``selectedpop_{gen_num}``, in id order."""
+        folder = self.generation_folder(gen_num)
+        if not folder.is_dir():
+            return []
+        ids = []
+        for path in folder.glob("body_*.png"):
+            try:
+                ids.append(int(path.stem.removeprefix("body_")))
+            except ValueError:
+                continue
+        return sorted(ids)
