@@ -239,6 +239,36 @@ class Population:
         population.individuals = list(survivors)
         return population
 
+    # --- resuming (Revolve's recovery, through conf.experiment_management) -------------------
+    def _management(self) -> Any:
+        management = self.conf.experiment_management
+        if management is None or not hasattr(management, "load_individual"):
+            raise RuntimeError(
+                "loading individuals needs conf.experiment_management (an ExperimentManagement)"
+            )
+        return management
+
+    def load_individual(self, robot_id: int) -> Individual:
+        """Individual ``robot_id`` as the experiment folder recorded it."""
+        return self._management().load_individual(robot_id, self.conf)
+
+    def load_snapshot(self, gen_num: int) -> None:
+        """The survivors of generation ``gen_num`` (those in its ``selectedpop`` folder)."""
+        self.individuals = [
+            self.load_individual(i) for i in self._management().snapshot_ids(gen_num)
+        ]
+
+    def load_offspring(
+        self, last_snapshot: int, population_size: int, offspring_size: int, next_robot_id: int
+    ) -> list[Individual]:
+        """The individuals evaluated after snapshot ``last_snapshot`` (-1: none), i.e. ids
+        ``population_size + last_snapshot·offspring_size + 1`` up to ``next_robot_id − 1``; the
+        population continues with ``next_robot_id``."""
+        start = 0 if last_snapshot < 0 else population_size + last_snapshot * offspring_size
+        individuals = [self.load_individual(i) for i in range(start + 1, next_robot_id)]
+        self.next_robot_id = next_robot_id
+        return individuals
+
     # --- evaluation ---------------------------------------------------------------------------
     def _fitness_function(self) -> Callable[..., Any]:
         if self.conf.objective_functions is not None:

@@ -1,0 +1,151 @@
+"""Revolve's ``ExperimentManagement``: the experiment folder of a manager script, and resuming it
+(`reference/revolve.md` §4.8, the tutorial-era version), for scripts ported from Revolve.
+
+``ExperimentManagement(settings)`` keeps its files in ``dirname(settings.manager)/data/
+{experiment_name}/{run}`` in the layout of `pyrevolve.experiment.revolve_layout`. Given to a
+`PopulationConfig` as ``experiment_management``, it receives each individual's genotype and
+phenotype when the individual is made, and its behaviour and fitness when it is evaluated;
+``export_snapshots(individuals, gen_num)`` writes the survivors' pictures to
+``selectedpop_{gen_num}``. After a crash, ``read_recovery_state`` finds the last complete
+snapshot, and `Population.load_snapshot` / `Population.load_offspring` reload it and the
+offspring evaluated since, as Revolve's ``manager_pop.py`` does. Fitness values are stored
+exactly, so the resumed run continues as the uninterrupted one would have.
+
+``revolve evolve`` does not use this (it resumes from its database, one committed row per
+individual); this is the compatibility path for Revolve manager scripts.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from .evolution.individual import Individual
+from .experiment.revolve_layout import RevolveLayout
+from .genotype.random_streams import call_with_rng, rng_for
+
+__all__ = ["ExperimentManagement"]
+
+
+def _as_dict(measures: Any) -> dict[str, Any] | None:
+    if measures is None:
+        return None
+    if hasattr(measures, "to_dict"):
+        return measures.to_dict()
+    if hasattr(measures, "items"):
+        return dict(measures.items())
+    raise TypeError(f"behavioural measurements {measures!r} are neither a mapping nor to_dict()")
+
+
+class ExperimentManagement:
+    """``ExperimentManagement(settings)``: reads ``settings.manager``, ``experiment_name`` and
+    ``run`` (the `pyrevolve.parser` options)."""
+
+    def __init__(self, settings: Any):
+        self.settings = settings
+        manager = getattr(settings, "manager", None) or ""
+        name = getattr(settings, "experiment_name", None) or "default_experiment"
+        run = str(getattr(settings, "run", "1"))
+        self._experiment_folder = Path(os.path.dirname(manager)) / "data" / name / run
+        self.layout = RevolveLayout(self._experiment_folder)
+
+    @property
+    def experiment_folder(self) -> Path:
+        return self._experiment_folder
+
+    @property
+    def data_folder(self) -> Path:
+        return self.layout.data
+
+    def generation_folder(self, gen_num: int) -> Path:
+        return self.layout.generation_folder(gen_num)
+
+    # --- starting ------------------------------------------------------------------------------
+    def create_exp_folders(self) -> None:
+        """Start afresh: the experiment folder is deleted, then made empty (as Revolve did)."""
+        if self._experiment_folder.exists():
+            shutil.rmtree(self._experiment_folder)
+        self.layout.create()
+
+    def experiment_is_new(self) -> bool:
+        """True when there is nothing to resume (no folder, or no fitness recorded yet)."""
+        file = self.layout.fitness_file
+        return not file.is_file() or file.stat().st_size == 0
+
+    # --- the Population's hooks ----------------------------------------------------------------
+    def export_genotype(self, individual: Individual) -> None:
+        self.layout.write_genotype(individual.id, individual.genotype.to_text())
+
+    def export_phenotype(self, individual: Individual) -> None:
+        robot = individual.phenotype
+        self.layout.write_phenotype(individual.id, robot.to_yaml())
+        if hasattr(robot, "measure_body"):
+            self.layout.write_measurements(individual.id, robot.measure_body().to_dict())
+
+    def export_behavior_measures(self, robot_id: Any, measures: Any) -> None:
+        values = _as_dict(measures)
+        if values is not None:
+            self.layout.write_behaviour(robot_id, values)
+
+    def export_fitness(self, individual: Individual) -> None:
+        self.layout.append_fitness(individual.id, individual.fitness)
+
+    def export_failed_eval_robot(self, individual: Individual) -> None:
+        self.layout.write_failed(
+            individual.id,
+            individual.genotype.to_text(),
+            individual.phenotype.to_yaml(),
+            f"evaluation failed {individual.failed_eval_attempt_count} times",
+        )
+
+    def export_snapshots(self, individuals: Iterable[Individual], gen_num: int) -> None:
+        """``selectedpop_{gen_num}/body_{id}.png`` and ``brain_{id}.png`` for each survivor."""
+        folder = self.generation_folder(gen_num)
+        if folder.exists():
+            shutil.rmtree(folder)  # a snapshot half-written before a crash
+        folder.mkdir(parents=True)
+        for individual in individuals:
+            self.layout.write_pictures(gen_num, individual.id, individual.phenotype)
+
+    # --- resuming ------------------------------------------------------------------------------
+    def read_recovery_state(
+        self, population_size: int, offspring_size: int
+    ) -> tuple[int, bool, int]:
+        """``(gen_num, has_offspring, next_robot_id)``: the last generation whose snapshot is
+        complete (-1: none), whether offspring of the next one were evaluated since, and the
+        id after the last one with a recorded fitness."""
+        gen_num = -1
+        candidate = 0
+        while self.generation_folder(candidate).is_dir():
+            if len(self.layout.snapshot_ids(candidate)) == population_size:
+                gen_num = candidate
+            candidate += 1
+        last_id = max(self.layout.read_fitness(), default=0)
+        expected = population_size + gen_num * offspring_size if gen_num >= 0 else 0
+        return gen_num, last_id > expected, last_id + 1
+
+    def snapshot_ids(self, gen_num: int) -> list[int]:
+        return self.layout.snapshot_ids(gen_num)
+
+    def load_individual(self, robot_id: int, conf: Any) -> Individual:
+        """Rebuild individual ``robot_id`` from its genotype file, with its stored fitness and
+        behaviour (``conf``: the `PopulationConfig`)."""
+        path = self.layout.genotypes / f"genotype_{robot_id}.txt"
+        if not path.is_file():
+            raise FileNotFoundError(f"{path}: no genotype to recover individual {robot_id} from")
+        rng = rng_for(getattr(conf, "seed", 0), "genotype", robot_id)
+        genotype = call_with_rng(conf.genotype_constructor, conf.genotype_conf, robot_id, rng=rng)
+        genotype.load_genotype(path)
+        individual = Individual(genotype)
+        individual.develop()
+        robot = individual.phenotype
+        if hasattr(robot, "update_substrate"):
+            robot.update_substrate()
+        if hasattr(robot, "measure_phenotype"):
+            robot.measure_phenotype()
+        individual.fitness = self.layout.read_fitness().get(robot_id)
+        individual.behavioural_measurements = self.layout.read_behaviour(robot_id)
+        return individual
