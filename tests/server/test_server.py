@@ -195,3 +195,47 @@ def test_robot_state_stream_feeds_the_robot_manager(simulator: int) -> None:
         await world.disconnect()
 
     run(scenario())
+
+
+def test_a_simulator_whose_parent_is_killed_exits_though_its_output_pipe_is_gone(
+    tmp_path: Path,
+) -> None:
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from conftest import free_port
+
+    root = Path(__file__).resolve().parents[2]
+    pid_file = tmp_path / "simulator.pid"
+    # the parent starts the simulator in a process group of its own (as the supervisor does),
+    # with its output on a pipe only the parent reads, then is killed: the simulator's next
+    # status line hits a closed pipe (EPIPE)
+    parent = f"""
+import subprocess, sys, time
+child = subprocess.Popen([sys.executable, "-m", "pyrevolve.server", "worlds/plane.world",
+    "--port", "{free_port()}", "--exit-with-parent", "--model-path", "models"],
+    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+child.stdout.readline(); child.stdout.readline()
+open({str(pid_file)!r}, "w").write(str(child.pid))
+time.sleep(60)
+"""
+    process = subprocess.Popen([sys.executable, "-c", parent], cwd=root, start_new_session=True)
+    deadline = time.monotonic() + 30
+    while not pid_file.exists() or not pid_file.read_text():
+        assert time.monotonic() < deadline and process.poll() is None
+        time.sleep(0.05)
+    simulator = int(pid_file.read_text())
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    deadline = time.monotonic() + 5
+    while time.monotonic() < deadline:
+        try:
+            os.kill(simulator, 0)
+        except ProcessLookupError:
+            return
+        time.sleep(0.1)
+    os.kill(simulator, signal.SIGKILL)
+    pytest.fail("the simulator outlived its parent by more than 5 s")

@@ -77,7 +77,7 @@ class SimulatorServer:
         self.host, self.port = host, port
         self.realtime = realtime
         self.verbose = verbose
-        self.log = log or (lambda line: print(line, flush=True))
+        self._log_sink = log or (lambda line: print(line, flush=True))
         self.clients: set[_Client] = set()
         self.death_times: dict[str, float] = {}
         self.stats = _Stats()
@@ -127,6 +127,14 @@ class SimulatorServer:
     def stop(self) -> None:
         self._stop.set()
 
+    def log(self, line: str) -> None:
+        """One status line. It never raises: once the parent is gone, its end of the output
+        pipe is closed, and the simulator must still be able to say so and shut down."""
+        try:
+            self._log_sink(line)
+        except (OSError, ValueError):  # EPIPE, or a closed file
+            pass
+
     async def close(self) -> None:
         if self._server is not None:
             self._server.close()
@@ -152,8 +160,8 @@ class SimulatorServer:
             if self._parent is not None and now - last_parent_check > 0.5:
                 last_parent_check = now
                 if os.getppid() != self._parent:
-                    self.log("parent process ended; simulator shutting down")
                     self.stop()
+                    self.log("parent process ended; simulator shutting down")
                     break
             if world.paused:
                 anchor = None
