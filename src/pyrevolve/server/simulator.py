@@ -10,6 +10,7 @@ pushed to subscribed clients at the state update frequency, in simulated time.
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import math
 import os
 import time
@@ -130,10 +131,8 @@ class SimulatorServer:
     def log(self, line: str) -> None:
         """One status line. It never raises: once the parent is gone, its end of the output
         pipe is closed, and the simulator must still be able to say so and shut down."""
-        try:
+        with contextlib.suppress(OSError, ValueError):  # EPIPE, or a closed file
             self._log_sink(line)
-        except (OSError, ValueError):  # EPIPE, or a closed file
-            pass
 
     async def close(self) -> None:
         if self._server is not None:
