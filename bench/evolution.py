@@ -6,12 +6,15 @@
     by ``mujoco.rollout`` on 2 threads for the same number of steps (target ≥ 85 %).
     Wall-clock rates (parallel work has no meaningful CPU time); the rounds are interleaved
     and the median of the per-round ratios is reported, which damps a noisy machine,
-    together with the ratios of each configuration's best round.
+    together with the ratios of each configuration's best round and the share of CPU time
+    the hypervisor stole meanwhile. The 20 spiders share one body, so each worker's
+    body-world cache hits after its first evaluation; a row with the cache emptied before
+    every evaluation shows what a population of all-different bodies pays for its builds.
 (b) Database cost of ``ExperimentStore.save_individual`` (one committed row) over 200 rows,
     against the mean evaluation time (target < 1 %); SQLite, plus PostgreSQL when
     ``REVOLVE_TEST_POSTGRES`` names a server.
 
-    python bench/evolution.py
+    cd bench && python evolution.py
 """
 
 from __future__ import annotations
@@ -168,8 +171,11 @@ def throughput() -> float:
     one, two = ProcessEvaluator(1), ProcessEvaluator(2)
     cold = ProcessEvaluator(2, function=evaluate_uncached)
     try:
-        for evaluator in (one, two, cold):  # start the workers and warm their caches
+        # start the workers and warm their caches, and an untimed round: this VM's first
+        # seconds of two busy cores run slower
+        for evaluator in (one, two, cold):
             evaluator.evaluate_many(jobs[:2], SETTINGS)
+        timed(two, jobs)
         bare.run()
         rates: dict[str, list[float]] = {"1": [], "2": [], "bare": [], "cold": []}
         eval_seconds: list[float] = []

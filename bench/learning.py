@@ -60,9 +60,10 @@ def main() -> None:
 
     walls: dict[bool, list[float]] = {True: [], False: []}
     results: dict[bool, LearningResult] = {}
+    run(True)  # warm-up, untimed: this VM's first seconds of two busy cores run slower
     with StealMeter() as steal:
-        for _ in range(args.rounds):  # interleaved, so that load on the machine hits both alike
-            for batch in (True, False):
+        for index in range(args.rounds):  # interleaved, alternating which path goes first
+            for batch in (True, False) if index % 2 == 0 else (False, True):
                 result, wall, cpu = run(batch)
                 walls[batch].append(wall)
                 results[batch] = result
