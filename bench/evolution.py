@@ -35,12 +35,7 @@ from sqlalchemy.orm import Session
 
 from _common import StealMeter, machine_note
 from pyrevolve.experiment import evaluation
-from pyrevolve.experiment.evaluation import (
-    Evaluation,
-    SimulationSettings,
-    _parsed_world,
-    evaluate,
-)
+from pyrevolve.experiment.evaluation import ROBOT_MODEL, Evaluation, SimulationSettings, evaluate
 from pyrevolve.experiment.evaluators import ProcessEvaluator
 from pyrevolve.experiment.storage import (
     ExperimentRow,
@@ -49,8 +44,7 @@ from pyrevolve.experiment.storage import (
     StoredIndividual,
 )
 from pyrevolve.revolve_bot import RevolveBot
-from pyrevolve.revolve_bot.analyzer import analyze
-from pyrevolve.SDF.math import Vector3
+from pyrevolve.revolve_bot.sdf_builder import plugin_with_brain
 from pyrevolve.simulation.world import World
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -78,18 +72,12 @@ def spiders(n: int = POPULATION, seed: int = 2026) -> list[str]:
 
 
 def compiled(robot_yaml: str) -> World:
-    """The world an evaluation builds for this robot (same steps as `evaluate`)."""
+    """The world an evaluation steps for this robot (`evaluate`'s own fork of its body world)."""
     robot = RevolveBot()
     robot.load_yaml(robot_yaml)
-    analysis = analyze(robot)
-    z = SETTINGS.z_start - float(analysis.bounding_box.min.z)
-    model = robot.to_sdf_model(Vector3(0.0, 0.0, z), update_rate=SETTINGS.controller_update_rate)
-    sdf_world = _parsed_world(SETTINGS.world, SETTINGS.model_path)
-    return World(
-        replace(sdf_world, models=(*sdf_world.models, model)),
-        model_path=SETTINGS.model_path,
-        timestep=SETTINGS.timestep,
-    )
+    body = evaluation._body_world(robot, SETTINGS)
+    assert body.world is not None and body.plugin is not None
+    return body.world.fork(plugins={ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]})
 
 
 class BareRollout:
