@@ -322,3 +322,17 @@ def test_mujoco_sees_the_velocity_servos() -> None:
     for i in range(m.nu):
         assert m.actuator_forcerange[i].tolist() == pytest.approx([-0.17658, 0.17658])
         assert m.actuator_trntype[i] == mujoco.mjtTrn.mjTRN_JOINT
+
+
+def test_one_body_layout_serves_the_analyzer_and_any_number_of_models() -> None:
+    from pyrevolve.revolve_bot.analyzer import analyze
+    from pyrevolve.revolve_bot.sdf_builder import BodyLayout
+
+    robot = load("babyC.yaml")
+    layout = BodyLayout(robot)
+    assert analyze(robot, layout=layout) == analyze(robot)
+    fresh = robot.to_sdf_model(Vector3(0, 0, 0.1))
+    assert robot.to_sdf_model(Vector3(0, 0, 0.1), layout=layout) == fresh
+    assert robot.to_sdf_model(Vector3(0, 0, 0.1), layout=layout) == fresh  # and again
+    with pytest.raises(ValueError, match="another robot"):
+        load("spider.yaml").to_sdf_model(layout=layout)

@@ -103,6 +103,7 @@ def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
     """The compiled world of ``robot``'s body, from this process's cache when the body (same
     modules, ids, orientations and colours) was seen with the same settings."""
     from ..revolve_bot.analyzer import analyze
+    from ..revolve_bot.sdf_builder import BodyLayout
     from ..revolve_bot.yaml_format import body_to_yaml
     from ..simulation.world import World
 
@@ -111,13 +112,16 @@ def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
     if cached is not None:
         _body_worlds.move_to_end(key)
         return cached
-    analysis = analyze(robot)
+    layout = BodyLayout(robot)  # laid out once, for the analyzer and the SDF model
+    analysis = analyze(robot, layout=layout)
     if analysis.has_intersections:
         entry = _BodyWorld(analysis)
     else:
         z = settings.z_start - float(analysis.bounding_box.min.z)
         model = _without_visuals(
-            robot.to_sdf_model(Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate)
+            robot.to_sdf_model(
+                Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate, layout=layout
+            )
         )
         sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
         with warnings.catch_warnings():

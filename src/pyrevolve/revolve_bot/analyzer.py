@@ -24,7 +24,7 @@ import numpy as np
 
 from ..SDF.math import Vector3
 from .modules import SLOT_LETTERS, BrickModule, RevolveModule
-from .sdf_builder import PartBox, collision_boxes
+from .sdf_builder import BodyLayout, PartBox, collision_boxes
 
 if TYPE_CHECKING:
     from .revolve_bot import RevolveBot
@@ -126,13 +126,15 @@ def _bounding_box(boxes: list[PartBox]) -> BoundingBox:
     return BoundingBox(Vector3.of(points.min(axis=0)), Vector3.of(points.max(axis=0)))
 
 
-def analyze(robot: RevolveBot, tolerance: float = TOLERANCE) -> BodyAnalysis:
+def analyze(
+    robot: RevolveBot, tolerance: float = TOLERANCE, *, layout: BodyLayout | None = None
+) -> BodyAnalysis:
     """Count the robot's self-intersections at rest and measure its bounding box.
 
     A pair counts when its boxes overlap by more than ``tolerance`` metres and the two parts
     are not attached (not one module, not a module and its parent).
     """
-    boxes = collision_boxes(robot)
+    boxes = collision_boxes(robot, layout)
     chains = _chains(robot)
     names = [module_of_part(box.name) for box in boxes]
     geoms = [

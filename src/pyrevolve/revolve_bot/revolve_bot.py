@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
@@ -15,6 +15,9 @@ from ..SDF.writer import write
 from .brain import Brain
 from .modules import ActiveHingeModule, CoreModule, RevolveModule, RobotError
 from .yaml_format import body_from_yaml, body_to_yaml
+
+if TYPE_CHECKING:
+    from .sdf_builder import BodyLayout
 
 __all__ = ["RevolveBot"]
 
@@ -130,12 +133,19 @@ class RevolveBot:
 
     # --- SDF and other formats ----------------------------------------------------------------
     def to_sdf_model(
-        self, pose: Pose | Vector3 | None = None, *, update_rate: float = 8.0
+        self,
+        pose: Pose | Vector3 | None = None,
+        *,
+        update_rate: float = 8.0,
+        layout: BodyLayout | None = None,
     ) -> E.Model:
-        """The robot as an SDF object model (no XML on the way to the simulator)."""
+        """The robot as an SDF object model (no XML on the way to the simulator); ``layout``:
+        the body laid out already (`sdf_builder.BodyLayout`), e.g. for the analyzer."""
         from .sdf_builder import robot_to_model
 
-        return robot_to_model(self, pose, update_rate=update_rate, self_collide=self.self_collide)
+        return robot_to_model(
+            self, pose, update_rate=update_rate, self_collide=self.self_collide, layout=layout
+        )
 
     def to_sdf(
         self,

@@ -11,6 +11,7 @@ centre of mass, which is not repeated here). The controller configuration goes i
 
 from __future__ import annotations
 
+import copy
 import functools
 import math
 from dataclasses import dataclass, field
@@ -41,6 +42,7 @@ __all__ = [
     "CONTROLLER_FILENAME",
     "CONTROLLER_PLUGIN",
     "DEFAULT_UPDATE_RATE",
+    "BodyLayout",
     "PartBox",
     "collision_boxes",
     "plugin_with_brain",
@@ -96,18 +98,16 @@ class _LinkBuild:
 
 
 class _Builder:
-    def __init__(self, robot: RevolveBot, self_collide: bool):
+    def __init__(self, robot: RevolveBot):
         self.robot = robot
-        self.self_collide = self_collide
         self.links: list[_LinkBuild] = []
         self.joints: list[E.Joint] = []
         self.sensors: list[etree._Element] = []
         self.actuators: list[etree._Element] = []
 
-    def build(self) -> tuple[list[E.Link], list[E.Joint]]:
-        """The SDF links (with their summed inertials) and joints."""
-        self.place()
-        return [self._finish(b) for b in self.links], self.joints
+    def build(self, self_collide: bool) -> list[E.Link]:
+        """The SDF links of the placed parts, with their summed inertials."""
+        return [self._finish(b, self_collide) for b in self.links]
 
     def place(self) -> None:
         """Lay out every part in the model frame, with the joints and controller sensors
@@ -244,7 +244,7 @@ class _Builder:
     ) -> None:
         link.parts.append(_Part(name, box, pose, rgb))
 
-    def _finish(self, build: _LinkBuild) -> E.Link:
+    def _finish(self, build: _LinkBuild, self_collide: bool) -> E.Link:
         collisions, visuals = [], []
         for part in build.parts:
             centre = Pose(part.pose.transform(part.box.offset), part.pose.rotation)
@@ -269,7 +269,7 @@ class _Builder:
             collisions=tuple(collisions),
             visuals=tuple(visuals),
             sensors=tuple(build.sensors),
-            self_collide=self.self_collide,
+            self_collide=self_collide,
         )
 
 
@@ -308,20 +308,22 @@ def robot_to_model(
     *,
     update_rate: float = DEFAULT_UPDATE_RATE,
     self_collide: bool = True,
+    layout: BodyLayout | None = None,
 ) -> E.Model:
-    """The robot as an SDF model with its controller plugin, at ``pose`` in the world."""
+    """The robot as an SDF model with its controller plugin, at ``pose`` in the world
+    (from ``layout`` when the body is laid out already)."""
     if not update_rate > 0:
         raise ValueError(f"controller update rate must be positive, got {update_rate}")
-    builder = _Builder(robot, self_collide)
-    links, joints = builder.build()
+    builder = BodyLayout.of(robot, layout).builder
+    links, joints = builder.build(self_collide), builder.joints
     config = rv("robot_config")
     etree.SubElement(config, f"{{{RV_NS}}}update_rate").text = repr(float(update_rate))
     brain = etree.SubElement(config, f"{{{RV_NS}}}brain")
     brain.extend(_brain_elements(robot))
     sensors = etree.SubElement(brain, f"{{{RV_NS}}}sensors")
-    sensors.extend(builder.sensors)
+    sensors.extend(copy.deepcopy(e) for e in builder.sensors)  # the layout keeps its own
     actuators = etree.SubElement(brain, f"{{{RV_NS}}}actuators")
-    actuators.extend(builder.actuators)
+    actuators.extend(copy.deepcopy(e) for e in builder.actuators)
     battery = etree.SubElement(config, f"{{{RV_NS}}}battery", initial_charge="0")
     etree.SubElement(battery, "voltage").text = "0.0"
     plugin = etree.Element("plugin", name=CONTROLLER_PLUGIN, filename=CONTROLLER_FILENAME)
@@ -371,11 +373,28 @@ class PartBox:
     pose: Pose  # of the box centre, in the model frame
 
 
-def collision_boxes(robot: RevolveBot) -> list[PartBox]:
+class BodyLayout:
+    """A robot's parts placed in its model frame. The body analyzer's boxes and the SDF model
+    are both made from it, so a caller that needs both lays the body out once."""
+
+    def __init__(self, robot: RevolveBot):
+        self.robot = robot
+        self.builder = _Builder(robot)
+        self.builder.place()
+
+    @classmethod
+    def of(cls, robot: RevolveBot, layout: BodyLayout | None) -> BodyLayout:
+        if layout is None:
+            return cls(robot)
+        if layout.robot is not robot:
+            raise ValueError("the layout is of another robot")
+        return layout
+
+
+def collision_boxes(robot: RevolveBot, layout: BodyLayout | None = None) -> list[PartBox]:
     """Every collision box the builder places, with its pose in the model frame, in build
     order; the body analyzer and the renderer read the robot's geometry from here."""
-    builder = _Builder(robot, self_collide=True)
-    builder.place()
+    builder = BodyLayout.of(robot, layout).builder
     boxes = []
     for link in builder.links:
         for part in link.parts:
