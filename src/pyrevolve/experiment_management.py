@@ -51,6 +51,7 @@ class ExperimentManagement:
         run = str(getattr(settings, "run", "1"))
         self._experiment_folder = Path(os.path.dirname(manager)) / "data" / name / run
         self.layout = RevolveLayout(self._experiment_folder)
+        self._fitness_cache: tuple[tuple[int, int] | None, dict[int, float | None]] | None = None
 
     @property
     def experiment_folder(self) -> Path:
@@ -127,6 +128,14 @@ class ExperimentManagement:
         expected = population_size + gen_num * offspring_size if gen_num >= 0 else 0
         return gen_num, last_id > expected, last_id + 1
 
+    def _fitness(self) -> dict[int, float | None]:
+        """fitness.csv, read again only when it changed (a recovery loads many individuals)."""
+        file = self.layout.fitness_file
+        stamp = (file.stat().st_mtime_ns, file.stat().st_size) if file.is_file() else None
+        if self._fitness_cache is None or self._fitness_cache[0] != stamp:
+            self._fitness_cache = (stamp, self.layout.read_fitness())
+        return self._fitness_cache[1]
+
     def snapshot_ids(self, gen_num: int) -> list[int]:
         return self.layout.snapshot_ids(gen_num)
 
@@ -140,12 +149,7 @@ class ExperimentManagement:
         genotype = call_with_rng(conf.genotype_constructor, conf.genotype_conf, robot_id, rng=rng)
         genotype.load_genotype(path)
         individual = Individual(genotype)
-        individual.develop()
-        robot = individual.phenotype
-        if hasattr(robot, "update_substrate"):
-            robot.update_substrate()
-        if hasattr(robot, "measure_phenotype"):
-            robot.measure_phenotype()
-        individual.fitness = self.layout.read_fitness().get(robot_id)
+        individual.develop_and_measure()
+        individual.fitness = self._fitness().get(robot_id)
         individual.behavioural_measurements = self.layout.read_behaviour(robot_id)
         return individual

@@ -33,6 +33,16 @@ class Individual:
         self.phenotype = self.genotype.develop()
         return self.phenotype
 
+    def develop_and_measure(self) -> Any:
+        """`develop`, then the robot's substrate and its morphological measures, as a
+        population does for every individual it makes or reloads."""
+        phenotype = self.develop()
+        if hasattr(phenotype, "update_substrate"):
+            phenotype.update_substrate()
+        if hasattr(phenotype, "measure_phenotype"):
+            phenotype.measure_phenotype()
+        return phenotype
+
     @property
     def id(self) -> Any:
         """The genotype's id, else the phenotype's. (Revolve asked the phenotype first; here a

@@ -137,12 +137,7 @@ class Population:
     def _new_individual(self, genotype: Any, parents: list[Any] | None = None) -> Individual:
         individual = Individual(genotype)
         individual.parents = parents
-        individual.develop()
-        phenotype = individual.phenotype
-        if hasattr(phenotype, "update_substrate"):
-            phenotype.update_substrate()
-        if hasattr(phenotype, "measure_phenotype"):
-            phenotype.measure_phenotype()
+        individual.develop_and_measure()
         self._hook("export_genotype", individual)
         self._hook("export_phenotype", individual)
         return individual
