@@ -78,6 +78,21 @@ class ClosesOnExit(abc.ABC):
         self.close()
 
 
+class _ClosedWhenCollected(ClosesOnExit):
+    """Also closed when garbage-collected, through ``_close_at_exit``, which must be safe
+    during interpreter teardown (the GL context may belong to another thread)."""
+
+    @abc.abstractmethod
+    def _close_at_exit(self) -> None:
+        """Close, if not closed yet, without failing at teardown."""
+
+    def __del__(self) -> None:
+        try:  # noqa: SIM105  (no module lookups in __del__: it may run during teardown)
+            self._close_at_exit()
+        except Exception:
+            pass
+
+
 class FrameSizeError(RevolveError, ValueError):
     """A frame larger than the model's offscreen buffer was requested."""
 
@@ -174,7 +189,7 @@ def _abandon(renderer: mujoco.Renderer) -> None:
     renderer.close = lambda: None  # type: ignore[method-assign]
 
 
-class FrameRenderer(ClosesOnExit):
+class FrameRenderer(_ClosedWhenCollected):
     """Renders RGB frames of any MjModel/MjData pair, headless.
 
     One underlying ``mujoco.Renderer`` is kept and rebuilt when a different ``MjModel`` object
@@ -245,12 +260,6 @@ class FrameRenderer(ClosesOnExit):
         _open.discard(self)
         if renderer is not None:
             renderer.close()
-
-    def __del__(self) -> None:
-        try:  # noqa: SIM105  (no module lookups in __del__: it may run during teardown)
-            self._close_at_exit()
-        except Exception:
-            pass
 
     # ------------------------------------------------------------------ internals
 
@@ -346,7 +355,7 @@ def _overview_camera(model: mujoco.MjModel, data: mujoco.MjData) -> mujoco.MjvCa
     return cam
 
 
-class VideoRecorder(ClosesOnExit):
+class VideoRecorder(_ClosedWhenCollected):
     """Writes rendered frames to an H.264 MP4 (yuv420p) through imageio-ffmpeg.
 
     Width and height are rounded down to even numbers (yuv420p needs them). The file is
@@ -436,12 +445,6 @@ class VideoRecorder(ClosesOnExit):
             self._writer.close()
         finally:
             self._renderer.close()
-
-    def __del__(self) -> None:
-        try:  # noqa: SIM105  (no module lookups in __del__: it may run during teardown)
-            self._close_at_exit()
-        except Exception:
-            pass
 
     def _close_at_exit(self) -> None:
         if getattr(self, "_closed", True):
