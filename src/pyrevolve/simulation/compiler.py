@@ -35,6 +35,7 @@ from ..SDF import elements as E
 from ..SDF.frames import MODEL_FRAME, model_frame_graph
 from ..SDF.math import Pose, Quaternion, Vector3
 from ..SDF.resolver import ModelPath
+from .inertia import balanced_inertia
 from .meshes import load_mesh
 
 __all__ = [
@@ -292,11 +293,13 @@ class _Builder:
             return  # MuJoCo computes it from the collision geoms (their density is set)
         body.explicitinertial = True
         body.mass = inertial.mass
-        body.fullinertia, note = _balanced_inertia(inertial.inertia)
-        if note and not self.links[scoped][2]:
+        i = inertial.inertia
+        balanced = balanced_inertia(i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz)
+        body.fullinertia = list(balanced.fullinertia)
+        if balanced.note and not self.links[scoped][2]:
             warnings.warn(
                 f"model '{self.model.name}' link '{scoped}': inertia violates the "
-                f"triangle inequality; {note}",
+                f"triangle inequality (A + B >= C, which MuJoCo requires); {balanced.note}",
                 SDFWarning,
                 stacklevel=3,
             )
@@ -767,27 +770,6 @@ def _soft_contact_solref(kp: float, kd: float, mass: float, timestep: float) -> 
     if kp <= 0 or 1.0 / math.sqrt(kp / mass) < 2 * timestep:
         return None
     return [-kp / mass, -max(kd, 0.0) / mass]
-
-
-def _balanced_inertia(inertia: E.Inertia) -> tuple[list[float], str | None]:
-    """The inertia as MuJoCo's fullinertia; a tensor whose principal moments break the
-    triangle inequality (A + B ≥ C, which ODE tolerates and MuJoCo rejects) gets its largest
-    moment lowered to the sum of the other two. Returns the tensor and a note if changed."""
-    i = inertia
-    full = [i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz]
-    if not (i.ixy or i.ixz or i.iyz):  # diagonal: the moments are the diagonal
-        a, b, c = sorted(full[:3])
-        if a + b >= c * (1 - 1e-9):
-            return full, None
-    tensor = np.array([[i.ixx, i.ixy, i.ixz], [i.ixy, i.iyy, i.iyz], [i.ixz, i.iyz, i.izz]])
-    moments, axes = np.linalg.eigh(tensor)
-    if moments[0] + moments[1] >= moments[2] * (1 - 1e-9):
-        return full, None
-    fixed = moments.copy()
-    fixed[2] = fixed[0] + fixed[1]
-    t = axes @ np.diag(fixed) @ axes.T
-    note = f"largest principal moment {moments[2]:.6g} lowered to {fixed[2]:.6g}"
-    return [t[0, 0], t[1, 1], t[2, 2], t[0, 1], t[0, 2], t[1, 2]], note
 
 
 GROUND_MATERIAL = "__revolve_ground"
