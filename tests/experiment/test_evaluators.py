@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import time
 from pathlib import Path
 
@@ -141,3 +142,33 @@ def test_evaluation_worlds_without_visuals_simulate_the_same(
     full = evaluate(job, SETTINGS)
     evaluation._body_worlds.clear()
     assert full.to_dict() | {"seconds": 0} == lean.to_dict() | {"seconds": 0}
+
+
+SPAWN = "spawn"  # a fresh interpreter with this test's environment (forkserver keeps its own)
+
+
+def test_a_workers_start_does_not_count_against_the_timeout(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from slow_start import quick
+
+    monkeypatch.setenv("SLOW_START_PARENT", str(os.getpid()))
+    monkeypatch.setenv("SLOW_START", "1.5")  # each worker takes 1.5 s to import its function
+    with ProcessEvaluator(2, timeout=1.0, function=quick, start_method=SPAWN) as pool:
+        results = pool.evaluate_many(["a", "bb", "ccc"], SETTINGS)
+        assert pool.replaced == 0
+    assert [(r.status, r.fitness) for r in results] == [("ok", 1.0), ("ok", 2.0), ("ok", 3.0)]
+
+
+def test_workers_that_cannot_start_stop_the_evaluation_with_a_clear_error(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from slow_start import quick
+
+    monkeypatch.setenv("SLOW_START_PARENT", str(os.getpid()))
+    monkeypatch.setenv("SLOW_START", "exit")
+    with (
+        ProcessEvaluator(2, timeout=1.0, function=quick, start_method=SPAWN) as pool,
+        pytest.raises(RuntimeError, match=r"keep failing to start \(last exit code 3\)"),
+    ):
+        pool.evaluate_many(["a"], SETTINGS)

@@ -80,8 +80,15 @@ class SerialEvaluator(Evaluator):
         return results
 
 
+_READY = "ready"
+_STARTUP_TIMEOUT = 300.0  # seconds a new worker may take to import what it needs
+
+
 def _worker_main(connection: Connection, function: EvaluateFunction) -> None:
-    """A worker process: receive (job, settings), send back the evaluation, until None."""
+    """A worker process: say it is ready (its imports done, so they do not count against an
+    evaluation's timeout), then receive (job, settings) and send back the evaluation, until
+    None."""
+    connection.send(_READY)
     while True:
         try:
             message = connection.recv()
@@ -99,6 +106,8 @@ class _Worker:
     connection: Connection
     job: int | None = None
     started: float = 0.0
+    ready: bool = False
+    created: float = 0.0
 
 
 class ProcessEvaluator(Evaluator):
@@ -125,6 +134,7 @@ class ProcessEvaluator(Evaluator):
         self.context = multiprocessing.get_context(start_method)
         self.workers: list[_Worker] = []
         self.replaced = 0  # workers killed or lost and started again
+        self.startup_failures = 0
 
     def _start_worker(self) -> _Worker:
         parent, child = self.context.Pipe()
@@ -133,7 +143,7 @@ class ProcessEvaluator(Evaluator):
         )
         process.start()
         child.close()
-        return _Worker(process, parent)
+        return _Worker(process, parent, created=time.monotonic())
 
     def _stop_worker(self, worker: _Worker) -> None:
         if worker.process.is_alive():
@@ -173,20 +183,24 @@ class ProcessEvaluator(Evaluator):
 
         while done < len(jobs):
             for worker in self.workers:
-                if worker.job is None and pending:
+                if worker.ready and worker.job is None and pending:
                     index = pending.pop()
                     worker.job, worker.started = index, time.monotonic()
                     worker.connection.send((jobs[index], settings))
-            busy = [w for w in self.workers if w.job is not None]
-            if not busy:
-                continue
-            deadline = min(w.started for w in busy) + self.timeout
+            watched = [w for w in self.workers if w.job is not None or not w.ready]
+            deadline = min(
+                w.started + self.timeout if w.ready else w.created + _STARTUP_TIMEOUT
+                for w in watched
+            )
             ready = wait(
-                [w.connection for w in busy] + [w.process.sentinel for w in busy],
+                [w.connection for w in watched] + [w.process.sentinel for w in watched],
                 timeout=max(0.0, deadline - time.monotonic()),
             )
             now = time.monotonic()
             for i, worker in enumerate(self.workers):
+                if not worker.ready:
+                    self.workers[i] = self._starting(worker, ready, now)
+                    continue
                 if worker.job is None:
                     continue
                 index = worker.job
@@ -210,6 +224,25 @@ class ProcessEvaluator(Evaluator):
                 self.replaced += 1
                 fail(index, reason)
         return [r for r in results if r is not None]
+
+    def _starting(self, worker: _Worker, ready: list[Any], now: float) -> _Worker:
+        """A worker not yet ready: marked ready when it says so; one that died or hangs while
+        starting is replaced, and a pool whose workers keep failing to start gives up."""
+        if worker.connection in ready:
+            with contextlib.suppress(EOFError, OSError):
+                if worker.connection.recv() == _READY:
+                    worker.ready = True
+                    return worker
+        elif worker.process.is_alive() and now - worker.created < _STARTUP_TIMEOUT:
+            return worker
+        self._stop_worker(worker)
+        self.startup_failures += 1
+        if self.startup_failures > 3 * self.size:
+            raise RuntimeError(
+                f"worker processes keep failing to start (last exit code "
+                f"{worker.process.exitcode}); see their output above"
+            )
+        return self._start_worker()
 
     def close(self) -> None:
         for worker in self.workers:
