@@ -29,3 +29,7 @@ class RobotWarning(UserWarning):
 
 class InstabilityWarning(UserWarning):
     """The physics went unstable (NaN or MuJoCo's divergence warnings)."""
+
+
+class ReproducibilityWarning(UserWarning):
+    """A run continues on other software than it started on, so it is not bitwise reproducible."""

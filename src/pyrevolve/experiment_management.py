@@ -9,7 +9,9 @@ phenotype when the individual is made, and its behaviour and fitness when it is 
 ``selectedpop_{gen_num}``. After a crash, ``read_recovery_state`` finds the last complete
 snapshot, and `Population.load_snapshot` / `Population.load_offspring` reload it and the
 offspring evaluated since, as Revolve's ``manager_pop.py`` does. Fitness values are stored
-exactly, so the resumed run continues as the uninterrupted one would have.
+exactly, so the resumed run continues as the uninterrupted one would have, on the same
+software: ``software.json`` records the versions of the start and of every resume, and a resume
+on other versions warns (`ReproducibilityWarning`).
 
 ``revolve evolve`` does not use this (it resumes from its database, one committed row per
 individual); this is the compatibility path for Revolve manager scripts.
@@ -19,13 +21,16 @@ from __future__ import annotations
 
 import os
 import shutil
+import warnings
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from .errors import ReproducibilityWarning
 from .evolution.individual import Individual
 from .experiment.revolve_layout import RevolveLayout
 from .genotype.random_streams import call_with_rng, rng_for
+from .software import KEYS, resume_warning, software_versions
 
 __all__ = ["ExperimentManagement"]
 
@@ -70,6 +75,7 @@ class ExperimentManagement:
         if self._experiment_folder.exists():
             shutil.rmtree(self._experiment_folder)
         self.layout.create()
+        self.layout.append_software(0, software_versions())
 
     def experiment_is_new(self) -> bool:
         """True when there is nothing to resume (no folder, or no fitness recorded yet)."""
@@ -126,7 +132,18 @@ class ExperimentManagement:
             candidate += 1
         last_id = max(self.layout.read_fitness(), default=0)
         expected = population_size + gen_num * offspring_size if gen_num >= 0 else 0
+        self._record_resume(gen_num + 1)
         return gen_num, last_id > expected, last_id + 1
+
+    def _record_resume(self, from_generation: int) -> None:
+        """Warn when this session's software differs from the last one's; record it."""
+        current = software_versions()
+        sessions = self.layout.read_software()
+        recorded = {k: v for k, v in sessions[-1].items() if k in KEYS} if sessions else None
+        message = resume_warning(f"experiment {self._experiment_folder}", recorded, current)
+        if message:
+            warnings.warn(message, ReproducibilityWarning, stacklevel=3)
+        self.layout.append_software(from_generation, current)
 
     def _fitness(self) -> dict[int, float | None]:
         """fitness.csv, read again only when it changed (a recovery loads many individuals)."""

@@ -121,9 +121,35 @@ def test_a_killed_manager_resumes_to_the_same_experiment(
     assert len(killed.read_fitness()) < len(whole.read_fitness())
     time.sleep(1.0)  # its simulators notice and exit
     output = finish(start(manager, "killed"))
-    assert "Recovered" in output
+    assert "Recovered" in output and "bitwise" not in output  # the same software: no warning
+    assert len(killed.read_software()) == 2  # the start and the resume
     assert killed.read_fitness() == whole.read_fitness()
     for gen in range(GENERATIONS):
         assert killed.snapshot_ids(gen) == whole.snapshot_ids(gen)
     again = finish(start(manager, "killed"))
     assert "Experiment is already complete." in again
+
+
+def test_the_folder_records_its_software_and_a_resume_on_other_versions_warns(
+    tmp_path: Path,
+) -> None:
+    import json
+    from types import SimpleNamespace
+
+    from pyrevolve.errors import ReproducibilityWarning
+    from pyrevolve.experiment_management import ExperimentManagement
+    from pyrevolve.software import software_versions
+
+    settings = SimpleNamespace(manager=str(tmp_path / "manager.py"), experiment_name="e", run=1)
+    management = ExperimentManagement(settings)
+    management.create_exp_folders()
+    layout = management.layout
+    (started,) = layout.read_software()
+    assert started["from_generation"] == 0
+    assert {k: started[k] for k in software_versions()} == software_versions()
+    layout.fitness_file.write_text("1,0.5\n")
+    edited = [{**started, "numpy": "1.0.0"}]
+    layout.software_file.write_text(json.dumps(edited))
+    with pytest.warns(ReproducibilityWarning, match=r"numpy 1\.0\.0.*numpy changed"):
+        assert ExperimentManagement(settings).read_recovery_state(4, 2) == (-1, True, 2)
+    assert [s["numpy"] for s in layout.read_software()] == ["1.0.0", software_versions()["numpy"]]

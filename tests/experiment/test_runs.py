@@ -227,14 +227,15 @@ def test_a_run_killed_during_a_database_write_resumes_to_the_same_result(tmp_pat
     path = tmp_path / "killed.yaml"
     path.write_text(yaml.safe_dump(data))
     marker = tmp_path / "in_commit"
-    # commits: the experiment row, individuals 1-4, generation 0; no. 7 writes individual 5
+    # commits: the experiment row, the software row, individuals 1-4, generation 0; no. 8
+    # writes individual 5
     process = subprocess.Popen(
         [
             sys.executable,
             "-c",
             KILL_IN_COMMIT,
             str(marker),
-            "7",
+            "8",
             "evolve",
             str(path),
             "-q",
@@ -259,3 +260,59 @@ def test_a_run_killed_during_a_database_write_resumes_to_the_same_result(tmp_pat
     result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     assert contents(killed) == contents(reference)
+
+
+def test_a_resume_on_other_software_warns_names_both_and_still_finishes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import json
+    import sqlite3
+
+    import mujoco
+
+    from pyrevolve.cli import main
+
+    data = experiment(tmp_path, generations=2, size=3, evaluation_time=1.0)
+    run(data)
+    reference = contents(tmp_path)
+    # as if killed during generation 1 of a run started under another MuJoCo
+    with sqlite3.connect(tmp_path / "experiment.sqlite") as db:
+        db.execute("update experiment set status = 'running', finished = null")
+        db.execute("delete from generation where number = 1")
+        db.execute("delete from individual where generation = 1 and individual_id > 4")
+        (versions,) = db.execute("select versions from software").fetchone()
+        edited = {**json.loads(versions), "mujoco": "3.3.0"}
+        db.execute("update software set versions = ?", (json.dumps(edited),))
+    path = tmp_path / "experiment.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["evolve", str(path), "-q", "--no-report"]) == 0
+    warnings = [line for line in capsys.readouterr().err.splitlines() if "bitwise" in line]
+    assert len(warnings) == 1 and warnings[0].startswith("warning: experiment 'small' ran with")
+    assert "mujoco 3.3.0" in warnings[0] and f"mujoco {mujoco.__version__}" in warnings[0]
+    assert contents(tmp_path) == reference  # the run finished (same software in fact)
+    store = open_store(tmp_path)
+    sessions = store.software_sessions()
+    store.close()
+    assert [s.from_generation for s in sessions] == [0, 1]
+    assert sessions[1].versions["mujoco"] == mujoco.__version__
+    files = write_report(tmp_path, video=False)
+    table = files["best_table"].read_text().splitlines()
+    assert "mujoco 3.3.0" in table[0] and table[1].startswith("# software (from generation 1):")
+    summary = json.loads(files["summary"].read_text())
+    assert [s["mujoco"] for s in summary["software"]] == ["3.3.0", mujoco.__version__]
+
+
+def test_a_resume_on_the_same_software_does_not_warn(tmp_path: Path) -> None:
+    import sqlite3
+    import warnings
+
+    data = experiment(tmp_path, generations=1, size=3, evaluation_time=1.0)
+    run(data)
+    with sqlite3.connect(tmp_path / "experiment.sqlite") as db:
+        db.execute("update experiment set status = 'running', finished = null")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        run(data)
+    store = open_store(tmp_path)
+    assert len(store.software_sessions()) == 2
+    store.close()

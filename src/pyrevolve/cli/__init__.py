@@ -17,14 +17,20 @@ from types import ModuleType
 from typing import TextIO
 
 from .. import __version__
-from ..errors import InstabilityWarning, RevolveError, RobotWarning, SDFWarning
+from ..errors import (
+    InstabilityWarning,
+    ReproducibilityWarning,
+    RevolveError,
+    RobotWarning,
+    SDFWarning,
+)
 from . import check, evolve, export, robot, run, simulate, simulator, view
 from ._common import EXIT_ERROR, EXIT_INTERRUPTED, error, mujoco_warnings_as_lines, warning
 
 __all__ = ["build_parser", "main"]
 
 _COMMANDS: tuple[ModuleType, ...] = (simulate, check, view, robot, simulator, run, evolve, export)
-_SHORT_WARNINGS = (SDFWarning, RobotWarning, InstabilityWarning)
+_SHORT_WARNINGS = (SDFWarning, RobotWarning, InstabilityWarning, ReproducibilityWarning)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -71,6 +71,7 @@ def export_revolve(store: ExperimentStore, dest: str | Path, *, images: bool = T
     layout.create()
     individuals = store.individuals()
     layout.write_fitness((i.id, i.fitness) for i in individuals)
+    layout.write_software(s.to_dict() for s in store.software_sessions())
     for ind in individuals:
         layout.write_phenotype(ind.id, ind.phenotype)
         layout.write_genotype(ind.id, ind.genotype)

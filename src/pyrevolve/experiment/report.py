@@ -12,7 +12,8 @@ from sqlalchemy import create_engine, select
 from sqlalchemy.orm import Session
 
 from ..errors import RenderingUnavailable, RevolveError
-from .storage import ExperimentRow, ExperimentStore
+from ..software import describe, differences
+from .storage import ExperimentRow, ExperimentStore, SoftwareSession
 
 __all__ = ["open_store", "write_report"]
 
@@ -56,6 +57,18 @@ def _fitness_plot(store: ExperimentStore, path: Path) -> None:
     figure.savefig(path)
 
 
+def _software_lines(sessions: list[SoftwareSession]) -> list[str]:
+    """``# software: ...`` for each session whose software differs from the one before."""
+    if not sessions:
+        return ["# software: not recorded (the experiment was started by an older pyrevolve)"]
+    lines = []
+    for i, session in enumerate(sessions):
+        if i == 0 or differences(sessions[i - 1].versions, session.versions):
+            since = f" (from generation {session.from_generation})" if i else ""
+            lines.append(f"# software{since}: {describe(session.versions)}")
+    return lines
+
+
 def write_report(
     output_dir: str | Path,
     *,
@@ -87,8 +100,9 @@ def write_report(
             f"{morphology.get('absolute_size', '?'):>7} {morphology.get('hinge_count', '?'):>6}  "
             f"{','.join(map(str, ind.parents)) or '-'}"
         )
+    sessions = store.software_sessions()
     files["best_table"] = folder / "best_individuals.txt"
-    files["best_table"].write_text("\n".join(lines) + "\n")
+    files["best_table"].write_text("\n".join([*_software_lines(sessions), *lines]) + "\n")
     best = ranked[0]
     robot = RevolveBot()
     robot.load_yaml(best.phenotype)
@@ -106,6 +120,7 @@ def write_report(
         "best_fitness": best.fitness,
         "generations": len(store.generations()),
         "individuals": len(store.individuals()),
+        "software": [s.to_dict() for s in sessions],
     }
     files["summary"] = folder / "summary.json"
     files["summary"].write_text(json.dumps(summary, indent=2))

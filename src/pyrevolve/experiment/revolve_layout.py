@@ -9,6 +9,7 @@ revolve`` from a database::
     ROOT/data_fullevolution/descriptors/behavioural/behavior_desc_{id}.txt  key value lines
     ROOT/data_fullevolution/failed_eval_robots/               genotype + phenotype of failed ones
     ROOT/selectedpop_{gen}/body_{id}.png, brain_{id}.png      per survivor of generation gen
+    ROOT/software.json                   the software of each session (start, resumes); ours
 
 Numbers are written with ``repr`` (floats round-trip exactly), so a run resumed from these files
 continues with the very fitness values it stored.
@@ -16,8 +17,10 @@ continues with the very fitness values it stored.
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
+import time
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -73,6 +76,7 @@ class RevolveLayout:
         self.behavioural = self.descriptors / "behavioural"
         self.failed = self.data / "failed_eval_robots"
         self.fitness_file = self.data / "fitness.csv"
+        self.software_file = self.root / "software.json"
 
     def create(self) -> None:
         for folder in (self.phenotypes, self.genotypes, self.behavioural, self.failed):
@@ -112,6 +116,17 @@ class RevolveLayout:
         (self.failed / f"genotype_{robot_id}.txt").write_text(genotype_text)
         (self.failed / f"{robot_id}.yaml").write_text(phenotype_yaml)
         (self.failed / f"{robot_id}.txt").write_text(f"{why}\n")
+
+    def write_software(self, sessions: Iterable[Mapping[str, Any]]) -> None:
+        """software.json: one entry per session, ``from_generation``, ``started`` and the
+        versions (`pyrevolve.software`). Replaced atomically: a kill leaves the old or the new."""
+        partial = self.software_file.with_suffix(".json.partial")
+        partial.write_text(json.dumps([dict(s) for s in sessions], indent=2) + "\n")
+        os.replace(partial, self.software_file)
+
+    def append_software(self, from_generation: int, versions: Mapping[str, str]) -> None:
+        session = {"from_generation": from_generation, "started": time.time(), **versions}
+        self.write_software([*self.read_software(), session])
 
     @staticmethod
     def picture_names(robot_id: Any) -> tuple[str, str]:
@@ -153,6 +168,12 @@ class RevolveLayout:
             except ValueError:
                 continue
         return out
+
+    def read_software(self) -> list[dict[str, Any]]:
+        """The sessions in software.json, oldest first ([] when there is none)."""
+        if not self.software_file.is_file():
+            return []
+        return list(json.loads(self.software_file.read_text()))
 
     def read_behaviour(self, robot_id: Any) -> dict[str, Any] | None:
         path = self.behavioural / f"behavior_desc_{robot_id}.txt"

@@ -11,12 +11,15 @@ from __future__ import annotations
 import asyncio
 import functools
 import time
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import Any
 
+from ..errors import ReproducibilityWarning
 from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
+from ..software import resume_warning, software_versions
 from .config import ExperimentConfig
 from .evaluation import Evaluation, SimulationSettings
 from .evaluators import Evaluator, make_evaluator
@@ -186,6 +189,7 @@ class ExperimentRun:
                 f"shows its results"
             )
             return False
+        self._record_software()
         e = self.config.evaluator
         options: dict[str, Any] = {"max_attempts": e.max_attempts}
         if self.evaluate_function is not None:
@@ -201,6 +205,20 @@ class ExperimentRun:
             evaluator.close()
         self.store.mark_finished()
         return True
+
+    def _record_software(self) -> None:
+        """Record this session's software; warn when a resumed run's differs from the last."""
+        current = software_versions()
+        if not self.store.is_new:
+            sessions = self.store.software_sessions()
+            message = resume_warning(
+                f"experiment '{self.config.name}'",
+                sessions[-1].versions if sessions else None,
+                current,
+            )
+            if message:
+                warnings.warn(message, ReproducibilityWarning, stacklevel=3)
+        self.store.record_software(current)
 
     async def _run(self, evaluator: Evaluator) -> None:
         from ..evolution.individual import Individual

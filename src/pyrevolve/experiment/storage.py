@@ -1,8 +1,9 @@
 """Experiment storage (SQLAlchemy 2): every individual is committed as soon as it is evaluated.
 
 Tables: ``experiment`` (name, seed, configuration, status), ``individual`` (genotype,
-phenotype YAML, parents, fitness, status, behavioural and morphological measures, timing) and
-``generation`` (the survivors of each generation and their fitness statistics). SQLite by
+phenotype YAML, parents, fitness, status, behavioural and morphological measures, timing),
+``generation`` (the survivors of each generation and their fitness statistics) and ``software``
+(the versions each session of the run used: the start and every resume). SQLite by
 default; any SQLAlchemy URL works (``postgresql+psycopg://...``). Each write is one transaction,
 so a process killed at any moment leaves either the whole row or none of it.
 """
@@ -30,7 +31,7 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
 
 from ..errors import RevolveError
 
-__all__ = ["ExperimentStore", "StoredIndividual"]
+__all__ = ["ExperimentStore", "SoftwareSession", "StoredIndividual"]
 
 
 class _Base(DeclarativeBase):
@@ -78,6 +79,30 @@ class GenerationRow(_Base):
     worst: Mapped[float | None] = mapped_column(Float, nullable=True)
     evaluations: Mapped[int] = mapped_column(Integer, default=0)
     seconds: Mapped[float] = mapped_column(Float, default=0.0)
+
+
+class SoftwareRow(_Base):
+    """One session of an experiment (its start or a resume) and the software it ran on."""
+
+    __tablename__ = "software"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"))
+    started: Mapped[float] = mapped_column(Float)
+    from_generation: Mapped[int] = mapped_column(Integer)
+    versions: Mapped[dict[str, str]] = mapped_column(JSON)
+
+
+@dataclass(frozen=True)
+class SoftwareSession:
+    """The software one session ran on, from generation ``from_generation`` on."""
+
+    started: float
+    from_generation: int
+    versions: dict[str, str]
+
+    def to_dict(self) -> dict[str, Any]:
+        """As summary.json and software.json write it: flat, the versions beside the start."""
+        return {"from_generation": self.from_generation, "started": self.started, **self.versions}
 
 
 @dataclass(frozen=True)
@@ -157,6 +182,35 @@ class ExperimentStore:
         with Session(self.engine) as session:
             row = session.get(ExperimentRow, self.experiment_id)
             row.status, row.finished = "finished", time.time()
+            session.commit()
+
+    def software_sessions(self) -> list[SoftwareSession]:
+        """The sessions of this experiment, oldest first (none for one an older pyrevolve
+        started)."""
+        with Session(self.engine) as session:
+            rows = session.scalars(
+                select(SoftwareRow)
+                .where(SoftwareRow.experiment_id == self.experiment_id)
+                .order_by(SoftwareRow.id)
+            )
+            return [SoftwareSession(r.started, r.from_generation, dict(r.versions)) for r in rows]
+
+    def record_software(self, versions: dict[str, str]) -> None:
+        """Record that a session starts now, from the next generation on, with ``versions``."""
+        with Session(self.engine) as session:
+            done = session.scalars(
+                select(GenerationRow.number)
+                .where(GenerationRow.experiment_id == self.experiment_id)
+                .order_by(GenerationRow.number.desc())
+            ).first()
+            session.add(
+                SoftwareRow(
+                    experiment_id=self.experiment_id,
+                    started=time.time(),
+                    from_generation=0 if done is None else done + 1,
+                    versions=dict(versions),
+                )
+            )
             session.commit()
 
     def save_individual(self, individual: StoredIndividual) -> None:
