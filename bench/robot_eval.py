@@ -9,11 +9,15 @@
    Revolve's plane.world (5 ms) and at 1 ms, to show the finer step gives the same gait.
 
     python bench/robot_eval.py
+    python bench/robot_eval.py --gait-only --save gait-4.1.json   # part 3, kept for comparing
+    python bench/robot_eval.py --gait-only --compare gait-4.0.1.json  # ... with another version
 """
 
 from __future__ import annotations
 
+import argparse
 import copy
+import json
 import statistics
 import time
 from pathlib import Path
@@ -27,6 +31,7 @@ from pyrevolve.revolve_bot.controllers import RobotController
 from pyrevolve.SDF.math import Vector3
 from pyrevolve.simulation.compiler import add_model, assign_friction_priorities, new_spec
 from pyrevolve.simulation.world import World
+from pyrevolve.software import describe, software_versions
 
 ROOT = Path(__file__).resolve().parents[1]
 SPIDER = ROOT / "experiments" / "examples" / "yaml" / "spider.yaml"
@@ -117,24 +122,65 @@ def displacement(weights: list[float], timestep: float) -> float:
     return (world.model_pose(name).position - start).norm()
 
 
-def timestep_study(n: int = 20) -> None:
+def timestep_study(n: int = 20) -> dict[str, list[float]]:
     rng = np.random.default_rng(2026)
     sets = [rng.uniform(0, 1, 18).tolist() for _ in range(n)]
-    coarse = [displacement(w, 0.005) for w in sets]
-    fine = [displacement(w, 0.001) for w in sets]
-    corr = float(np.corrcoef(coarse, fine)[0, 1])
+    gait = {
+        "dt = 5 ms": [displacement(w, 0.005) for w in sets],
+        "dt = 1 ms": [displacement(w, 0.001) for w in sets],
+    }
+    corr = float(np.corrcoef(gait["dt = 5 ms"], gait["dt = 1 ms"])[0, 1])
     print(f"spider, {n} random CPG weight sets (seed 2026), displacement in 29 s:")
-    for label, values in (("dt = 5 ms", coarse), ("dt = 1 ms", fine)):
-        q = np.percentile(values, [25, 50, 75])
-        print(
-            f"  {label}: median {q[1]:.3f} m, quartiles {q[0]:.3f}–{q[2]:.3f} m, "
-            f"mean {statistics.mean(values):.3f} m"
-        )
+    for label, values in gait.items():
+        print(f"  {label}: {_statistics(values)}")
     print(f"  correlation between the two per weight set: {corr:.2f}")
+    return gait
+
+
+def _statistics(values: list[float]) -> str:
+    q = np.percentile(values, [25, 50, 75])
+    return (
+        f"median {q[1]:.3f} m, quartiles {q[0]:.3f}–{q[2]:.3f} m, "
+        f"mean {statistics.mean(values):.3f} m"
+    )
+
+
+def compare(gait: dict[str, list[float]], path: Path) -> None:
+    """How far this run's gaits are from those saved by a run on other software."""
+    other = json.loads(path.read_text())
+    print(f"compared with {path.name}: {describe(other['software'])}")
+    for label, values in gait.items():
+        mine, theirs = np.array(values), np.array(other["gait"][label])
+        if np.array_equal(mine, theirs):
+            print(f"  {label}: bitwise identical for all {len(mine)} weight sets")
+            continue
+        diff = np.abs(mine - theirs)
+        corr = float(np.corrcoef(mine, theirs)[0, 1])
+        print(
+            f"  {label}: there {_statistics(list(theirs))}; per weight set |difference| "
+            f"median {np.median(diff):.1e} m, max {diff.max():.1e} m, "
+            f"{int(np.sum(diff == 0))} of {len(mine)} identical; correlation {corr:.3f}"
+        )
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--gait-only", action="store_true", help="only part 3 (the gaits)")
+    parser.add_argument("--save", type=Path, help="write part 3's displacements to this JSON")
+    parser.add_argument("--compare", type=Path, help="compare part 3 with a saved JSON")
+    args = parser.parse_args()
     print(f"machine: {machine_note()}")
+    print(f"software: {describe(software_versions())}")
+    if not args.gait_only:
+        timings()
+    gait = timestep_study()
+    if args.save:
+        args.save.write_text(json.dumps({"software": software_versions(), "gait": gait}))
+    if args.compare:
+        compare(gait, args.compare)
+
+
+def timings() -> None:
     for path in (SPIDER, BIG):
         model = build(path)
         seconds = best_of(lambda p=path: build(p), repeat=10)
@@ -143,7 +189,6 @@ def main() -> None:
             f"{seconds * 1e3:.2f} ms (target < 10 ms)"
         )
     evaluation()
-    timestep_study()
 
 
 if __name__ == "__main__":
