@@ -13,17 +13,10 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from sqlalchemy import delete
-from sqlalchemy.orm import Session
 from test_experiment_export import run_tiny
 
 from pyrevolve.cli import main
-from pyrevolve.experiment.storage import (
-    ExperimentRow,
-    ExperimentStore,
-    GenerationRow,
-    IndividualRow,
-)
+from pyrevolve.experiment.storage import ExperimentStore
 
 URL = os.environ.get("REVOLVE_TEST_POSTGRES", "")
 
@@ -32,16 +25,6 @@ pytestmark = pytest.mark.skipif(
     reason="REVOLVE_TEST_POSTGRES is not set (a PostgreSQL URL, e.g. "
     "postgresql+psycopg://revolve:revolve@127.0.0.1:5432/revolve_test; .ci/run sets it)",
 )
-
-
-def _drop(store: ExperimentStore) -> None:
-    """Delete this experiment's rows (other runs share the database)."""
-    with Session(store.engine) as session:
-        for table in (IndividualRow, GenerationRow):
-            session.execute(delete(table).where(table.experiment_id == store.experiment_id))
-        session.execute(delete(ExperimentRow).where(ExperimentRow.id == store.experiment_id))
-        session.commit()
-    store.close()
 
 
 def _contents(store: ExperimentStore) -> tuple[list[Any], list[Any]]:
@@ -71,10 +54,12 @@ def test_postgres_stores_the_same_experiment_as_sqlite(tmp_path: Path) -> None:
         assert postgres.engine.dialect.name == "postgresql"
         sqlite_run = run_tiny(tmp_path / "sqlite", name=name)
         individuals, generations = _contents(sqlite_run.store)
+        software = [s.versions for s in sqlite_run.store.software_sessions()]
         sqlite_run.store.close()
         assert len(individuals) == 8 and len(generations) == 2
         assert postgres.finished
         assert _contents(postgres) == (individuals, generations)
+        assert [s.versions for s in postgres.software_sessions()] == software
         assert not (tmp_path / "postgres" / "experiment.sqlite").exists()
         # exporting from the server gives the same table as exporting from the file
         server_csv, file_csv = tmp_path / "postgres.csv", tmp_path / "sqlite.csv"
@@ -89,4 +74,4 @@ def test_postgres_stores_the_same_experiment_as_sqlite(tmp_path: Path) -> None:
         assert not again.is_new and again.finished
         again.close()
     finally:
-        _drop(postgres)
+        postgres.delete()  # other runs share the database

@@ -24,6 +24,7 @@ from sqlalchemy import (
     Text,
     UniqueConstraint,
     create_engine,
+    delete,
     event,
     select,
 )
@@ -284,6 +285,15 @@ class ExperimentStore:
                 .order_by(GenerationRow.number)
             )
             return list(rows)
+
+    def delete(self) -> None:
+        """Remove this experiment and everything stored for it (one transaction), then close."""
+        with Session(self.engine) as session:
+            for table in (IndividualRow, GenerationRow, SoftwareRow):
+                session.execute(delete(table).where(table.experiment_id == self.experiment_id))
+            session.execute(delete(ExperimentRow).where(ExperimentRow.id == self.experiment_id))
+            session.commit()
+        self.close()
 
     def close(self) -> None:
         self.engine.dispose()
