@@ -266,7 +266,36 @@ def test_cpg_brain_is_not_measured() -> None:
     assert not measured.supported
     assert list(measured.to_dict()) == REVOLVE_BRAIN_KEYS
     assert set(measured.to_dict().values()) == {None}
-    assert not measure_brain(robot_from(m("C", "Core"))).supported  # no brain at all
+    hinge = m("h", "ActiveHinge", {1: m("b", "FixedBrick")})
+    assert not measure_brain(robot_from(m("C", "Core", {1: hinge}))).supported  # no brain
+
+
+def test_brain_of_a_body_without_active_hinges_measures_zero() -> None:
+    # Revolve's RevolveBot.measure_brain: no hinge that carries something -> all 0, whatever
+    # the brain (the spider's CPG brain, or none)
+    spider = example("spider.yaml")
+    for module in spider.body.walk():
+        if module.TYPE == "ActiveHinge":
+            module.children.clear()
+    for robot in (spider, robot_from(m("C", "Core"))):
+        measured = measure_brain(robot)
+        assert measured.supported and set(measured.to_dict().values()) == {0.0}
+
+
+def test_brain_without_params_has_revolves_inter_deviation() -> None:
+    body = m("C", "Core", {1: m("h", "ActiveHinge", {1: m("b", "FixedBrick")})})
+    brain = {
+        "type": "neural-network",
+        "neurons": {"o": {"id": "o", "layer": "output", "part_id": "h", "type": "Oscillator"}},
+        "connections": [{"src": "o", "dst": "o", "weight": 0.5}],
+        "params": {},
+    }
+    measured = measure_brain(robot_from(body, brain))
+    # Revolve: no parameter lists -> 0, but the three standard deviations of nothing are 0
+    # and sigmoid(0) = 0.5
+    assert measured.avg_period == measured.dev_period == measured.avg_intra_dev_params == 0.0
+    assert measured.avg_inter_dev_params == 0.5
+    assert measured.recurrence == 1.0
 
 
 def sigmoid(x: float) -> float:

@@ -1,4 +1,4 @@
-"""Revolve's morphological and brain measures (`reference/revolve.md` §2.6).
+"""Revolve's morphological and brain measures (Revolve's pyrevolve/revolve_bot/measure/).
 
 The body measures follow Revolve's ``MeasureBody`` formula by formula, including which
 modules count where: ``absolute_size`` S = bricks + hinges + 1 (no sensors); branching counts
@@ -12,16 +12,21 @@ which Revolve's measure traversal leaves out too; the core's cell (0, 0) always 
 ``width`` spans the core's left–right axis (slots 2/3) and ``height`` its front–back axis
 (slots 1/0), as in Revolve's grid, so a straight snake is 1 wide.
 
+Brain measures are Revolve's ``RevolveBot.measure_brain``: a body without an active hinge
+(one that carries something) gives 0 for every brain measure, whatever the brain; a brain
+without parameters gives 0 for the parameter measures but ``avg_inter_dev_params`` =
+sigmoid(0) = 0.5, as Revolve's.
+
 Where Revolve misbehaves, this module does the sensible thing:
 
 * ``proportion``: Revolve's ``measure_proportion`` returned nothing when width < height (its
   stored value was right); here it is always min/max.
 * ``sensors``: with no free slot Revolve divided by 0.0001 (so a touch sensor on a hinge gave
-  10000); here it is 0.0.
+  10000); here it is 0.0. Bodies plasticoding develops never have that case (their sensors
+  sit on free core or brick slots).
 * ``limbs``: a core carrying only brick sensors made Revolve divide by zero; here it is 0.0.
-* brain ``synaptic_reception`` is the median of an empty list (NaN) in Revolve when there is no
-  oscillator; here 0.0. An empty ``params`` gives 0.0 for the parameter measures, as Revolve
-  does for a brain without params.
+* a brain other than a neural network (with an active hinge) made Revolve raise "Brain not
+  supported" (logged, no measures); here every value is None.
 """
 
 from __future__ import annotations
@@ -230,6 +235,9 @@ def measure_body(robot: RevolveBot) -> MorphologicalMeasurements:
 
 
 # --- brain --------------------------------------------------------------------------------------
+_BRAIN_KEYS = tuple(f.name for f in fields(BrainMeasurements))
+
+
 def _sigmoid(value: float) -> float:
     return 1.0 / (1.0 + math.exp(-value))
 
@@ -241,25 +249,28 @@ def _scaled_median(values: list[float], max_param: float) -> float:
 
 def measure_brain(robot: RevolveBot, max_param: float = MAX_PARAM) -> BrainMeasurements:
     """Revolve's brain measures of a neural-network brain (``max_param`` is the range of the
-    oscillator parameters). Other brains give a `BrainMeasurements` whose values are None.
+    oscillator parameters): all 0 for a body without an active hinge; for another kind of
+    brain (or none) on a body with one, a `BrainMeasurements` whose values are None.
 
     The parameter sets are the entries of the brain's ``params`` (a missing period, phase
     offset or amplitude takes the neuron default); the oscillators and inputs are the
     brain's neurons, with the neurons Revolve's oldest format implies from its ``params``.
     """
+    if not any(isinstance(m, ActiveHingeModule) and m.has_children() for m in robot.body.walk()):
+        return BrainMeasurements(**dict.fromkeys(_BRAIN_KEYS, 0.0))
     brain = robot.brain
     if not isinstance(brain, BrainNN):
         return BrainMeasurements()
     neurons = brain.resolved_neurons(robot)
     oscillators = [n["id"] for n in neurons.values() if n["type"] == "Oscillator"]
     connections = brain.connections
-    out = BrainMeasurements()
+    out = BrainMeasurements(**dict.fromkeys(_BRAIN_KEYS, 0.0))
 
     sets = [{**NEURON_PARAMETERS, **values} for values in brain.params.values()]
+    periods = [float(s["period"]) for s in sets]
+    phases = [float(s["phase_offset"]) for s in sets]
+    amplitudes = [float(s["amplitude"]) for s in sets]
     if sets:
-        periods = [float(s["period"]) for s in sets]
-        phases = [float(s["phase_offset"]) for s in sets]
-        amplitudes = [float(s["amplitude"]) for s in sets]
         out.avg_period = _scaled_median(periods, max_param)
         out.dev_period = _sigmoid(float(np.std(periods)))
         out.avg_phase_offset = _scaled_median(phases, max_param)
@@ -268,21 +279,8 @@ def measure_brain(robot: RevolveBot, max_param: float = MAX_PARAM) -> BrainMeasu
         out.dev_amplitude = _sigmoid(float(np.std(amplitudes)))
         intra = [float(np.std(triple)) for triple in zip(periods, phases, amplitudes, strict=True)]
         out.avg_intra_dev_params = _sigmoid(float(np.median(intra)))
-        out.avg_inter_dev_params = _sigmoid(
-            (float(np.std(periods)) + float(np.std(phases)) + float(np.std(amplitudes))) / 3
-        )
-    else:
-        for name in (
-            "avg_period",
-            "dev_period",
-            "avg_phase_offset",
-            "dev_phase_offset",
-            "avg_amplitude",
-            "dev_amplitude",
-            "avg_intra_dev_params",
-            "avg_inter_dev_params",
-        ):
-            setattr(out, name, 0.0)
+    spreads = [float(np.std(values)) if values else 0.0 for values in (periods, phases, amplitudes)]
+    out.avg_inter_dev_params = _sigmoid(sum(spreads) / 3)
 
     # Revolve skips input neurons whose key looks like ``node3-2``/``node-core1``: the
     # duplicated inputs of its L-system phenotypes and the core's IMU inputs.

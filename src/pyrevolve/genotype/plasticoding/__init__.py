@@ -1,14 +1,18 @@
-"""The plasticoding genotype: an L-system grammar that develops into a body and a
-neural-network brain (`reference/revolve.md` §4.6). Construction `random_plasticoding`,
-mutation `standard_mutation`, crossover `standard_crossover`; all take an optional ``rng``
-(see `pyrevolve.genotype.random_streams`)."""
+"""The plasticoding genotype: an L-system grammar that develops into a body and a neural-network
+brain (Revolve's pyrevolve/genotype/plasticoding/), by Revolve's rules and with Revolve's random
+draws. Modules as in Revolve: `plasticoding` (`Plasticoding`, `Alphabet`, `PlasticodingConfig`),
+`initialization` (``random_initialization(conf, robot_id)``), `mutation.mutation` /
+`mutation.standard_mutation`, `crossover.crossover` / `crossover.standard_crossover`. The random
+operators take an optional ``rng`` (see `pyrevolve.genotype.random_streams`)."""
 
-from .alphabet import Alphabet, Grammar, Symbol, param_count
-from .config import CrossoverConfig, MutationConfig, PlasticodingConfig
-from .crossover import standard_crossover
+from .alphabet import Alphabet, Grammar, Param, Symbol, build_symbol, param_count
+from .config import PlasticodingConfig
+from .crossover.crossover import CrossoverConfig
+from .crossover.standard_crossover import standard_crossover
 from .develop import COLORS, IMU_NEURONS, develop_string
-from .initialization import build_symbol, generate_grammar, random_plasticoding, random_symbol
-from .mutation import standard_mutation
+from .initialization import generate_grammar, random_initialization, random_plasticoding
+from .mutation.mutation import MutationConfig
+from .mutation.standard_mutation import generate_symbol, standard_mutation
 from .plasticoding import Plasticoding, check_grammar
 
 __all__ = [
@@ -18,6 +22,7 @@ __all__ = [
     "CrossoverConfig",
     "Grammar",
     "MutationConfig",
+    "Param",
     "Plasticoding",
     "PlasticodingConfig",
     "Symbol",
@@ -25,9 +30,10 @@ __all__ = [
     "check_grammar",
     "develop_string",
     "generate_grammar",
+    "generate_symbol",
     "param_count",
+    "random_initialization",
     "random_plasticoding",
-    "random_symbol",
     "standard_crossover",
     "standard_mutation",
 ]

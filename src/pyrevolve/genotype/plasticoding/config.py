@@ -1,5 +1,5 @@
-"""Configurations of the plasticoding genotype and its operators (Revolve's
-``PlasticodingConfig``, ``MutationConfig`` and ``CrossoverConfig``), validated eagerly."""
+"""Revolve's ``PlasticodingConfig``, validated eagerly (the operators' configurations are in
+`mutation.mutation` and `crossover.crossover`, as in Revolve)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ from typing import Any
 from ..genotype import GenotypeError
 from .alphabet import Alphabet
 
-__all__ = ["CrossoverConfig", "MutationConfig", "PlasticodingConfig"]
+__all__ = ["PlasticodingConfig"]
 
 
 def _number(name: str, value: Any) -> float:
@@ -44,11 +44,13 @@ def _probability(name: str, value: Any) -> float:
 class PlasticodingConfig:
     """Revolve's plasticoding settings plus ``seed`` (names the random streams).
 
-    ``initialization_genome``: ``"random"`` (Revolve's ``random_initialization``) or a
-    callable ``(conf, robot_id, rng) -> Plasticoding``. Oscillator parameters are drawn in
-    [oscillator_param_min, oscillator_param_max], weights in [weight_min, weight_max];
-    ``weight_param_min/max`` are kept for compatibility. ``max_structural_modules`` bounds the
-    module count, core included.
+    ``initialization_genome``: ``"random"`` or a callable ``(conf, robot_id, rng) ->
+    Plasticoding`` that `initialization.random_initialization` hands the work to. Joint
+    parameters are drawn in [oscillator_param_min, oscillator_param_max] and the perturb
+    commands clamp them to it; weights are drawn in [weight_min, weight_max] and brainperturb
+    clamps a connection's weight to [weight_param_min, weight_param_max].
+    ``max_structural_modules`` bounds the modules, core included and touch sensors not (no
+    module at all is mounted once it is reached). ``i_iterations``: the rewriting rounds.
     """
 
     initialization_genome: str | Callable[..., Any] = "random"
@@ -97,29 +99,3 @@ class PlasticodingConfig:
         if axiom is not Alphabet.CORE_COMPONENT:
             raise GenotypeError(f"axiom_w must be 'C' (the core), got {self.axiom_w!r}")
         self.axiom_w = axiom
-
-
-@dataclass
-class MutationConfig:
-    """``mutation_prob``: the chance of one change; ``genotype_conf``: a PlasticodingConfig."""
-
-    mutation_prob: float
-    genotype_conf: PlasticodingConfig
-
-    def __post_init__(self) -> None:
-        self.mutation_prob = _probability("mutation_prob", self.mutation_prob)
-        if not isinstance(self.genotype_conf, PlasticodingConfig):
-            raise GenotypeError(
-                "genotype_conf must be a PlasticodingConfig, "
-                f"got {type(self.genotype_conf).__name__}"
-            )
-
-
-@dataclass
-class CrossoverConfig:
-    """``crossover_prob``: the chance a child mixes its parents' rules (else copies parent 0)."""
-
-    crossover_prob: float
-
-    def __post_init__(self) -> None:
-        self.crossover_prob = _probability("crossover_prob", self.crossover_prob)

@@ -1,0 +1,69 @@
+"""Revolve's plasticoding ``standard_crossover``: each rule from one of two parents.
+
+The draws are Revolve's (``random.uniform`` then one ``randint(0, 1)`` per letter), so a
+stream seeded as Revolve seeded the global ``random`` gives Revolve's child.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+from typing import Any
+
+from ...random_streams import resolve_rng
+from ..alphabet import Alphabet, Grammar
+from ..config import PlasticodingConfig
+from ..plasticoding import Plasticoding
+from .crossover import CrossoverConfig
+
+__all__ = ["generate_child_genotype", "standard_crossover"]
+
+
+def generate_child_genotype(
+    parent_genotypes: Sequence[Plasticoding],
+    genotype_conf: PlasticodingConfig,
+    crossover_conf: CrossoverConfig,
+    rng: random.Random | None = None,
+    child_id: Any = "tmp",
+) -> Plasticoding:
+    """A child ``child_id`` (Revolve's is ``'tmp'``): if uniform(0, 1) is at most
+    ``crossover_prob``, each letter's rule, in C, AJ1, AJ2, B, ST order, from parent
+    randint(0, 1) (only the first two parents take part); otherwise a copy of parent 0's
+    grammar. A single parent gives every rule, without draws for the letters. Without
+    ``rng``: the ambient stream or ``rng_for(seed, "crossover", *parent ids)``."""
+    if not parent_genotypes:
+        raise ValueError("crossover needs at least one parent")
+    rng = resolve_rng(rng, genotype_conf.seed, "crossover", *(g.id for g in parent_genotypes))
+    grammar: Grammar
+    if rng.uniform(0.0, 1.0) > crossover_conf.crossover_prob:
+        grammar = parent_genotypes[0].grammar
+    else:
+        pair = list(parent_genotypes[:2])
+        grammar = {}
+        for letter in Alphabet.modules():
+            parent = pair[rng.randint(0, 1)] if len(pair) == 2 else pair[0]
+            grammar[letter] = parent.grammar[letter]
+    return Plasticoding(genotype_conf, child_id, grammar)
+
+
+def standard_crossover(
+    parent_individuals: Sequence[Any],
+    genotype_conf: PlasticodingConfig,
+    crossover_conf: CrossoverConfig,
+    rng: random.Random | None = None,
+    child_id: Any = None,
+) -> Plasticoding:
+    """The child of ``parent_individuals`` (individuals or their genotypes), with id
+    ``child_id`` (None: Revolve's ``'tmp'``); see `generate_child_genotype`.
+
+    Without ``rng`` it draws from the ambient stream or ``rng_for(genotype_conf.seed,
+    "crossover", child_id)`` (the parents' ids when there is no ``child_id``).
+    """
+    genotypes = [getattr(p, "genotype", p) for p in parent_individuals]
+    for g in genotypes:
+        if not isinstance(g, Plasticoding):
+            raise TypeError(f"plasticoding crossover got a {type(g).__name__} parent")
+    keys = (child_id,) if child_id is not None else tuple(g.id for g in genotypes)
+    rng = resolve_rng(rng, genotype_conf.seed, "crossover", *keys)
+    new_id = "tmp" if child_id is None else child_id
+    return generate_child_genotype(genotypes, genotype_conf, crossover_conf, rng, new_id)
