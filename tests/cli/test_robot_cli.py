@@ -89,6 +89,11 @@ def test_simulate_spider(
     assert speed == pytest.approx(displacement / 4.8, rel=1e-3)  # the window spans 0.2–5 s
     assert value("start xy:", out) == "0.0000 0.0000 m"
     assert value("path length:", out).endswith("(26 samples at 5 Hz)")
+    # ground contacts, recorded with the 25 samples of the window (spider: 17 modules)
+    per_module, rest = value("contacts:", out).split(" per module (")
+    points, reports = (int(rest.split()[i]) for i in (0, 5))
+    assert reports == 25 and points >= reports  # always a foot (or more) on the ground
+    assert float(per_module) == pytest.approx(points / 17, abs=1e-4)
     assert 0.0 < float(value("final height:", out).split()[0]) < 0.1
     assert value("status:", out) == "stable"
     progress = [line for line in err.splitlines() if "real-time factor" in line]

@@ -234,3 +234,23 @@ def test_old_revolve_fitness_is_online_old_revolve(make_rm):
 
 def test_repr(make_rm):
     assert "robot-1" in repr(make_rm())
+
+
+def test_contacts_are_recorded_with_the_pose_samples(make_rm):
+    rm = make_rm(evaluation_time=1.0, warmup_time=0.4)  # a window of 5 samples
+    for k in range(1, 11):
+        rm.update(0.2 * k, Pose(), contacts=k)
+    # the warm-up's samples (0.2 s) are dropped with their contacts; the window keeps the last 5
+    assert list(rm._contacts) == [6, 7, 8, 9, 10]
+    assert len(rm._contacts) == len(rm._positions)
+    rm.update(2.2, Pose())  # a sample without a report records no contacts
+    assert list(rm._contacts)[-1] == 10 and len(rm._positions) == 5
+
+
+def test_update_state_records_the_states_contacts(make_rm):
+    rm = make_rm()
+    rm.update_state(None, 0.2, SimpleNamespace(pose=Pose(), contacts=3))
+    rm.update_state(None, 0.4, SimpleNamespace(pose=Pose(), contacts=None))
+    rm.update_state(None, 0.6, SimpleNamespace(pose=Pose()))  # a state without the field
+    assert list(rm._contacts) == [3]
+    assert len(rm._positions) == 3

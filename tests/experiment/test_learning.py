@@ -9,7 +9,12 @@ import pytest
 import yaml
 
 from pyrevolve.experiment.evaluation import SimulationSettings, evaluate
-from pyrevolve.experiment.learning import evaluate_weights_batch, learn_cpg_weights
+from pyrevolve.experiment.learning import (
+    LearningSettings,
+    evaluate_weights_batch,
+    learn_and_evaluate,
+    learn_cpg_weights,
+)
 from pyrevolve.revolve_bot.modules import RobotError
 
 REPO = Path(__file__).resolve().parents[2]
@@ -21,6 +26,18 @@ SETTINGS = SimulationSettings(
 
 def _spider_weights() -> list[float]:
     return [float(w) for w in yaml.safe_load(SPIDER)["brain"]["controller"]["weights"]]
+
+
+def _still_spider() -> str:
+    """Spider with every CPG weight 0.5, which maps to a connection weight of 0: its
+    oscillators stay at rest and it stands still, so learning has a gait to find (the
+    shipped weights are a local optimum that 40 evaluations of CMA do not beat)."""
+    data = yaml.safe_load(SPIDER)
+    data["brain"]["controller"]["weights"] = [0.5] * len(_spider_weights())
+    return yaml.safe_dump(data)
+
+
+STILL = _still_spider()
 
 
 def test_batch_equals_one_at_a_time_and_evaluate() -> None:
@@ -36,20 +53,37 @@ def test_batch_equals_one_at_a_time_and_evaluate() -> None:
     assert own == evaluate(SPIDER, SETTINGS).fitness
 
 
-def test_learning_improves_and_is_deterministic() -> None:
-    first = learn_cpg_weights(SPIDER, SETTINGS, budget=40, popsize=8, seed=3, nthread=2)
-    assert first.initial_fitness == evaluate(SPIDER, SETTINGS).fitness
+def test_learning_makes_a_still_spider_walk_and_is_deterministic() -> None:
+    first = learn_cpg_weights(STILL, SETTINGS, budget=40, popsize=8, seed=3, nthread=2)
+    assert first.initial_fitness == evaluate(STILL, SETTINGS).fitness
     assert first.evaluations == 41  # 5 generations of 8, plus the initial weights
     assert len(first.history) == 5
     assert first.best_fitness is not None and first.initial_fitness is not None
-    assert first.best_fitness >= first.initial_fitness
+    # measured: it starts still (2.8e-18), the first generation's best is 0.0197 and the
+    # last 0.0215 (≈ 0.10 m in the 4.8 s window). A learner that does not apply, rank or
+    # follow its candidates stays near 0 or at the first generation's best.
+    assert first.initial_fitness < 1e-9
+    assert first.best_fitness > 0.015
+    assert first.history[-1] > 1.05 * first.history[0]  # later generations do better
     assert first.history == sorted(first.history)  # best so far never drops
     assert all(0.0 <= w <= 1.0 for w in first.best_weights)
-    (check,) = evaluate_weights_batch(SPIDER, SETTINGS, [first.best_weights])
+    (check,) = evaluate_weights_batch(STILL, SETTINGS, [first.best_weights])
     assert check == first.best_fitness
-    again = learn_cpg_weights(SPIDER, SETTINGS, budget=40, popsize=8, seed=3, nthread=1)
+    again = learn_cpg_weights(STILL, SETTINGS, budget=40, popsize=8, seed=3, nthread=1)
     assert again.best_weights == first.best_weights
     assert again.history == first.history
+
+
+def test_learn_and_evaluate_scores_the_learned_weights() -> None:
+    learning = LearningSettings(type="cmaes", budget=40, popsize=8, nthread=2)
+    result = learn_and_evaluate(STILL, SETTINGS, learning)
+    initial = float(result.message.split("fitness ")[1].split(" ->")[0])
+    assert initial == evaluate(STILL, SETTINGS).fitness < 1e-9
+    assert result.fitness is not None and result.fitness > 0.015  # measured 0.0241
+    assert result.phenotype is not None
+    assert evaluate(result.phenotype, SETTINGS).fitness == result.fitness
+    learned = yaml.safe_load(result.phenotype)["brain"]["controller"]["weights"]
+    assert learned != yaml.safe_load(STILL)["brain"]["controller"]["weights"]
 
 
 def test_robot_without_cpg_brain_is_an_error() -> None:

@@ -89,7 +89,9 @@ def walk(robot: RevolveBot, seconds: float, world: World | None = None) -> tuple
 def test_spider_walks_under_its_shipped_cpg() -> None:
     _, path = walk(load("spider.yaml"), 30.0)
     displacement = np.linalg.norm(path[-1, :2] - path[0, :2])
-    assert displacement > 0.1  # a third of its span, at least
+    # measured 0.6140 m (0.2 s to 30 s) on MuJoCo 4.1.0; 4.0.1's gait differs by < 1e-10 m.
+    # ±15 % catches a gait that halves or doubles without flaking on rounding.
+    assert displacement == pytest.approx(0.6140, rel=0.15)
     assert path[:, 2].max() < 0.2  # it walks; it does not jump
 
 

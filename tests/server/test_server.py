@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from pyrevolve.errors import SimulationError
+from pyrevolve.evolution import measures
 from pyrevolve.gazebo.manage import WorldManager
 from pyrevolve.revolve_bot import RevolveBot
 from pyrevolve.SDF import parse_string
@@ -48,7 +49,7 @@ def run(coro):
 def test_tutorial_sphere_appears_at_its_pose(simulator: int) -> None:
     async def scenario() -> None:
         world = await WorldManager.create(world_address=("127.0.0.1", simulator))
-        reply = await world.insert_model(SPHERE)
+        reply = await (await world.insert_model(SPHERE))  # Revolve's two futures
         assert reply["name"] == "sphere"
         await world.pause(True)
         models = {m["name"]: m for m in await world.model_list()}
@@ -56,6 +57,25 @@ def test_tutorial_sphere_appears_at_its_pose(simulator: int) -> None:
         assert set(models) == {"tol_ground", "sphere"}
         with pytest.raises(SimulationError, match="already in the world"):
             await world.insert_model(SPHERE)
+        await world.disconnect()
+
+    run(scenario())
+
+
+def test_deleting_a_model_that_is_not_there_gets_gazebos_answer(
+    simulator: int, caplog: pytest.LogCaptureFixture
+) -> None:
+    """Revolve's ``await (await world.delete_model(name))``: Gazebo answers "success" for a
+    model it does not have (and deletes nothing); the warning reaches the client's log."""
+
+    async def scenario() -> None:
+        world = await WorldManager.create(world_address=("127.0.0.1", simulator))
+        before = {m["name"] for m in await world.model_list()}
+        with caplog.at_level("WARNING", logger="revolve"):
+            reply = await (await world.delete_model("ghost"))
+        assert reply["ok"] and reply["response"] == "success"
+        assert "no model named 'ghost'" in caplog.text
+        assert {m["name"] for m in await world.model_list()} == before
         await world.disconnect()
 
     run(scenario())
@@ -181,6 +201,8 @@ def test_bad_clients_never_disturb_the_server_or_others(simulator: int) -> None:
 
 
 def test_robot_state_stream_feeds_the_robot_manager(simulator: int) -> None:
+    """Poses and ground contacts reach the client's RobotManager."""
+
     async def scenario() -> None:
         world = await World.create(Conf(), world_address=("127.0.0.1", simulator))
         with warnings.catch_warnings():
@@ -190,6 +212,10 @@ def test_robot_state_stream_feeds_the_robot_manager(simulator: int) -> None:
             await asyncio.sleep(0.01)
         assert manager.age() > 1.0
         assert manager._positions[-1] != manager._positions[0]  # it walks
+        # every state carries the robot's ground contacts, recorded with its pose
+        assert len(manager._contacts) == len(manager._positions)
+        assert all(isinstance(n, int) and n >= 0 for n in manager._contacts)
+        assert sum(manager._contacts) > 0 and measures.contacts(manager) > 0
         await world.delete_robot(manager)
         assert world.robot_list() == []
         await world.disconnect()

@@ -49,8 +49,9 @@ self-intersections (when those modules are installed)."""
 SIMULATE_DESCRIPTION = """\
 Put the robot --z metres above the ground of a world (default: worlds/plane.world when it
 exists, otherwise a ground plane), let its brain run for --duration simulated seconds, sample
-its core pose at 5 Hz into Revolve's RobotManager (evaluation_time = --duration, no warm-up)
-and print the requested fitness values and a trajectory summary. Progress goes to stderr."""
+its core pose and ground contacts at 5 Hz into Revolve's RobotManager (evaluation_time =
+--duration, no warm-up) and print the requested fitness values, the contacts measure and a
+trajectory summary. Progress goes to stderr."""
 
 EXPORT_DESCRIPTION = """\
 Write ROBOT.yaml in another format: sdf (Revolve's robot SDF with the controller plugin),
@@ -331,6 +332,7 @@ def _print_analysis(robot: RevolveBot) -> None:
 
 
 def run_simulate(args: argparse.Namespace) -> int:
+    from ..evolution import measures
     from ..evolution.fitness import get as get_fitness
     from ..evolution.robot_manager import RobotManager
     from ..SDF.math import Vector3
@@ -362,10 +364,10 @@ def run_simulate(args: argparse.Namespace) -> int:
 
         def sample(w: Any) -> None:
             pose = w.link_pose(name, "Core")
-            manager.update(w.time, pose)
+            manager.update(w.time, pose, contacts=w.contact_count(name))
             samples.append(pose.position)
 
-        manager.update(world.time, start)
+        manager.update(world.time, start, contacts=world.contact_count(name))
         world.add_callback(sample, 1.0 / POSE_SAMPLE_RATE)
         stop_video = None
         if args.video is not None:
@@ -395,6 +397,11 @@ def run_simulate(args: argparse.Namespace) -> int:
     )
     for fitness_name, function in functions:
         print(f"fitness {fitness_name}: {_value(function(manager, robot))}")
+    points, reports = sum(manager._contacts), len(manager._contacts)
+    print(
+        f"contacts: {measures.contacts(manager, robot):.4f} per module "
+        f"({points} ground contact points in {reports} samples)"
+    )
     _print_trajectory(samples, end.position, stable, events)
     if interrupted:
         print("interrupted", file=sys.stderr)

@@ -120,7 +120,8 @@ def displacement_velocity_hill(robot_manager: RobotManager, robot: Any) -> float
 def floor_is_lava(robot_manager: RobotManager, robot: Any) -> float:
     """Speed along +y rewarded for touching the floor little: ``h/c`` if h ≥ 0, else ``h·c``.
 
-    ``c`` is `measures.contacts` (contacts per module over the window), floored at 0.0001.
+    ``h`` is `measures.displacement_velocity_hill` and ``c`` is `measures.contacts` (ground
+    contact points per module, summed over the window's pose samples), floored at 0.0001.
     """
     h = measures.displacement_velocity_hill(robot_manager)
     c = max(measures.contacts(robot_manager, robot), 0.0001)

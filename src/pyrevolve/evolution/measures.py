@@ -85,12 +85,17 @@ def _absolute_size(robot: Any, robot_manager: RobotManager) -> int:
 
 
 def contacts(robot_manager: RobotManager, robot: Any = None) -> float:
-    """Ground contacts summed over the window, per module of the body.
+    """Ground contacts summed over the window, per module of the body (Revolve's formula).
 
-    The body size is ``robot._morphological_measurements.absolute_size`` (bricks + hinges +
-    core) as in Revolve; when those measurements were not computed it falls back to
-    ``robot.size()``. ``robot`` defaults to the manager's robot. Revolve notes the counts can
-    be too low when the simulation runs fast; here they are whatever ``update_contacts`` got.
+    The simulations record, with every pose sample, the number of contact points between the
+    robot and other models (`RobotManager.update`), so this is the sum of those counts over
+    the window's samples divided by the body size: e.g. a robot resting on 4 points over a
+    150-sample window with 17 modules gives 4·150/17 ≈ 35. It grows with the window's length
+    and the pose update frequency, as Revolve's did with its window. The body size is
+    ``robot._morphological_measurements.absolute_size`` (bricks + hinges + core) as in
+    Revolve; when those measurements were not computed it falls back to ``robot.size()``.
+    ``robot`` defaults to the manager's robot. Revolve warned its counts could be too low
+    when the simulation ran fast (Gazebo's contact messages were dropped); here none is lost.
     """
     if robot is None:
         robot = robot_manager.robot

@@ -1,8 +1,9 @@
 """The state window of a robot under evaluation (Revolve's ``tol.manage.RobotManager``).
 
-The simulation feeds the manager one pose sample at a time (``update(time, pose)``, at the
-configured ``pose_update_frequency``); the behavioural measures and fitness functions read the
-last ``speed_window`` samples it keeps. Times are simulated seconds (floats).
+The simulation feeds the manager one sample at a time (``update(time, pose, contacts=n)``, at
+the configured ``pose_update_frequency``): the robot's pose and its ground contacts at that
+instant. The behavioural measures and fitness functions read the last ``speed_window`` samples
+it keeps. Times are simulated seconds (floats).
 """
 
 from __future__ import annotations
@@ -46,8 +47,9 @@ class RobotManager:
     Per sample the deques hold: ``_positions`` (Vector3), ``_orientations`` (numpy
     ``[roll, pitch, yaw]``), ``_orientation_vecs`` (world direction of the robot's local +x
     axis, a unit Vector3), ``_times``, ``_seconds`` (whole seconds of simulated time), ``_ds``
-    (xy distance from the previous sample) and ``_dt`` (time since it). ``_contacts`` is filled
-    separately by ``update_contacts``. ``_dist``/``_time`` are the running sums of ``_ds``/``_dt``.
+    (xy distance from the previous sample) and ``_dt`` (time since it). ``_contacts`` holds
+    each recorded sample's contact count (see `update`; Revolve's `update_contacts` appends
+    to it too). ``_dist``/``_time`` are the running sums of ``_ds``/``_dt``.
 
     Differences from Revolve, both deliberate:
 
@@ -60,6 +62,10 @@ class RobotManager:
       with ``ds = dt = 0``: it anchors the window, so path length and displacement both cover
       exactly ``[warmup_time, now]`` and no warm-up motion leaks into ``_dist``. Without a
       warm-up, as in Revolve, the first step runs from ``starting_position``.
+    * Contacts: see `update`. Revolve got them from Gazebo, not with the poses, and appended
+      one entry per touching collision pair per physics step, so its window of
+      ``speed_window`` entries covered only the last few milliseconds of the run. Here there
+      is one entry per pose sample, so the contact window is the pose window.
     """
 
     def __init__(
@@ -124,11 +130,32 @@ class RobotManager:
         ``world`` is accepted for compatibility and not used. If ``poses_file`` (anything with
         ``writerow``, e.g. a ``csv.writer``) is given, every sample, warm-up included, is logged
         as ``[id, sec, nsec, x, y, z, battery_level]`` with ``sec``/``nsec`` the simulated time.
+        A ``state.contacts`` count (the simulator server's states carry one) is recorded with
+        the pose, as `update`'s ``contacts``.
         """
-        self.update(time, state.pose, poses_file)
+        self.update(time, state.pose, poses_file, contacts=getattr(state, "contacts", None))
 
-    def update(self, time: float, pose: Pose, poses_file: _RowWriter | None = None) -> None:
-        """Record the robot's (core) pose at simulated ``time`` seconds."""
+    def update(
+        self,
+        time: float,
+        pose: Pose,
+        poses_file: _RowWriter | None = None,
+        *,
+        contacts: int | None = None,
+    ) -> None:
+        """Record the robot's (core) pose at simulated ``time`` seconds, with its contacts.
+
+        ``contacts`` is the robot's contact report at that instant: the number of contact
+        points between its collisions and any other model's (the ground, obstacles, other
+        robots), its own links touching each other left out (`World.contact_count`). This is
+        what Revolve counted: its world manager (``angle/manage/world.py``,
+        ``_update_contacts``) read Gazebo's ``~/physics/contacts`` messages, took every
+        touching collision pair whose first collision is the robot's, and
+        ``update_contacts`` appended that pair's number of contact points (``position``
+        entries). Here the count is taken for either order, and with each pose sample (one
+        entry per sample, summed over the pairs) instead of every physics step. It is kept
+        only when the sample is (not during the warm-up); ``None`` records no contacts.
+        """
         time = float(time)
         position = Vector3.of(pose.position)
         rotation: Quaternion = pose.rotation
@@ -174,12 +201,16 @@ class RobotManager:
         self._orientation_vecs.append(rotation.normalized().rotate(_X_AXIS))
         self._times.append(time)
         self._seconds.append(math.floor(time + TIME_EPS))
+        if contacts is not None:
+            self._contacts.append(int(contacts))
 
     def update_contacts(self, world: Any, module_contacts: Any) -> None:
-        """Append the number of ground contacts of one contact report.
+        """Append the number of ground contacts of one contact report (Revolve's API).
 
         ``module_contacts`` is a count, a sized collection of contacts, or (as in Revolve's
-        Gazebo message) an object whose ``position`` field lists the contact points.
+        Gazebo message, one per touching collision pair) an object whose ``position`` field
+        lists the contact points. It is appended whatever the robot's age; the simulations
+        here report contacts with the poses instead (`update`'s ``contacts``).
         """
         if isinstance(module_contacts, int | np.integer):
             count = int(module_contacts)

@@ -149,6 +149,10 @@ def _without_visuals(model: E.Model) -> E.Model:
 def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
     """Simulate the robot for ``grace_time + evaluation_time`` and score it.
 
+    At every pose sample (``pose_update_frequency``) the robot manager records the robot's
+    pose and its contact points with the ground (`World.contact_count`), which the
+    ``contacts`` measure and the ``floor_is_lava`` fitness read.
+
     The body's compiled world is built once per process and forked for each evaluation
     (`World.fork`, with this robot's brain in the controller plugin): bitwise the same
     simulation as building it afresh, without the ~25 ms build.
@@ -189,8 +193,8 @@ def evaluate_robot(
         name = ROBOT_MODEL
         manager = RobotManager(settings, robot, world.model_pose(name).position, world.time)
 
-        def sample(w: World) -> None:
-            manager.update(w.time, w.model_pose(name))
+        def sample(w: World) -> None:  # pose and ground contacts, as Revolve's managers got
+            manager.update(w.time, w.model_pose(name), contacts=w.contact_count(name))
 
         world.add_callback(sample, 1.0 / settings.pose_update_frequency)
         world.run_for(settings.grace_time + settings.evaluation_time)

@@ -1,12 +1,13 @@
-"""CMA-ES "infancy" learning of a robot's CPG weights (`reference/revolve.md` §4.2).
+"""CMA-ES "infancy" learning of a robot's CPG weights (the infancy of Revolve's triangle of
+life: a body's brain learns before its fitness counts).
 
 Every CMA generation is evaluated as `mujoco.batch.Batch`es of the robot's compiled model
 (the one `evaluate` forks), one per thread: a group's candidates step in lockstep, and at
 every brain tick their CPGs (one RK4 matrix each) and servo commands are computed together in
 numpy. The result is bitwise what `evaluate` gives for the same weights (the one-at-a-time
 path, ``batch=False``, is `evaluate`'s own: a fork of the world with its `RobotController`):
-same insertion height, CPG reset state, tick times (first tick at ``t = period``), servo rule
-and pose samples for the fitness.
+same insertion height, CPG reset state, tick times (first tick at ``t = period``), servo rule,
+and pose samples with their ground-contact counts for the fitness.
 """
 
 from __future__ import annotations
@@ -196,6 +197,8 @@ class _Setup:
         qpos, qvel, ctrl = batch.bind("qpos"), batch.bind("qvel"), batch.bind("ctrl")
         sim_time = batch.bind("time")
         xpos, xquat, qacc = batch.bind("xpos"), batch.bind("xquat"), batch.bind("qacc")
+        ncon = batch.bind("ncon")
+        scratch = mujoco.MjData(model)  # one simulation's data, to read its contacts
         counts = batch.warning[..., 1]  # mjWarningStat: (lastinfo, number)
         start_counts = counts[:, _DIVERGENCE].copy()
         record = self.record
@@ -245,14 +248,18 @@ class _Setup:
                     command = ctl._gain * (target - qpos[:, ctl._qpos])
                     command = np.minimum(np.maximum(command, -MAX_SERVO_SPEED), MAX_SERVO_SPEED)
                     ctrl[np.ix_(ids, ctl._ctrl)] = command[ids]
-                else:  # pose sample (mjSTAGE_POS made the body poses current)
+                else:  # pose sample: mjSTAGE_POS made body poses and contacts current
                     for i in ids:
                         pose = (
                             record.pose
                             if body < 0
                             else model_frame_pose(record, xpos[i, body], xquat[i, body])
                         )
-                        managers[i].update(float(sim_time[i]), pose)
+                        contacts = 0  # `World.contact_count` on the simulation's own data
+                        if ncon[i]:
+                            data_i = batch.get_data(int(i), scratch)
+                            contacts = self.world.contact_count(self.name, data_i)
+                        managers[i].update(float(sim_time[i]), pose, contacts=contacts)
         return failed
 
     def evaluate(

@@ -3,8 +3,8 @@
 One asyncio loop owns the world. Between chunks of physics steps (each about 5 ms of wall
 time, never past a robot's death time) it serves the clients' requests, so a request always
 sees a consistent world and is applied whole or not at all. Simulated time runs as fast as
-possible unless ``realtime``. Robot states (pose and time of every non-static model) are
-pushed to subscribed clients at the state update frequency, in simulated time.
+possible unless ``realtime``. Robot states (pose, ground contacts and time of every non-static
+model) are pushed to subscribed clients at the state update frequency, in simulated time.
 """
 
 from __future__ import annotations
@@ -231,6 +231,9 @@ class SimulatorServer:
         )
 
     def robot_states(self) -> dict[str, Any]:
+        """The ``robot_states`` event: per non-static model its pose and ``contacts``, the
+        number of contact points it has with other models at this instant
+        (`World.contact_count`, what a `RobotManager` records with each pose)."""
         world = self.world
         robots = []
         for name in world.model_names():
@@ -239,7 +242,12 @@ class SimulatorServer:
                 continue
             pose = world.model_pose(name)
             robots.append(
-                {"name": name, "position": list(pose.position), "orientation": list(pose.rotation)}
+                {
+                    "name": name,
+                    "position": list(pose.position),
+                    "orientation": list(pose.rotation),
+                    "contacts": world.contact_count(name),
+                }
             )
         return {"event": "robot_states", "time": world.time, "robots": robots}
 
@@ -369,9 +377,15 @@ class SimulatorServer:
         }
 
     def _delete(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
+        """Delete a model. For Gazebo's request names (``entity_delete``, ``delete_robot``) a
+        model that is not there is answered as Gazebo answers it, "success", with a warning;
+        our own ``delete_model`` refuses it."""
         name = message.get("data")
         if not isinstance(name, str):
             raise RevolveError("delete needs the model name in 'data'")
+        if message.get("request") != "delete_model" and name not in self.world.model_names():
+            warnings.warn(f"no model named '{name}' to delete; nothing deleted", stacklevel=1)
+            return {"name": name, "time": self.world.time, "response": "success"}
         self.world.delete_model(name)
         self.death_times.pop(name, None)
         self.log(

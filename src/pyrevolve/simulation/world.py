@@ -193,6 +193,7 @@ class World(ClosesOnExit):
         self._realtime_anchor: tuple[float, float] | None = None  # (wall, simulated) time
         self._stale = False  # True when positions moved since the last mj_forward
         self._kinematics_stale = False  # True when body poses are behind qpos
+        self._contacts_stale = False  # True when data.contact is behind qpos
         self.instabilities: list[Instability] = []
         self._callbacks: list[_Callback] = []
         self._renderer = None
@@ -233,6 +234,7 @@ class World(ClosesOnExit):
             world._records[name] = replace(record, actuators=list(record.actuators))
         world._init_runtime()
         world._stale, world._kinematics_stale = self._stale, self._kinematics_stale
+        world._contacts_stale = self._contacts_stale
         world._warning_counts = world._read_warnings()
         for name in world._records:
             world._start_plugins(name)
@@ -349,13 +351,17 @@ class World(ClosesOnExit):
         self._model_dofs: dict[str, np.ndarray] = {}
         self._model_qpos: dict[str, np.ndarray] = {}
         self._canonical_ids: dict[str, int] = {}
+        self._model_index: dict[str, int] = {}
+        body_model = np.full(m.nbody, -1, dtype=np.intp)
         dof_owner = np.full(m.nv, -1)
         names = list(self._records)
         for index, (model_name, record) in enumerate(self._records.items()):
+            self._model_index[model_name] = index
             dofs, qpos = [], []
             for scoped, body_name in record.bodies.items():
                 bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, body_name)
                 self._body_owner[bid] = (model_name, scoped)
+                body_model[bid] = index
                 for j in range(m.body_jntadr[bid], m.body_jntadr[bid] + m.body_jntnum[bid]):
                     width_q, width_v = _joint_widths(m.jnt_type[j])
                     qpos.extend(range(m.jnt_qposadr[j], m.jnt_qposadr[j] + width_q))
@@ -368,6 +374,7 @@ class World(ClosesOnExit):
             self._model_qpos[model_name] = np.array(qpos, dtype=int)
             dof_owner[dofs] = index
         self._dof_owner = [names[i] if i >= 0 else "" for i in dof_owner]
+        self._geom_model: list[int] = body_model[m.geom_bodyid].tolist()  # model index or -1
 
     def _apply_initial_positions(self, record: CompiledModel) -> None:
         for joint, q0 in record.initial_positions.items():
@@ -395,7 +402,7 @@ class World(ClosesOnExit):
         while remaining > 0:
             chunk = min(remaining, self._steps_to_next_callback(), _CHECK_EVERY)
             mujoco.mj_step(self.model, self.data, nstep=chunk)
-            self._stale = self._kinematics_stale = True
+            self._stale = self._kinematics_stale = self._contacts_stale = True
             remaining -= chunk
             self._check_stability()
             self._run_due_callbacks()
@@ -542,7 +549,7 @@ class World(ClosesOnExit):
         """
         if self._stale:
             mujoco.mj_forward(self.model, self.data)
-            self._stale = self._kinematics_stale = False
+            self._stale = self._kinematics_stale = self._contacts_stale = False
 
     def _kinematics(self) -> None:
         """Recompute body poses only (``mj_kinematics``, the first stage of ``mj_forward``,
@@ -627,6 +634,59 @@ class World(ClosesOnExit):
                 )
             )
         return out
+
+    def contact_count(self, model: str, data: mujoco.MjData | None = None) -> int:
+        """The number of active contact points between ``model`` and any other model.
+
+        This is the count a robot's ground-contact report carries (`RobotManager`'s
+        ``contacts``): the points where the model's collisions touch the ground, an obstacle
+        or another robot, as MuJoCo's solver enforces them (``exclude == 0``). Contacts among
+        the model's own links are not contacts with the floor and are left out. The contacts
+        are those of the current state (`_detect_contacts`); at a few microseconds, a fifth
+        of a `forward` and less than a tenth of the `Contact` records of `contacts`,
+        evaluations take one count with every pose sample.
+
+        ``data`` is another `mujoco.MjData` of this world's compiled model whose contacts are
+        current (e.g. one simulation of a `mujoco.batch.Batch`); it is read as it is.
+        """
+        index = self._model_index.get(model)
+        if index is None:
+            self.record(model)  # raises: no such model
+        if data is None:
+            self._detect_contacts()
+            data = self.data
+        n = data.ncon
+        if n == 0:
+            return 0
+        contact = data.contact
+        owner = self._geom_model
+        count = 0
+        # a plain loop: a few contacts at a time, where numpy's per-call overhead dominates
+        for (g1, g2), excluded in zip(contact.geom.tolist(), contact.exclude.tolist(), strict=True):
+            mine1 = g1 >= 0 and owner[g1] == index  # geom −1: a flex's side of the contact
+            mine2 = g2 >= 0 and owner[g2] == index
+            if mine1 != mine2 and not excluded:
+                count += 1
+        return count
+
+    def _detect_contacts(self) -> None:
+        """Make ``data.contact`` that of the current state, without a full `forward`.
+
+        `mj_step` leaves the contacts of the state before its last integration. Collision
+        detection alone (``mj_kinematics`` then ``mj_collision``, ``mj_forward``'s own first
+        stages, so the same contacts bitwise) costs about a fifth of ``mj_forward``. It leaves
+        no constraint rows (``nefc == 0``) until the next `forward` or step, which recompute
+        every derived field: the state, hence the simulation, is untouched (tested bitwise).
+        Flex contacts need more of the pipeline, so worlds with flexes take a `forward`.
+        """
+        if not self._contacts_stale:
+            return
+        if self.model.nflex:
+            self.forward()
+            return
+        self._kinematics()
+        mujoco.mj_collision(self.model, self.data)
+        self._contacts_stale = False
 
     def _collision_name(self, geom: int, owner: tuple[str, str]) -> str:
         name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_GEOM, geom) or ""
