@@ -16,7 +16,7 @@ import pytest
 from pyrevolve.evolution.individual import Individual
 from pyrevolve.evolution.pop_management import (
     generational_population_management,
-    steady_state_population_management,
+    truncation_population_management,
 )
 from pyrevolve.evolution.population import BatchEvaluator, Population, PopulationConfig
 from pyrevolve.evolution.selection import fitness_key, multiple_selection, tournament_selection
@@ -56,10 +56,6 @@ def hinge_fitness(robot: RevolveBot) -> float:
 
 def fitness_function(robot_manager: Any, robot: RevolveBot) -> float:
     return hinge_fitness(robot)
-
-
-def best_of_rest(individuals: Sequence[Individual]) -> Individual:
-    return max(individuals, key=fitness_key)
 
 
 @dataclass
@@ -113,8 +109,8 @@ def make_conf(**changes: Any) -> PopulationConfig:
         "parent_selection": lambda individuals: multiple_selection(
             individuals, 2, tournament_selection
         ),
-        "population_management": steady_state_population_management,
-        "population_management_selector": best_of_rest,
+        "population_management": truncation_population_management,
+        "population_management_selector": None,
         "evaluation_time": 10.0,
         "experiment_name": "test",
         "seed": SEED,

@@ -56,19 +56,24 @@ def tournament_selection(
     return best
 
 
+MAX_REDRAWS = 1_000_000
+"""Consecutive draws of already chosen individuals after which `multiple_selection` gives up:
+a random selector gets there with negligible probability, a deterministic one at once."""
+
+
 def multiple_selection(
     population: Sequence[T],
     selection_size: int,
     selection_function: Callable[..., T],
     rng: random.Random | None = None,
 ) -> list[T]:
-    """``selection_size`` *distinct* individuals, in the order chosen: each is
-    ``selection_function(remaining)`` where ``remaining`` is the population minus those
-    chosen so far. (Revolve redrew from the whole population until a new individual came up;
-    drawing from the rest gives distinct individuals too, in exactly ``selection_size`` calls,
-    and also works with a deterministic selector: ``lambda pop: max(pop, key=fitness_key)``
-    makes steady-state management the textbook elitist μ+λ.) ``rng`` is passed to the
-    selector when it takes one and is the ambient stream while it runs."""
+    """``selection_size`` *distinct* individuals, in the order chosen, as Revolve chose them:
+    ``selection_function(population)`` is called on the whole population again and again, and
+    an individual it returns that was chosen already is drawn again. (So a deterministic
+    selector, which returns the same individual every time, cannot be used: after
+    `MAX_REDRAWS` fruitless draws this raises ValueError, where Revolve looped for ever.)
+    ``rng`` is passed to the selector when it takes one and is the ambient stream while it
+    runs."""
     if selection_size < 0:
         raise ValueError(f"multiple_selection: selection_size must be >= 0, got {selection_size}")
     if selection_size > len(population):
@@ -77,15 +82,25 @@ def multiple_selection(
             f"population of {len(population)}"
         )
     rng = default_rng(rng)
-    remaining = list(population)
+    members = list(population)
     chosen: list[T] = []
+    redraws = 0
     while len(chosen) < selection_size:
-        candidate = call_with_rng(selection_function, list(remaining), rng=rng)
-        index = next((i for i, r in enumerate(remaining) if r is candidate), None)
-        if index is None:
+        candidate = call_with_rng(selection_function, members, rng=rng)
+        if not any(candidate is m for m in members):
             raise ValueError(
                 f"multiple_selection: the selector returned {candidate!r}, which is not one of "
-                "the individuals it was given (or was chosen already)"
+                "the individuals it was given"
             )
-        chosen.append(remaining.pop(index))
+        if any(candidate is c for c in chosen):
+            redraws += 1
+            if redraws >= MAX_REDRAWS:
+                raise ValueError(
+                    f"multiple_selection: the selector returned only individuals chosen "
+                    f"already, {MAX_REDRAWS} times in a row; a deterministic selector cannot "
+                    f"pick distinct individuals (use truncation_population_management)"
+                )
+            continue
+        redraws = 0
+        chosen.append(candidate)
     return chosen

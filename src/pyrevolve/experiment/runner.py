@@ -137,9 +137,9 @@ class ExperimentRun:
 
     def population_config(self, evaluator: StoredEvaluator) -> Any:
         from ..evolution.pop_management.generational import generational_population_management
-        from ..evolution.pop_management.steady_state import steady_state_population_management
+        from ..evolution.pop_management.truncation import truncation_population_management
         from ..evolution.population import PopulationConfig
-        from ..evolution.selection import fitness_key, multiple_selection, tournament_selection
+        from ..evolution.selection import multiple_selection, tournament_selection
 
         c = self.config
         k = c.population.tournament_size
@@ -151,14 +151,11 @@ class ExperimentRun:
         def parent_selection(individuals: list[Any], rng: Any = None) -> list[Any]:
             return multiple_selection(individuals, 2, selection, rng=rng)
 
-        def best(individuals: list[Any], rng: Any = None) -> Any:
-            """Survivor selection: the fittest first (μ+λ keeps the best μ; ties by id)."""
-            return max(individuals, key=lambda i: (fitness_key(i), -i.id))
-
+        # steady state: μ+λ keeping the best μ (truncation; ties by id)
         management = (
             generational_population_management
             if c.population.management == "generational"
-            else steady_state_population_management
+            else truncation_population_management
         )
         return PopulationConfig(
             population_size=c.population.size,
@@ -172,7 +169,7 @@ class ExperimentRun:
             selection=selection,
             parent_selection=parent_selection,
             population_management=management,
-            population_management_selector=best,
+            population_management_selector=None,
             evaluation_time=c.simulation.evaluation_time,
             grace_time=c.simulation.grace_time,
             experiment_name=c.name,

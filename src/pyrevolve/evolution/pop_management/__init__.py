@@ -1,6 +1,12 @@
-"""Survivor selection after a generation (Revolve's ``pyrevolve/evolution/pop_management``)."""
+"""Survivor selection after a generation (Revolve's ``pyrevolve/evolution/pop_management``,
+plus the truncation `revolve evolve` uses)."""
 
 from .generational import generational_population_management
 from .steady_state import steady_state_population_management
+from .truncation import truncation_population_management
 
-__all__ = ["generational_population_management", "steady_state_population_management"]
+__all__ = [
+    "generational_population_management",
+    "steady_state_population_management",
+    "truncation_population_management",
+]
