@@ -1,4 +1,5 @@
-"""Pose frame semantics, checked against libsdformat's worked examples (reference/sdf.md §2.3)."""
+"""Pose frame semantics, checked against libsdformat's worked examples (sdformat.org, "Pose
+frame semantics")."""
 
 from __future__ import annotations
 
@@ -15,7 +16,7 @@ from pyrevolve.SDF.math import Pose, Quaternion
 
 HALF_PI = math.pi / 2
 
-# test/sdf/model_joint_relative_to.sdf (SDF 1.7), as given in reference/sdf.md §2.3
+# test/sdf/model_joint_relative_to.sdf (SDF 1.7), as libsdformat's own test gives it
 MODEL_JOINT_RELATIVE_TO = f"""<?xml version="1.0"?>
 <sdf version="1.7">
   <model name="model_joint_relative_to">

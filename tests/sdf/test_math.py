@@ -27,7 +27,7 @@ def rz(a: float) -> np.ndarray:
 
 
 def sdf_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """SDFormat's extrinsic X-Y-Z rotation (reference/sdf.md §2.1)."""
+    """SDFormat's extrinsic X-Y-Z rotation (sdformat.org/spec, //pose)."""
     return rz(yaw) @ ry(pitch) @ rx(roll)
 
 

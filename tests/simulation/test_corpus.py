@@ -1,6 +1,6 @@
 """Every corpus model and world compiles, simulates 2 s stably, and behaves as its physics says.
 
-The expected behaviours are those of `reference/sdf.md` §7 (Gazebo with gravity 9.8 on a
+The expected behaviours are those of Gazebo (Gazebo with gravity 9.8 on a
 ground plane, plugins not running).
 """
 

@@ -1,7 +1,7 @@
 """The SDF object model: plain dataclasses for worlds, models, links, joints and their parts.
 
 The parser fills every field, so a value here is what the file says or the SDFormat default
-for the file's version (`reference/sdf.md` §3). Version differences are normalised on
+for the file's version (sdformat.org/spec). Version differences are normalised on
 parsing: a pose's frame is always in ``relative_to`` (1.5/1.6 ``@frame`` included) and a
 joint axis's frame is always in ``expressed_in`` (``"__model__"`` for SDF 1.4 and for
 ``use_parent_model_frame``). The dataclass defaults are the SDF 1.7 defaults, which is the
@@ -67,7 +67,7 @@ _EARTH_FIELD = Vector3(5.5645e-6, 22.8758e-6, -42.3884e-6)  # tesla, the SDF def
 class FramedPose:
     """An SDF ``<pose>``: x y z roll pitch yaw, relative to the frame ``relative_to``.
 
-    An empty ``relative_to`` means the element's default frame (`reference/sdf.md` §2.2).
+    An empty ``relative_to`` means the element's default frame (SDFormat's pose frame semantics).
     """
 
     x: float = 0.0

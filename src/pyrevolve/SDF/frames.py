@@ -1,11 +1,10 @@
 """Pose frame semantics: resolve every link, joint, frame and nested model to one frame.
 
-Follows SDFormat 1.7+ (`reference/sdf.md` §2.2), which the parser normalises every version
-to: links, frames and nested models default to the model frame (``__model__``); a joint's pose
-is relative to its child link; a ``<frame>`` defaults to its ``attached_to`` frame;
+Follows SDFormat 1.7+ (sdformat.org, "Pose frame semantics"), which the parser normalises every
+version to: links, frames and nested models default to the model frame (``__model__``); a
+joint's pose is relative to its child link; a ``<frame>`` defaults to its ``attached_to`` frame;
 ``relative_to`` may name any link, joint, frame or nested model in scope (``a::b`` reaches into
-nested models). Cycles and unknown names raise `SDFError`.
-"""
+nested models). Cycles and unknown names raise `SDFError`."""
 
 from __future__ import annotations
 

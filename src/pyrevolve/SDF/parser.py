@@ -1,12 +1,12 @@
 """Read SDF 1.4–1.11 XML into the object model, filling spec defaults per version.
 
-Version semantics are normalised here (`reference/sdf.md` §1–§3): ``//pose/@frame`` becomes
-``relative_to``; an SDF 1.4 axis, and a 1.5/1.6 axis with ``use_parent_model_frame``, gets
-``expressed_in="__model__"``; gravity is read from ``//physics`` before 1.6 and from
-``//world`` after; ``<include>`` is resolved into a nested model whose pose, name and
-``static`` the include overrides. Unknown elements give an `SDFWarning` naming the element's
-path; malformed XML and invalid values raise `SDFError` with file and line.
-"""
+Version semantics are normalised here (SDFormat's specification, sdformat.org/spec):
+``//pose/@frame`` becomes ``relative_to``; an SDF 1.4 axis, and a 1.5/1.6 axis with
+``use_parent_model_frame``, gets ``expressed_in="__model__"``; gravity is read from
+``//physics`` before 1.6 and from ``//world`` after; ``<include>`` is resolved into a nested
+model whose pose, name and ``static`` the include overrides. Unknown elements give an
+`SDFWarning` naming the element's path; malformed XML and invalid values raise `SDFError` with
+file and line."""
 
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 
 The writer emits SDF 1.7 (the version whose defaults the dataclasses use) unless the content
 needs a newer one: 1.8 for capsules, ellipsoids and light intensities, 1.11 for cones and
-automatic inertia (`reference/sdf.md` §4). Fields equal to their dataclass default are left
+automatic inertia (sdformat.org/spec). Fields equal to their dataclass default are left
 out to keep the output readable, with one exception: every joint axis gets its full
 ``<limit>`` and ``<dynamics>``, because the limit defaults changed in SDF 1.10. Floats are
 written with ``repr`` so they read back bit for bit (``1e+16``, ``inf``). Nested models and

@@ -1,4 +1,5 @@
-"""The body analyzer Revolve runs before simulating a robot (`reference/revolve.md` §4.7):
+"""The body analyzer Revolve runs before simulating a robot (its
+BodyAnalyzer world plugin, used by `util/supervisor/analyzer_queue.py`):
 how many of its parts intersect, and its bounding box, at rest (all joints at 0).
 
 Revolve inserted the robot into a paused Gazebo world and counted the contacts Gazebo

@@ -3,7 +3,8 @@
 Revolve keeps the CPG neurons in a map sorted by (x, y, z), so hinges are ordered by their
 (x, y) coordinate; two hinges are coupled when ``|Δx| + |Δy| == 2`` (diagonal neighbours, or
 two cells apart in a line); directly adjacent hinges are not. The weight vector is one weight
-per hinge in that order, then one per coupled pair in sorted order (`reference/revolve.md` §5.3).
+per hinge in that order, then one per coupled pair in sorted order (Revolve's
+cpprevolve/revolve/gazebo/brains/DifferentialCPG.cpp).
 """
 
 from __future__ import annotations

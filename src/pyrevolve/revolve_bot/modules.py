@@ -1,5 +1,6 @@
 """Revolve's body modules: the core, bricks, active hinges and sensors, with their exact
-geometry, masses and attachment slots (`reference/revolve.md` §2.2–§2.4).
+geometry, masses and attachment slots (Revolve's pyrevolve/revolve_bot/revolve_module.py and
+the Gazebo models in its models/ folder).
 
 A module's frame has its centre at the origin. A *slot* is a point on the module's surface
 with an outward normal and a tangent; a child attaches with its back slot on the parent's

@@ -1,6 +1,6 @@
 """RevolveBot → SDF object model: the links, joints and controller plugin Revolve generates.
 
-Names follow Revolve (`reference/revolve.md` §2.4, §2.7): the core link is ``Core``; each
+Names follow Revolve (pyrevolve/revolve_bot/revolve_module.py): the core link is ``Core``; each
 hinge starts a link ``{slot_chain}_Leg`` joined by ``component_{slot_chain}_ActiveHinge__joint``,
 where the slot chain spells the slots from the core (``S``, ``N``, ``E``, ``W``). Other modules
 are fixed to the link they hang from. Each link's inertial is the exact sum of its boxes

@@ -1,6 +1,6 @@
 """The one compiler from the SDF object model to a MuJoCo `MjSpec`.
 
-Mapping (`reference/sdf.md` §3.11, §5 and DESIGN.md "Facts"):
+Mapping (SDFormat's specification at sdformat.org, and how Gazebo's ODE physics reads it):
 
 * every link is a body named ``model::link`` (nested: ``model::nested::link``); a joint is a
   MuJoCo joint named ``model::joint``; geoms are ``model::link::collision``;

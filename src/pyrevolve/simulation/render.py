@@ -1,6 +1,6 @@
 """Headless rendering of MuJoCo scenes to images and MP4 video, on top of ``mujoco.Renderer``.
 
-Facts this module is built on (see shared/reference/mujoco.md §4):
+Facts this module is built on (MuJoCo's Python documentation, "Rendering"):
 
 - the OpenGL backend is fixed when ``mujoco`` is imported (``MUJOCO_GL``; ``pyrevolve._gl``
   picks EGL or OSMesa when there is no display);

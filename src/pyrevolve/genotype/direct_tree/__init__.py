@@ -1,6 +1,7 @@
-"""The direct-tree genotype: the module tree itself, with its CPG weights (`reference/revolve.md`
-§4.6). Construction `random_tree`, mutation `direct_tree_mutation`, crossover
-`direct_tree_crossover`; all take an optional ``rng`` (see `pyrevolve.genotype.random_streams`)."""
+"""The direct-tree genotype: the module tree itself, with its CPG weights (later Revolve's
+pyrevolve/genotype/direct_tree). Construction `random_tree`, mutation `direct_tree_mutation`,
+crossover `direct_tree_crossover`; all take an optional ``rng`` (see
+`pyrevolve.genotype.random_streams`)."""
 
 from .direct_tree_config import DirectTreeCrossoverConfig, DirectTreeGenotypeConfig
 from .direct_tree_crossover import direct_tree_crossover

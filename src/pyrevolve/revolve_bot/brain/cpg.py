@@ -15,6 +15,10 @@ if TYPE_CHECKING:
 
 __all__ = ["CPG_DEFAULTS", "BrainCPG"]
 
+# Values for parameters a YAML leaves out. Revolve's Gazebo plugin has none (it parses every
+# attribute and fails on a missing one); these are the defaults of Revolve's own C++ controller
+# for real robots (cpprevolve/revolve/raspberry/RaspController.cpp: signal factors 1.0, 2.5 and
+# 2.5, init_neuron_state 0.707, range_ub 1.0, abs_output_bound 1.0).
 CPG_DEFAULTS: dict[str, Any] = {
     "reset_neuron_random": False,
     "use_frame_of_reference": False,

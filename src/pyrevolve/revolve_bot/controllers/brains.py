@@ -1,8 +1,8 @@
 """The brains that run in the simulation, built from a robot's ``rv:controller`` element.
 
 Each brain maps sensor inputs and simulated time to one output per motor in [0, 1]
-(the position motors map that onto the joint range). Equations: `reference/revolve.md` §5.2
-(neural network) and §5.3 (DifferentialCPG).
+(the position motors map that onto the joint range). Equations: Revolve's C++ brains
+(cpprevolve/revolve/gazebo/brains/NeuralNetwork.cpp and DifferentialCPG.cpp).
 """
 
 from __future__ import annotations

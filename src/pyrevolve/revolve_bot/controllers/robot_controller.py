@@ -1,11 +1,12 @@
 """Revolve's robot controller plugin (``libRobotControlPlugin.so``) for the MuJoCo world.
 
-Reads the model's ``rv:robot_config``, as the C++ plugin did (`reference/revolve.md` §5.1,
-§5.7): at the update rate (8 Hz of simulated time by default) it reads the sensors, steps the
-brain and gives each position motor a velocity target clamp(p·(target − q), ±1 rad/s), where
-the brain output in [1e−5, 0.99999] maps linearly onto the joint range. Between updates the
-target holds, as in Revolve. The motor is a MuJoCo velocity actuator whose torque is limited
-to the joint's effort limit (0.17658 N·m for Revolve's hinges).
+Reads the model's ``rv:robot_config``, as Revolve's C++ robot plugin did
+(cpprevolve/revolve/gazebo/plugin/RobotController.cpp): at the update rate (8 Hz of simulated
+time by default) it reads the sensors, steps the brain and gives each position motor a velocity
+target clamp(p·(target − q), ±1 rad/s), where the brain output in [1e−5, 0.99999] maps linearly
+onto the joint range. Between updates the target holds, as in Revolve. The motor is a MuJoCo
+velocity actuator whose torque is limited to the joint's effort limit (0.17658 N·m for Revolve's
+hinges).
 
 Sensors: the core IMU gives 6 values (linear acceleration x y z, then angular velocity x y z,
 in the core's frame; at rest the acceleration reads +g upwards, as an accelerometer does);
