@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Revolve's ``experiments/examples/manager_pop.py`` (steady-state evolution of plasticoding
-robots with recovery), ported with import changes only. Run it as Revolve did:
+"""Revolve's ``experiments/examples/manager_pop.py`` (master, 2020: steady-state evolution of
+plasticoding robots with recovery), with Revolve's own imports and calls. Run it as Revolve did:
 
     ./revolve.py --simulator-cmd=mujoco --manager experiments/examples/manager_pop.py \
         --experiment-name my_run --n-cores 2 --evaluation-time 10
@@ -18,16 +18,13 @@ from pyrevolve.evolution.pop_management.steady_state import steady_state_populat
 from pyrevolve.evolution.population import Population, PopulationConfig
 from pyrevolve.evolution.selection import multiple_selection, tournament_selection
 from pyrevolve.experiment_management import ExperimentManagement
-from pyrevolve.genotype.plasticoding import (
-    CrossoverConfig,
-    MutationConfig,
-    PlasticodingConfig,
-    standard_crossover,
-    standard_mutation,
-)
-from pyrevolve.genotype.plasticoding.initialization import (
-    random_plasticoding as random_initialization,
-)
+from pyrevolve.genotype.plasticoding.crossover.crossover import CrossoverConfig
+from pyrevolve.genotype.plasticoding.crossover.standard_crossover import standard_crossover
+from pyrevolve.genotype.plasticoding.initialization import random_initialization
+from pyrevolve.genotype.plasticoding.mutation.mutation import MutationConfig
+from pyrevolve.genotype.plasticoding.mutation.standard_mutation import standard_mutation
+from pyrevolve.genotype.plasticoding.plasticoding import PlasticodingConfig
+from pyrevolve.util.supervisor.analyzer_queue import AnalyzerQueue
 from pyrevolve.util.supervisor.simulator_queue import SimulatorQueue
 
 
@@ -79,13 +76,15 @@ async def run(num_generations=10, population_size=10, offspring_size=5):
     simulator_queue = SimulatorQueue(n_cores, settings, settings.port_start)
     await simulator_queue.start()
 
-    analyzer_queue = None  # bodies are checked for self-intersections in process
+    analyzer_queue = AnalyzerQueue(1, settings, settings.port_start + n_cores)
+    await analyzer_queue.start()
+
     population = Population(population_conf, simulator_queue, analyzer_queue, next_robot_id)
 
     if do_recovery:
         # loading a previous state of the experiment
+        await population.load_snapshot(gen_num)
         if gen_num >= 0:
-            population.load_snapshot(gen_num)
             logger.info(
                 "Recovered snapshot "
                 + str(gen_num)
@@ -94,7 +93,7 @@ async def run(num_generations=10, population_size=10, offspring_size=5):
                 + " individuals"
             )
         if has_offspring:
-            individuals = population.load_offspring(
+            individuals = await population.load_offspring(
                 gen_num, population_size, offspring_size, next_robot_id
             )
             gen_num += 1

@@ -6,6 +6,12 @@ from . import _gl  # noqa: F401  (chooses a headless OpenGL backend before mujoc
 
 __version__ = "0.1.0"
 
+# Revolve's scripts import `pygazebo` for its DisconnectError; serve that name when no real
+# pygazebo is installed (a real one always wins: see pyrevolve.gazebo.pygazebo_names).
+from .gazebo.pygazebo_names import install as _install_pygazebo_names
+
+_install_pygazebo_names()
+
 # Revolve's `from pyrevolve import parser, str_to_address, make_revolve_config`, loaded on
 # first use (PEP 562) so that `import pyrevolve` stays cheap.
 _CONFIG_NAMES = ("CustomParser", "make_revolve_config", "parser", "str_to_address", "str_to_bool")

@@ -19,6 +19,12 @@ class RenderingUnavailable(RevolveError):
     """Headless rendering or the viewer cannot run on this machine."""
 
 
+class DisconnectError(ConnectionResetError):
+    """The connection to a simulator was lost. Revolve's scripts catch it under the name of
+    the Gazebo transport client, ``from pygazebo.pygazebo import DisconnectError``
+    (`pyrevolve.gazebo.pygazebo_names`)."""
+
+
 class SDFWarning(UserWarning):
     """Something in an SDF file was ignored or replaced by a default."""
 

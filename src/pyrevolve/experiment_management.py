@@ -1,5 +1,6 @@
 """Revolve's ``ExperimentManagement``: the experiment folder of a manager script, and resuming it
-(`reference/revolve.md` §4.8, the tutorial-era version), for scripts ported from Revolve.
+(Revolve's pyrevolve/experiment_management.py, the tutorial-era folder layout), for scripts
+ported from Revolve; the master and later recovery calls work too.
 
 ``ExperimentManagement(settings)`` keeps its files in ``dirname(settings.manager)/data/
 {experiment_name}/{run}`` in the layout of `pyrevolve.experiment.revolve_layout`. Given to a
@@ -26,7 +27,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
-from .errors import ReproducibilityWarning
+from .errors import ReproducibilityWarning, RevolveError
 from .evolution.individual import Individual
 from .experiment.revolve_layout import RevolveLayout
 from .genotype.random_streams import call_with_rng, rng_for
@@ -43,6 +44,16 @@ def _as_dict(measures: Any) -> dict[str, Any] | None:
     if hasattr(measures, "items"):
         return dict(measures.items())
     raise TypeError(f"behavioural measurements {measures!r} are neither a mapping nor to_dict()")
+
+
+def _numeric_id(robot_id: int | str) -> int:
+    """5 for 5, "5" or Revolve's phenotype id "robot_5"."""
+    if isinstance(robot_id, str):
+        text = robot_id.removeprefix("robot_")
+        if not text.isdigit():
+            raise ValueError(f"not a robot id: {robot_id!r} (expected N or 'robot_N')")
+        return int(text)
+    return int(robot_id)
 
 
 class ExperimentManagement:
@@ -100,6 +111,18 @@ class ExperimentManagement:
     def export_fitness(self, individual: Individual) -> None:
         self.layout.append_fitness(individual.id, individual.fitness)
 
+    def export_fitnesses(self, individuals: Iterable[Individual]) -> None:
+        for individual in individuals:
+            self.export_fitness(individual)
+
+    def export_phenotype_images(self, dirpath: str, individual: Individual) -> None:
+        """``body_{id}.png`` and ``brain_{id}.png`` in ``experiment_folder/dirpath``."""
+        folder = self._experiment_folder / dirpath
+        folder.mkdir(parents=True, exist_ok=True)
+        body, brain = self.layout.picture_names(individual.id)
+        individual.phenotype.render_body(folder / body)
+        individual.phenotype.render_brain(folder / brain)
+
     def export_failed_eval_robot(self, individual: Individual) -> None:
         self.layout.write_failed(
             individual.id,
@@ -118,12 +141,35 @@ class ExperimentManagement:
             self.layout.write_pictures(gen_num, individual.id, individual.phenotype)
 
     # --- resuming ------------------------------------------------------------------------------
+    def update_recovery_state(self, generation: int, next_id: int) -> None:
+        """Record that generation ``generation`` is complete and ``next_id`` is the next
+        robot id (later Revolve: ``selectedpop_to_recover.txt``, replaced atomically)."""
+        self.layout.write_recovery_state(int(generation), int(next_id))
+
     def read_recovery_state(
-        self, population_size: int, offspring_size: int
-    ) -> tuple[int, bool, int]:
-        """``(gen_num, has_offspring, next_robot_id)``: the last generation whose snapshot is
-        complete (-1: none), whether offspring of the next one were evaluated since, and the
-        id after the last one with a recorded fitness."""
+        self, population_size: int | None = None, offspring_size: int | None = None
+    ) -> tuple[int, bool, int] | tuple[int, int]:
+        """Where to resume.
+
+        * ``read_recovery_state(population_size, offspring_size)`` (Revolve's master form):
+          ``(gen_num, has_offspring, next_robot_id)``, from the folder itself: the last
+          generation whose snapshot is complete (-1: none), whether offspring of the next one
+          were evaluated since, and the id after the last one with a recorded fitness.
+        * ``read_recovery_state()`` (the later form): ``(gen_num, next_robot_id)`` as the
+          last `update_recovery_state` recorded them.
+        """
+        if population_size is None and offspring_size is None:
+            state = self.layout.read_recovery_state()
+            if state is None:
+                raise RevolveError(
+                    f"{self.layout.recovery_file}: no recovery state recorded (the script never "
+                    f"called update_recovery_state); read_recovery_state(population_size, "
+                    f"offspring_size) recovers from the snapshots instead"
+                )
+            self._record_resume(state[0] + 1)
+            return state
+        if population_size is None or offspring_size is None:
+            raise TypeError("read_recovery_state takes both population_size and offspring_size")
         gen_num = -1
         candidate = 0
         while self.generation_folder(candidate).is_dir():
@@ -156,9 +202,10 @@ class ExperimentManagement:
     def snapshot_ids(self, gen_num: int) -> list[int]:
         return self.layout.snapshot_ids(gen_num)
 
-    def load_individual(self, robot_id: int, conf: Any) -> Individual:
-        """Rebuild individual ``robot_id`` from its genotype file, with its stored fitness and
-        behaviour (``conf``: the `PopulationConfig`)."""
+    def load_individual(self, robot_id: int | str, conf: Any) -> Individual:
+        """Rebuild individual ``robot_id`` (or Revolve's ``"robot_{id}"``) from its genotype
+        file, with its stored fitness and behaviour (``conf``: the `PopulationConfig`)."""
+        robot_id = _numeric_id(robot_id)
         path = self.layout.genotypes / f"genotype_{robot_id}.txt"
         if not path.is_file():
             raise FileNotFoundError(f"{path}: no genotype to recover individual {robot_id} from")

@@ -195,9 +195,14 @@ def test_learning_records_the_learned_fitness_and_weights(tmp_path: Path) -> Non
     store = open_store(tmp_path)
     learned = [i for i in store.individuals() if "learned over" in i.message]
     assert learned, [i.message for i in store.individuals()]
+    gains = []
     for individual in learned:
         initial = float(individual.message.split("fitness ")[1].split(" ->")[0])
         assert individual.fitness >= initial  # learning keeps the best, the initial included
+        gains.append(individual.fitness / initial)
+    # on this seed, 8 CMA-ES evaluations make robot 1 walk about 7 times as fast (1.1e-4 ->
+    # 7.5e-4); a learner that returned its start would give 1
+    assert max(gains) > 3.0, gains
 
 
 KILL_IN_COMMIT = """

@@ -111,7 +111,7 @@ def write_report(
     files["best_sdf"] = folder / "best_robot.sdf"
     robot.save_file(files["best_sdf"], conf_type="sdf")
     files["best_body"] = folder / "best_body.png"
-    robot.render2d(files["best_body"])
+    robot.render_body(files["best_body"])
     files["best_brain"] = folder / "best_brain.png"
     robot.render_brain(files["best_brain"])
     summary = {

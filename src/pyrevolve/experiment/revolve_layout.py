@@ -10,6 +10,7 @@ revolve`` from a database::
     ROOT/data_fullevolution/failed_eval_robots/               genotype + phenotype of failed ones
     ROOT/selectedpop_{gen}/body_{id}.png, brain_{id}.png      per survivor of generation gen
     ROOT/software.json                   the software of each session (start, resumes); ours
+    ROOT/selectedpop_to_recover.txt      "generation next_id" (later Revolve's recovery state)
 
 Numbers are written with ``repr`` (floats round-trip exactly), so a run resumed from these files
 continues with the very fitness values it stored.
@@ -77,6 +78,7 @@ class RevolveLayout:
         self.failed = self.data / "failed_eval_robots"
         self.fitness_file = self.data / "fitness.csv"
         self.software_file = self.root / "software.json"
+        self.recovery_file = self.root / "selectedpop_to_recover.txt"
 
     def create(self) -> None:
         for folder in (self.phenotypes, self.genotypes, self.behavioural, self.failed):
@@ -124,6 +126,12 @@ class RevolveLayout:
         partial.write_text(json.dumps([dict(s) for s in sessions], indent=2) + "\n")
         os.replace(partial, self.software_file)
 
+    def write_recovery_state(self, generation: int, next_id: int) -> None:
+        """``generation next_id`` in selectedpop_to_recover.txt, replaced atomically."""
+        partial = self.recovery_file.with_suffix(".txt.partial")
+        partial.write_text(f"{generation} {next_id}")
+        os.replace(partial, self.recovery_file)
+
     def append_software(self, from_generation: int, versions: Mapping[str, str]) -> None:
         session = {"from_generation": from_generation, "started": time.time(), **versions}
         self.write_software([*self.read_software(), session])
@@ -152,7 +160,7 @@ class RevolveLayout:
             loaded = RevolveBot()
             loaded.load_yaml(robot)
             robot = loaded
-        robot.render2d(folder / names[0])
+        robot.render_body(folder / names[0])
         robot.render_brain(folder / names[1])
 
     # --- reading -------------------------------------------------------------------------------
@@ -168,6 +176,15 @@ class RevolveLayout:
             except ValueError:
                 continue
         return out
+
+    def read_recovery_state(self) -> tuple[int, int] | None:
+        """``(generation, next_id)`` from selectedpop_to_recover.txt, or None without one."""
+        if not self.recovery_file.is_file():
+            return None
+        words = self.recovery_file.read_text().split()
+        if len(words) != 2 or not all(w.lstrip("-").isdigit() for w in words):
+            raise ValueError(f"{self.recovery_file}: expected 'generation next_id', got {words}")
+        return int(words[0]), int(words[1])
 
     def read_software(self) -> list[dict[str, Any]]:
         """The sessions in software.json, oldest first ([] when there is none)."""

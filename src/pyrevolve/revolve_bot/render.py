@@ -1,6 +1,6 @@
 """PNG pictures of a robot: its body seen from above and its brain as a graph.
 
-Revolve drew these with cairo (`RevolveBot.render2d`, `render_brain`); here matplotlib's Agg
+Revolve drew these with cairo (`RevolveBot.render_body`, `render_brain`); here matplotlib's Agg
 canvas draws them, without a display and without touching pyplot's global state.
 
 * Body: the xy footprint of every collision box at rest (the builder's geometry, so the
@@ -54,8 +54,12 @@ NEURON_COLOURS = {
 
 
 def _save(fig: Figure, path: str | os.PathLike[str]) -> None:
+    """PNG, or the format the file's extension names when matplotlib writes it (PDF, SVG...:
+    Revolve's tests render brains to .pdf)."""
     FigureCanvasAgg(fig)
-    fig.savefig(os.fspath(path), dpi=DPI, format="png")
+    suffix = os.path.splitext(os.fspath(path))[1].lstrip(".").lower()
+    kind = suffix if suffix in fig.canvas.get_supported_filetypes() else "png"
+    fig.savefig(os.fspath(path), dpi=DPI, format=kind)
 
 
 def _modules_by_chain(robot: RevolveBot) -> dict[str, RevolveModule]:

@@ -223,14 +223,16 @@ class RevolveBot:
         self.measure_brain()
         return self._morphological_measurements, self._brain_measurements
 
-    def render2d(self, path: str | os.PathLike[str]) -> None:
-        """A PNG of the body layout seen from above."""
+    def render_body(self, path: str | os.PathLike[str]) -> None:
+        """A picture of the body layout seen from above (PNG, or PDF/SVG by the extension)."""
         from .render import render_body
 
         render_body(self, path)
 
+    render2d = render_body  # an older name, kept for scripts that use it
+
     def render_brain(self, path: str | os.PathLike[str]) -> None:
-        """A PNG of the brain graph."""
+        """A picture of the brain graph (PNG, or PDF/SVG by the extension)."""
         from .render import render_brain
 
         render_brain(self, path)

@@ -36,7 +36,8 @@ import asyncio
 import copy
 import inspect
 import logging
-from collections.abc import Callable, Sequence
+import numbers
+from collections.abc import Callable, Generator, Sequence
 from typing import Any, Protocol, runtime_checkable
 
 from ...genotype.random_streams import accepts_keyword, call_with_rng, rng_for
@@ -45,7 +46,7 @@ from ...revolve_bot.revolve_bot import RevolveBot
 from ..individual import Individual
 from .population_config import PopulationConfig
 
-__all__ = ["BatchEvaluator", "EvaluationResult", "Population"]
+__all__ = ["BatchEvaluator", "EvaluationResult", "Loaded", "Population"]
 
 logger = logging.getLogger("revolve")
 
@@ -87,7 +88,12 @@ def canonical_order(individuals: Sequence[Individual]) -> list[Individual]:
 
 class Population:
     """``Population(conf, simulator_queue, analyzer_queue=None, next_robot_id=None, *,
-    evaluator=None)``; ``next_robot_id`` defaults to ``conf.next_robot_id``."""
+    evaluator=None)``; ``next_robot_id`` defaults to ``conf.next_robot_id``.
+
+    Revolve's later form ``Population(conf, simulator_queue, next_robot_id)`` works too: an
+    integer in the analyzer queue's place is the next robot id (an analyzer queue is never an
+    integer, so the two forms cannot be confused).
+    """
 
     def __init__(
         self,
@@ -98,6 +104,13 @@ class Population:
         *,
         evaluator: BatchEvaluator | None = None,
     ):
+        if isinstance(analyzer_queue, numbers.Integral) and not isinstance(analyzer_queue, bool):
+            if next_robot_id is not None:
+                raise TypeError(
+                    f"Population got next_robot_id twice ({analyzer_queue} in the analyzer "
+                    f"queue's place and {next_robot_id})"
+                )
+            analyzer_queue, next_robot_id = None, int(analyzer_queue)
         if (
             evaluator is None
             and not hasattr(simulator_queue, "test_robot")
@@ -137,7 +150,10 @@ class Population:
     def _new_individual(self, genotype: Any, parents: list[Any] | None = None) -> Individual:
         individual = Individual(genotype)
         individual.parents = parents
-        individual.develop_and_measure()
+        if self.conf.measure_individuals:
+            individual.develop_and_measure()
+        else:
+            individual.develop()
         self._hook("export_genotype", individual)
         self._hook("export_phenotype", individual)
         return individual
@@ -243,26 +259,34 @@ class Population:
             )
         return management
 
-    def load_individual(self, robot_id: int) -> Individual:
-        """Individual ``robot_id`` as the experiment folder recorded it."""
+    async def load_individual(self, robot_id: int | str) -> Individual:
+        """Individual ``robot_id`` (or ``"robot_{id}"``) as the experiment folder recorded
+        it (a coroutine, as in Revolve)."""
+        return self._load(robot_id)
+
+    def _load(self, robot_id: int | str) -> Individual:
         return self._management().load_individual(robot_id, self.conf)
 
-    def load_snapshot(self, gen_num: int) -> None:
-        """The survivors of generation ``gen_num`` (those in its ``selectedpop`` folder)."""
-        self.individuals = [
-            self.load_individual(i) for i in self._management().snapshot_ids(gen_num)
-        ]
+    def load_snapshot(self, gen_num: int) -> Loaded:
+        """The survivors of generation ``gen_num`` (those in its ``selectedpop`` folder)
+        become the population; -1 (no snapshot yet) leaves it empty. Call it or await it."""
+        self.individuals = [self._load(i) for i in self._management().snapshot_ids(gen_num)]
+        return Loaded(self.individuals)
+
+    async def load_pop(self, gen_num: int) -> None:
+        """Revolve's later name of `load_snapshot` (a coroutine there)."""
+        self.load_snapshot(gen_num)
 
     def load_offspring(
         self, last_snapshot: int, population_size: int, offspring_size: int, next_robot_id: int
-    ) -> list[Individual]:
+    ) -> Loaded:
         """The individuals evaluated after snapshot ``last_snapshot`` (-1: none), i.e. ids
         ``population_size + last_snapshot·offspring_size + 1`` up to ``next_robot_id − 1``; the
-        population continues with ``next_robot_id``."""
+        population continues with ``next_robot_id``. Call it or await it."""
         start = 0 if last_snapshot < 0 else population_size + last_snapshot * offspring_size
-        individuals = [self.load_individual(i) for i in range(start + 1, next_robot_id)]
+        individuals = [self._load(i) for i in range(start + 1, next_robot_id)]
         self.next_robot_id = next_robot_id
-        return individuals
+        return Loaded(individuals)
 
     # --- evaluation ---------------------------------------------------------------------------
     def _fitness_function(self) -> Callable[..., Any]:
@@ -336,6 +360,15 @@ class Population:
             individual.phenotype._behavioural_measurements = measures
         self._hook("export_behavior_measures", individual.id, measures)
         self._hook("export_fitness", individual)
+
+
+class Loaded(list[Individual]):
+    """Individuals a ``load_*`` call has read. Revolve's tutorial-era scripts use the list as
+    returned; its later scripts ``await`` these calls, which gives the same list."""
+
+    def __await__(self) -> Generator[Any, None, Loaded]:
+        yield from ()
+        return self
 
 
 def _one_result(results: Any, expected: int) -> list[EvaluationResult]:

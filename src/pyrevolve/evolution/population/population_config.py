@@ -39,7 +39,9 @@ class PopulationConfig:
     ``fitness_function`` and ``objective_functions`` (a list, for multi-objective runs) is set.
     ``offspring_size`` defaults to ``population_size``; generational management needs them
     equal. An evaluation lasts ``grace_time + evaluation_time`` seconds. ``seed`` drives every
-    draw of the population; give the genotype config the same seed.
+    draw of the population; give the genotype config the same seed. ``measure_individuals``
+    (later Revolve; ``--measure-individuals``) False skips the morphological measures of new
+    individuals.
     """
 
     population_size: int
@@ -62,6 +64,7 @@ class PopulationConfig:
     grace_time: float = 0.0
     objective_functions: Sequence[Callable[..., Any]] | None = None
     seed: int = 0
+    measure_individuals: bool = True
 
     def __post_init__(self) -> None:
         self.population_size = _count("population_size", self.population_size)

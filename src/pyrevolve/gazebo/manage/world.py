@@ -13,12 +13,12 @@ import itertools
 import logging
 import os
 from collections.abc import Callable
-from typing import Any
+from typing import Any, TypeVar
 
-from ...errors import SimulationError
+from ...errors import DisconnectError, SimulationError
 from ...server.protocol import encode, read_frame
 
-__all__ = ["DEFAULT_ADDRESS", "WorldManager"]
+__all__ = ["DEFAULT_ADDRESS", "WorldManager", "completed"]
 
 DEFAULT_ADDRESS = ("127.0.0.1", 11345)
 ADDRESS_VARIABLE = "REVOLVE_WORLD_ADDRESS"  # host:port; revolve.py sets it from --port-start
@@ -100,9 +100,7 @@ class WorldManager:
             self.connected = False
             for future in self._pending.values():
                 if not future.done():
-                    future.set_exception(
-                        ConnectionResetError("the simulator closed the connection")
-                    )
+                    future.set_exception(DisconnectError("the simulator closed the connection"))
             self._pending.clear()
 
     def on_event(self, event: str, handler: Callable[[dict[str, Any]], None]) -> None:
@@ -113,7 +111,7 @@ class WorldManager:
     ) -> dict[str, Any]:
         """Send one request and wait for its reply (raises SimulationError on failure)."""
         if not self.connected or self._writer is None:
-            raise ConnectionResetError("not connected to the simulator")
+            raise DisconnectError("not connected to the simulator")
         request_id = next(self._ids)
         message: dict[str, Any] = {"id": request_id, "request": request, **fields}
         if data is not None:
@@ -130,13 +128,29 @@ class WorldManager:
         return reply
 
     # --- Revolve's API ---------------------------------------------------------------------------
-    async def insert_model(self, sdf: Any, timeout: float | None = None) -> dict[str, Any]:
+    async def insert_model(
+        self, sdf: Any, timeout: float | None = None
+    ) -> asyncio.Future[dict[str, Any]]:
         """Insert SDF (text or an object with an SDF ``str()``); ``timeout`` is the life span
-        in simulated seconds after which the simulator removes the model."""
-        return await self.request("insert_sdf", data=str(sdf), dbl_data=timeout)
+        in simulated seconds after which the simulator removes the model.
 
-    async def delete_model(self, name: str, req: str = "entity_delete") -> dict[str, Any]:
-        return await self.request(req, data=name)
+        As in Revolve, the coroutine gives a future of the simulator's response, so both
+        ``await world.insert_model(sdf)`` and ``response = await (await
+        world.insert_model(sdf))`` work. The coroutine returns once the simulator answered,
+        so a refused model raises `SimulationError` at the first ``await``.
+        """
+        return completed(await self.request("insert_sdf", data=str(sdf), dbl_data=timeout))
+
+    async def delete_model(
+        self, name: str, req: str = "entity_delete"
+    ) -> asyncio.Future[dict[str, Any]]:
+        """Delete model ``name``; a future of the response, as `insert_model`. Like Gazebo,
+        the simulator answers "success" for a model that is not there (its ``warnings`` say
+        so, and are logged)."""
+        reply = await self.request(req, data=name)
+        for note in reply.get("warnings", []):
+            logger.warning("simulator: %s", note)
+        return completed(reply)
 
     async def pause(self, pause: bool = True) -> dict[str, Any]:
         logger.info("Pausing the world." if pause else "Resuming the world.")
@@ -169,3 +183,13 @@ class WorldManager:
 
 
 _TOKEN = object()
+
+
+T = TypeVar("T")
+
+
+def completed(value: T) -> asyncio.Future[T]:
+    """A future that already holds ``value``: what Revolve's request methods returned."""
+    future: asyncio.Future[T] = asyncio.get_running_loop().create_future()
+    future.set_result(value)
+    return future

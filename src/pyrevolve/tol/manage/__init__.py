@@ -1,5 +1,6 @@
-"""``from pyrevolve.tol.manage import World``."""
+"""``from pyrevolve.tol.manage import World`` and ``from pyrevolve.tol.manage import measures``."""
 
+from . import measures
 from .world import World
 
-__all__ = ["World"]
+__all__ = ["World", "measures"]

@@ -3,6 +3,7 @@ the simulator's robot-state stream (pose and simulated time at the pose update f
 
 from __future__ import annotations
 
+import asyncio
 import json
 import logging
 from collections.abc import Callable
@@ -10,7 +11,7 @@ from pathlib import Path
 from typing import Any
 
 from ...evolution.robot_manager import RobotManager
-from ...gazebo.manage.world import WorldManager
+from ...gazebo.manage.world import WorldManager, completed
 from ...SDF.math import Pose, Quaternion, Vector3
 
 __all__ = ["RobotState", "World"]
@@ -20,12 +21,13 @@ DEFAULT_INSERT_POSE = Vector3(0.0, 0.0, 0.05)  # Revolve's default
 
 
 class RobotState:
-    """One robot's entry in a state message: ``pose`` (a `Pose`) and ``name``."""
+    """One robot's entry in a state message: ``name``, ``pose`` (a `Pose`) and ``contacts``
+    (its contact points with other models, None from a server that does not send them)."""
 
-    __slots__ = ("name", "pose")
+    __slots__ = ("contacts", "name", "pose")
 
-    def __init__(self, name: str, pose: Pose):
-        self.name, self.pose = name, pose
+    def __init__(self, name: str, pose: Pose, contacts: int | None = None):
+        self.name, self.pose, self.contacts = name, pose, contacts
 
 
 class World(WorldManager):
@@ -102,7 +104,8 @@ class World(WorldManager):
             manager = self.robots.get(name)
             if manager is not None and not manager.dead:
                 pose = Pose(Vector3.of(entry["position"]), Quaternion.of(entry["orientation"]))
-                manager.update_state(self, time, RobotState(name, pose))
+                state = RobotState(name, pose, entry.get("contacts"))
+                manager.update_state(self, time, state)
         for name, manager in self.robots.items():
             if name not in present:
                 manager.dead = True  # removed by the simulator (its life timeout ran out)
@@ -120,16 +123,21 @@ class World(WorldManager):
     def remove_update_trigger(self, callback: Callable[[World], None]) -> None:
         self._update_triggers.remove(callback)
 
-    async def delete_robot(self, robot: RobotManager) -> None:
+    async def delete_robot(self, robot: RobotManager) -> asyncio.Future[dict[str, Any]]:
+        """Stop following ``robot`` and delete it; a future of the response (`delete_model`)."""
         self.unregister_robot(robot)
-        await self.delete_model(robot.name, req="delete_robot")
+        return await self.delete_model(robot.name, req="delete_robot")
 
-    async def delete_all_robots(self) -> None:
+    async def delete_all_robots(self) -> asyncio.Future[list[dict[str, Any]]]:
+        """Delete every robot still alive (and forget the dead ones); as in Revolve, a future
+        of all the responses (``await (await world.delete_all_robots())``)."""
+        replies = []
         for manager in list(self.robots.values()):
             if not manager.dead:
-                await self.delete_robot(manager)
+                replies.append((await self.delete_robot(manager)).result())
             else:
                 self.unregister_robot(manager)
+        return completed(replies)
 
     def unregister_robot(self, robot: RobotManager) -> None:
         self.robots.pop(robot.name, None)

@@ -17,6 +17,7 @@ import logging
 from collections.abc import Callable
 from typing import Any
 
+from ...errors import DisconnectError
 from ...evolution.measures import BehaviouralMeasurements
 from ...SDF.math import Vector3
 from .supervisor_multi import DynamicSimSupervisor
@@ -133,7 +134,7 @@ class SimulatorQueue:
         await world.pause(False)
         while not manager.dead:
             if not world.connected:
-                raise ConnectionResetError("the simulator closed the connection")
+                raise DisconnectError("the simulator closed the connection")
             await asyncio.sleep(0.01)
         await world.pause(True)
         fitness = fitness_fun(manager, robot)
