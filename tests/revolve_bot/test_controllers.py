@@ -247,3 +247,17 @@ def test_a_fork_with_another_brain_runs_as_a_world_built_for_that_brain() -> Non
         world.run_for(3.0)
     np.testing.assert_array_equal(fork.data.qpos, built.data.qpos)
     assert not np.array_equal(fork.data.qpos, template.data.qpos)
+
+
+def test_a_cpg_yaml_without_parameters_gets_revolves_controller_defaults() -> None:
+    """Revolve's Gazebo plugin fails on a missing attribute; its own robot controller
+    (cpprevolve/revolve/raspberry/RaspController.cpp) uses these values, and so do we."""
+    from pyrevolve.revolve_bot.brain.cpg import BrainCPG
+
+    brain = BrainCPG.parse({"type": "cpg", "controller": {"weights": [0.5]}}, "brain")
+    assert {
+        name: brain.parameter(name)
+        for name in ("signal_factor_all", "signal_factor_mid", "signal_factor_left_right")
+    } == {"signal_factor_all": 1.0, "signal_factor_mid": 2.5, "signal_factor_left_right": 2.5}
+    assert (brain.parameter("init_neuron_state"), brain.parameter("range_ub")) == (0.707, 1.0)
+    assert brain.parameter("abs_output_bound") == 1.0
