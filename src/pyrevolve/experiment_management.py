@@ -22,16 +22,15 @@ from __future__ import annotations
 
 import os
 import shutil
-import warnings
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
-from .errors import ReproducibilityWarning, RevolveError
+from .errors import RevolveError
 from .evolution.individual import Individual
 from .experiment.revolve_layout import RevolveLayout
 from .genotype.random_streams import call_with_rng, rng_for
-from .software import KEYS, resume_warning, software_versions
+from .software import KEYS, software_versions, warn_on_resume
 
 __all__ = ["ExperimentManagement"]
 
@@ -186,9 +185,7 @@ class ExperimentManagement:
         current = software_versions()
         sessions = self.layout.read_software()
         recorded = {k: v for k, v in sessions[-1].items() if k in KEYS} if sessions else None
-        message = resume_warning(f"experiment {self._experiment_folder}", recorded, current)
-        if message:
-            warnings.warn(message, ReproducibilityWarning, stacklevel=3)
+        warn_on_resume(f"experiment {self._experiment_folder}", recorded, current)
         self.layout.append_software(from_generation, current)
 
     def _fitness(self) -> dict[int, float | None]:

@@ -10,9 +10,22 @@ differs from the run it continues.
 from __future__ import annotations
 
 import platform
+import warnings
 from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
 
-__all__ = ["KEYS", "describe", "differences", "resume_warning", "software_versions"]
+from .errors import ReproducibilityWarning
+
+__all__ = [
+    "KEYS",
+    "SoftwareSession",
+    "describe",
+    "differences",
+    "resume_warning",
+    "software_versions",
+    "warn_on_resume",
+]
 
 KEYS = ("python", "pyrevolve", "mujoco", "numpy", "mujoco_isa")
 """What must match for a resumed run to continue bit for bit."""
@@ -33,6 +46,20 @@ _ISA = {
     "arm64": "ARM64 NEON",
     "aarch64": "ARM64 NEON",
 }
+
+
+@dataclass(frozen=True)
+class SoftwareSession:
+    """The software one session of a run (its start or a resume) ran on, from generation
+    ``from_generation`` on."""
+
+    started: float
+    from_generation: int
+    versions: dict[str, str]
+
+    def to_dict(self) -> dict[str, Any]:
+        """As summary.json and software.json write it: flat, the versions beside the start."""
+        return {"from_generation": self.from_generation, "started": self.started, **self.versions}
 
 
 def mujoco_instruction_set(machine: str | None = None) -> str:
@@ -88,3 +115,13 @@ def resume_warning(
         f"{what} ran with {describe(recorded)}; it resumes with {describe(current)} "
         f"({names} changed): {consequence}"
     )
+
+
+def warn_on_resume(
+    what: str, recorded: Mapping[str, str] | None, current: Mapping[str, str]
+) -> None:
+    """Issue `resume_warning`'s message, if any, as a `ReproducibilityWarning` (the CLI prints
+    it as a ``warning:`` line)."""
+    message = resume_warning(what, recorded, current)
+    if message:
+        warnings.warn(message, ReproducibilityWarning, stacklevel=3)

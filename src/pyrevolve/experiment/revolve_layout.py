@@ -26,6 +26,8 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from ..software import SoftwareSession
+
 if TYPE_CHECKING:
     from ..revolve_bot import RevolveBot
 
@@ -63,6 +65,13 @@ def parse_value(word: str) -> Any:
 
 def key_value_lines(values: Mapping[str, Any]) -> str:
     return "".join(f"{key} {text(value)}\n" for key, value in flatten(values).items())
+
+
+def _replace(path: Path, text: str) -> None:
+    """Write ``path`` atomically: a process killed meanwhile leaves the old file or the new."""
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text)
+    os.replace(partial, path)
 
 
 class RevolveLayout:
@@ -121,20 +130,16 @@ class RevolveLayout:
 
     def write_software(self, sessions: Iterable[Mapping[str, Any]]) -> None:
         """software.json: one entry per session, ``from_generation``, ``started`` and the
-        versions (`pyrevolve.software`). Replaced atomically: a kill leaves the old or the new."""
-        partial = self.software_file.with_suffix(".json.partial")
-        partial.write_text(json.dumps([dict(s) for s in sessions], indent=2) + "\n")
-        os.replace(partial, self.software_file)
+        versions (`pyrevolve.software`)."""
+        _replace(self.software_file, json.dumps([dict(s) for s in sessions], indent=2) + "\n")
 
     def write_recovery_state(self, generation: int, next_id: int) -> None:
-        """``generation next_id`` in selectedpop_to_recover.txt, replaced atomically."""
-        partial = self.recovery_file.with_suffix(".txt.partial")
-        partial.write_text(f"{generation} {next_id}")
-        os.replace(partial, self.recovery_file)
+        """``generation next_id`` in selectedpop_to_recover.txt."""
+        _replace(self.recovery_file, f"{generation} {next_id}")
 
     def append_software(self, from_generation: int, versions: Mapping[str, str]) -> None:
-        session = {"from_generation": from_generation, "started": time.time(), **versions}
-        self.write_software([*self.read_software(), session])
+        session = SoftwareSession(time.time(), from_generation, dict(versions))
+        self.write_software([*self.read_software(), session.to_dict()])
 
     @staticmethod
     def picture_names(robot_id: Any) -> tuple[str, str]:

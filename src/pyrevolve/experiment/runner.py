@@ -11,15 +11,13 @@ from __future__ import annotations
 import asyncio
 import functools
 import time
-import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import Any
 
-from ..errors import ReproducibilityWarning
 from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
-from ..software import resume_warning, software_versions
+from ..software import software_versions, warn_on_resume
 from .config import ExperimentConfig
 from .evaluation import Evaluation, SimulationSettings
 from .evaluators import Evaluator, make_evaluator
@@ -208,13 +206,8 @@ class ExperimentRun:
         current = software_versions()
         if not self.store.is_new:
             sessions = self.store.software_sessions()
-            message = resume_warning(
-                f"experiment '{self.config.name}'",
-                sessions[-1].versions if sessions else None,
-                current,
-            )
-            if message:
-                warnings.warn(message, ReproducibilityWarning, stacklevel=3)
+            recorded = sessions[-1].versions if sessions else None
+            warn_on_resume(f"experiment '{self.config.name}'", recorded, current)
         self.store.record_software(current)
 
     async def _run(self, evaluator: Evaluator) -> None:

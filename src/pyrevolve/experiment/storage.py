@@ -31,6 +31,7 @@ from sqlalchemy import (
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
 
 from ..errors import RevolveError
+from ..software import SoftwareSession
 
 __all__ = ["ExperimentStore", "SoftwareSession", "StoredIndividual"]
 
@@ -91,19 +92,6 @@ class SoftwareRow(_Base):
     started: Mapped[float] = mapped_column(Float)
     from_generation: Mapped[int] = mapped_column(Integer)
     versions: Mapped[dict[str, str]] = mapped_column(JSON)
-
-
-@dataclass(frozen=True)
-class SoftwareSession:
-    """The software one session ran on, from generation ``from_generation`` on."""
-
-    started: float
-    from_generation: int
-    versions: dict[str, str]
-
-    def to_dict(self) -> dict[str, Any]:
-        """As summary.json and software.json write it: flat, the versions beside the start."""
-        return {"from_generation": self.from_generation, "started": self.started, **self.versions}
 
 
 @dataclass(frozen=True)
