@@ -327,6 +327,51 @@ def test_check_malformed_xml(tmp_path: Path, capsys: pytest.CaptureFixture[str])
     assert re.fullmatch(rf"error: {re.escape(str(bad))}:4:\d+: malformed XML: .*\n", err)
 
 
+def test_check_lists_every_frame_problem(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """As libsdformat: the whole frame graph of every model is resolved; one error line per
+    problem, each naming the file, line and element; exit 2; nothing on stdout."""
+    bad = tmp_path / "bad.sdf"
+    bad.write_text("""<sdf version="1.8">
+<model name="m" canonical_link="ghost">
+  <link name="a"><collision name="c"/><collision name="c"/></link>
+  <frame name="f" attached_to="nothing"/>
+  <frame name="g"><pose relative_to="h"/></frame><frame name="h"><pose relative_to="g"/></frame>
+  <joint name="j" type="fixed"><parent>a</parent><child>a</child></joint>
+  <link name="world"/>
+</model></sdf>
+""")
+    assert main(["check", str(bad)]) == 2
+    out, err = capsys.readouterr()
+    assert out == ""
+    lines = err.splitlines()
+    where = re.escape(str(bad))
+    expected = [
+        rf"{where}:3: /sdf/model\[m\]/link\[a\]/collision\[c\]: collision name 'c' is not unique",
+        rf"{where}:7: /sdf/model\[m\]/link\[world\]: link name 'world' is reserved",
+        rf"{where}:2: /sdf/model\[m\]: canonical_link 'ghost' names no link",
+        rf"{where}:4: /sdf/model\[m\]/frame\[f\]: frame 'f' is attached to unknown frame 'nothing'",
+        rf"{where}:5: /sdf/model\[m\]/frame\[[gh]\]: relative_to cycle: ",
+        rf"{where}:6: /sdf/model\[m\]/joint\[j\]: parent and child are both 'a'",
+    ]
+    assert len(lines) == len(expected), lines
+    for pattern in expected:
+        assert sum(bool(re.match("error: " + pattern, line)) for line in lines) == 1, (
+            pattern,
+            lines,
+        )
+
+
+def test_check_poses(corpus: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["check", "--poses", str(corpus / "simple_arm_gripper")]) == 0
+    out = capsys.readouterr().out
+    assert "pose model /simple_arm_gripper: 0 0 0 0 0 0\n" in out
+    assert "pose model /simple_arm_gripper::simple_gripper: 1.8 0 1 0 0 0\n" in out
+    # the joint sits at its child link, simple_gripper::riser (-0.15 0 0.5 in the gripper)
+    assert "pose joint /simple_arm_gripper::arm_gripper_joint: 1.65 0 1.5 0 0 0\n" in out
+
+
 def test_check_catches_compile_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     model = tmp_path / "model.sdf"
     model.write_text("""<sdf version="1.6"><model name="m"><link name="l">

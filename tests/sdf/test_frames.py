@@ -8,11 +8,16 @@ from pathlib import Path
 
 import pytest
 
-from pyrevolve.errors import SDFError
+from pyrevolve.errors import SDFError, SDFWarning
 from pyrevolve.SDF import elements as E
-from pyrevolve.SDF import parse_file, parse_string, write
-from pyrevolve.SDF.frames import FrameGraph, resolve_model_frames, resolve_world_frames
-from pyrevolve.SDF.math import Pose, Quaternion
+from pyrevolve.SDF import parse_file, parse_string, validate, write
+from pyrevolve.SDF.frames import (
+    model_frame_graph,
+    model_placement,
+    resolve_model_frames,
+    resolve_world_frames,
+)
+from pyrevolve.SDF.math import Pose
 
 HALF_PI = math.pi / 2
 
@@ -147,29 +152,48 @@ def test_world_frame_errors() -> None:
             E.Model("b", E.FramedPose(relative_to="a"), links=(E.Link("l"),)),
         )
     )
-    with pytest.raises(SDFError, match="world 'default': pose frames form a cycle"):
+    with pytest.raises(SDFError, match=r"world 'default': relative_to cycle: a -> b -> a"):
         resolve_world_frames(world)
     lost = E.World(frames=(E.Frame("f", attached_to="ghost"),))
     with pytest.raises(SDFError, match="frame 'f' is relative to unknown frame 'ghost'"):
         resolve_world_frames(lost)
+    # validation reports the cycle once, and the unknown attached_to once
+    problems = validate(E.SDFRoot(worlds=(world,)))
+    assert problems == [
+        "/sdf/world[default]/model[a]: relative_to cycle: a -> b -> a",
+    ], problems
+    assert validate(E.SDFRoot(worlds=(lost,))) == [
+        "/sdf/world[default]/frame[f]: frame 'f' is attached to unknown frame 'ghost'"
+    ]
 
 
 def test_frame_name_clashes() -> None:
-    # as libsdformat does for files before 1.7, a frame or joint that reuses a link's name is
-    # renamed (name_frame / name_joint); two links, or a link and a nested model, are an error
-    renamed = E.Model(
-        "m",
-        links=(E.Link("x", E.FramedPose(1, 0, 0)),),
-        frames=(E.Frame("x", pose=E.FramedPose(0, 2, 0)),),
-    )
-    frames = resolve_model_frames(renamed)
-    assert frames["x"].position.x == 1.0 and frames["x_frame"].position.y == 2.0
+    # from SDF 1.7 links, joints, frames and nested models share one namespace
+    twice = E.Model("m", links=(E.Link("x"),), frames=(E.Frame("x"),))
+    assert validate(E.SDFRoot(models=(twice,))) == [
+        "/sdf/model[m]/frame[x]: frame name 'x' is not unique"
+    ]
     clash = E.Model("m", links=(E.Link("x"),), models=(E.Model("x", links=(E.Link("l"),)),))
-    with pytest.raises(SDFError, match=r"frame name 'x' .* is used twice"):
-        resolve_model_frames(clash)
-    twice = E.Model("m", links=(E.Link("l"),), frames=(E.Frame("f"), E.Frame("f")))
-    with pytest.raises(SDFError, match="frame name 'f' is used twice"):
-        resolve_model_frames(twice)
+    assert validate(E.SDFRoot(models=(clash,))) == [
+        "/sdf/model[m]/link[x]: link name 'x' is not unique"
+    ]
+
+
+def test_older_files_rename_clashing_joints() -> None:
+    # as libsdformat does for files before 1.7: a joint reusing a link's name is renamed
+    with pytest.warns(SDFWarning, match="renamed 'x_joint'"):
+        model = parse_string("""<sdf version="1.6"><model name="m">
+            <link name="x"><pose>1 0 0 0 0 0</pose></link><link name="y"/>
+            <joint name="x" type="fixed"><parent>x</parent><child>y</child></joint>
+            </model></sdf>""").models[0]
+    assert [j.name for j in model.joints] == ["x_joint"]
+    frames = resolve_model_frames(model)
+    assert frames["x"].position.x == 1.0 and frames["x_joint"].position.x == 0.0
+    with pytest.raises(SDFError, match="joint name 'x' is not unique"):
+        parse_string("""<sdf version="1.7"><model name="m">
+            <link name="x"/><link name="y"/>
+            <joint name="x" type="fixed"><parent>x</parent><child>y</child></joint>
+            </model></sdf>""")
 
 
 def test_longer_cycle_through_a_joint() -> None:
@@ -185,12 +209,62 @@ def test_longer_cycle_through_a_joint() -> None:
         resolve_model_frames(model)
 
 
-def test_frame_graph_direct() -> None:
-    graph = FrameGraph("test", "root")
-    graph.add("a", Pose.from_xyz_rpy(1, 0, 0, 0, 0, HALF_PI), "root", "frame")
-    graph.add("b", E.FramedPose(1, 0, 0), "a", "frame")
-    assert "a" in graph and "root" in graph and "c" not in graph
-    assert graph.resolve("b").position.to_array() == pytest.approx([1, 1, 0])
-    assert graph.resolve("b").rotation.is_close(Quaternion.from_rpy(0, 0, HALF_PI))
-    with pytest.raises(SDFError, match="unknown frame 'c'"):
-        graph.resolve("c")
+def test_joint_ends_name_frames_and_nested_models() -> None:
+    """SDF 1.8: a joint's parent and child may be frames or nested models; the joint moves the
+    link each is attached to, and its pose defaults to the child frame."""
+    model = parse_string(f"""<sdf version="1.8"><model name="m">
+        <link name="base"/>
+        <model name="arm"><pose>0 0 1 0 0 0</pose><link name="upper"/><link name="lower">
+          <pose>0 0 0.5 0 0 0</pose></link></model>
+        <frame name="tip" attached_to="arm::lower"><pose>0 0 0.2 0 0 {HALF_PI!r}</pose></frame>
+        <joint name="j1" type="fixed"><parent>base</parent><child>arm</child></joint>
+        <joint name="j2" type="revolute"><parent>base</parent><child>tip</child></joint>
+        </model></sdf>""").models[0]
+    graph = model_frame_graph(model)
+    assert graph.link_of(graph.end_key("", "arm")) == "arm::upper"  # canonical: first link
+    assert graph.link_of(graph.end_key("", "tip")) == "arm::lower"
+    expect(graph.resolve("j1"), 0, 0, 1, 0, 0, 0)  # at the nested model's frame
+    expect(graph.resolve("j2"), 0, 0, 1.7, 0, 0, HALF_PI)  # at the frame, not at its link
+
+
+def test_placement_frame() -> None:
+    """The pose of a model with placement_frame is the pose of that frame."""
+    world = parse_string(f"""<sdf version="1.8"><world name="w">
+        <model name="table" placement_frame="leg"><pose>1 2 0 0 0 {HALF_PI!r}</pose>
+          <link name="top"/><frame name="leg" attached_to="top"><pose>0.5 0 -1 0 0 0</pose>
+          </frame></model>
+        </world></sdf>""").worlds[0]
+    frames = resolve_world_frames(world)
+    # the leg lands at (1, 2, 0) turned by 90°; the model frame is 0.5 back along the
+    # turned x (world y) and 1 up
+    expect(frames["table::leg"], 1, 2, 0, 0, 0, HALF_PI)
+    expect(frames["table"], 1, 1.5, 1, 0, 0, HALF_PI)
+    model = world.models[0]
+    assert model_placement(model).is_close(frames["table"], 1e-12)
+
+
+def test_validate_reports_every_problem_once() -> None:
+    text = """<sdf version="1.8"><model name="m" canonical_link="ghost" placement_frame="nope">
+        <link name="a"><collision name="c"/><collision name="c"/><visual name="v"/>
+          <visual name="v"/></link>
+        <link name="__model__"/>
+        <frame name="f" attached_to="nothing"/>
+        <frame name="g" attached_to="h"/><frame name="h" attached_to="g"/>
+        <joint name="j" type="fixed"><parent>a</parent><child>a</child></joint>
+        </model></sdf>"""
+    problems = validate(parse_string(text, validate=False))
+    expected = [
+        "collision name 'c' is not unique in the link",
+        "visual name 'v' is not unique in the link",
+        "link name '__model__' is reserved",
+        "canonical_link 'ghost' names no link",
+        "frame 'f' is attached to unknown frame 'nothing'",
+        "attached_to cycle",
+        "parent and child are both 'a'",
+        "placement_frame 'nope' names no frame",
+    ]
+    for part in expected:
+        assert sum(part in p for p in problems) == 1, (part, problems)
+    assert all(p.startswith("<string>:") for p in problems), problems
+    with pytest.raises(SDFError, match=r"collision name 'c' .* more problems: revolve check"):
+        parse_string(text)

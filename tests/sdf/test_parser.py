@@ -365,6 +365,8 @@ def test_unknown_element_without_close_match_warns() -> None:
 def test_known_elements_do_not_warn(corpus: Path) -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("error")
+        # (not an unknown element: libsdformat's rename of a clashing joint in SDF < 1.7)
+        warnings.filterwarnings("ignore", r".*taken by a sibling; renamed '\w+_joint'")
         for path in [*corpus.glob("*/model.sdf"), *corpus.glob("worlds/*")]:
             parse_file(path, model_path=[corpus])
 
@@ -416,7 +418,7 @@ def test_missing_model_uri_lists_searched_paths(
 
 
 def test_duplicate_link_names() -> None:
-    with pytest.raises(SDFError, match=r"duplicate link name 'l' in /sdf/model\[m\]"):
+    with pytest.raises(SDFError, match=r"/sdf/model\[m\]/link\[l\]: link name 'l' is not unique"):
         one_model("1.6", '<link name="l"/><link name="l"/>')
 
 
@@ -446,8 +448,8 @@ def test_other_bad_values() -> None:
         axis_of("1.6", "<axis><limit><lower>2</lower><upper>1</upper></limit></axis>")
     with pytest.raises(SDFError, match="joint axis must not be zero"):
         axis_of("1.6", "<axis><xyz>0 0 0</xyz></axis>")
-    with pytest.raises(SDFError, match=r"SDF version 1\.3 is not supported"):
-        parse_string('<sdf version="1.3"/>')
+    with pytest.raises(SDFError, match=r"SDF version 1\.2 is not supported \(1\.3 to 1\.11\)"):
+        parse_string('<sdf version="1.2"/>')
     with pytest.raises(SDFError, match="expected <sdf>"):
         parse_string("<model/>")
     with pytest.raises(SDFError, match="joint child must not be 'world'"):
@@ -463,13 +465,23 @@ def test_other_bad_values() -> None:
 
 
 def test_frame_cycle_and_unknown_relative_to() -> None:
-    cycle = one_model(
-        "1.7",
-        '<link name="a"><pose relative_to="b"/></link>'
-        '<link name="b"><pose relative_to="a"/></link>',
+    cycle = (
+        '<link name="a"><pose relative_to="b"/></link><link name="b"><pose relative_to="a"/></link>'
     )
+    with pytest.raises(SDFError, match=r"relative_to cycle: (a -> b -> a|b -> a -> b)$"):
+        one_model("1.7", cycle)  # reported once, not once per member
+    model = parse_string(model_sdf("1.7", cycle), validate=False).models[0]
     with pytest.raises(SDFError, match=r"cycle: (a -> b -> a|b -> a -> b)"):
-        resolve_model_frames(cycle)
-    unknown = one_model("1.7", '<link name="a"><pose relative_to="nowhere"/></link>')
+        resolve_model_frames(model)
     with pytest.raises(SDFError, match="link 'a' is relative to unknown frame 'nowhere'"):
-        resolve_model_frames(unknown)
+        one_model("1.7", '<link name="a"><pose relative_to="nowhere"/></link>')
+
+
+def test_sdf_1_3_physics_moves_to_its_1_4_places() -> None:
+    """libsdformat's 1.3 -> 1.4 conversion: update_rate and ode/solver/dt become
+    real_time_update_rate and max_step_size."""
+    world = parse_string("""<sdf version="1.3"><world name="w"><physics type="ode">
+        <update_rate>250</update_rate><ode><solver><dt>0.004</dt></solver></ode>
+        </physics></world></sdf>""").worlds[0]
+    assert world.physics.real_time_update_rate == 250.0
+    assert world.physics.max_step_size == 0.004

@@ -24,7 +24,7 @@ def declared_version(path: Path) -> tuple[int, int] | None:
     return (int(match[1]), int(match[2])) if match else None
 
 
-SUPPORTED = [p for p in FILES if (v := declared_version(p)) is not None and v >= (1, 4)]
+SUPPORTED = [p for p in FILES if (v := declared_version(p)) is not None and v >= (1, 3)]
 TOO_OLD = [p for p in FILES if p not in SUPPORTED]
 
 
@@ -39,9 +39,10 @@ def content(root: E.SDFRoot) -> tuple:
 
 
 def test_corpus_is_complete() -> None:
-    # every model folder's files, the four worlds; the 1.2/1.3 files are kept for rejection
-    assert len(SUPPORTED) == 42
-    assert len(TOO_OLD) == 16
+    # every model folder's files, the four worlds; the 1.2 files (<gazebo version="1.2">,
+    # which libsdformat 12 rejects too) are kept for rejection
+    assert len(SUPPORTED) == 51
+    assert len(TOO_OLD) == 7
     assert {p.name for p in CORPUS.glob("worlds/*")} == {
         "box_plane_low_friction_test.world",
         "mud.world",
@@ -144,14 +145,15 @@ def test_poses_and_axes_carry_their_frames() -> None:
         axis=E.JointAxis(xyz=Vector3(1, 0, 0), expressed_in="__model__"),
         axis2=E.JointAxis(),
     )
-    frame = E.Frame("f", attached_to="l", pose=E.FramedPose(0, 0, 1))
-    model = E.Model("m", links=(link, other), joints=(joint,), frames=(frame,))
+    frame = E.Frame("f", attached_to="base", pose=E.FramedPose(0, 0, 1))
+    links = (E.Link("base"), link, other)
+    model = E.Model("m", links=links, joints=(joint,), frames=(frame,))
     root = to_xml(model)
     assert root.find("model/link[@name='l']/pose").get("relative_to") == "f"
     assert root.find("model/link[@name='k']/pose").get("relative_to") == "l"
     assert root.find("model/joint/axis/xyz").get("expressed_in") == "__model__"
     assert "expressed_in" not in root.find("model/joint/axis2/xyz").attrib
-    assert root.find("model/frame").get("attached_to") == "l"
+    assert root.find("model/frame").get("attached_to") == "base"
     assert "relative_to" not in root.find("model/frame/pose").attrib
     assert parse_string(write(model)).models[0] == model
 

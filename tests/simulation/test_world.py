@@ -124,7 +124,7 @@ def test_delete_keeps_the_others_bitwise() -> None:
             "<sdf version='1.6'><model name='x'><link name='a'/><joint name='j' type='revolute'>"
             "<parent>a</parent><child>nope</child></joint></model></sdf>",
             SDFError,
-            "unknown link 'nope'",
+            "child 'nope' names no link, frame or model",
         ),
         ("model://no_such_model", SDFError, "not found on the model path"),
         (TUTORIAL_SPHERE.replace("'sphere'", "'ball'"), SimulationError, "already in the world"),

@@ -220,6 +220,7 @@ class Collision:
     surface: Surface = Surface()
     max_contacts: int = 10
     laser_retro: float = 0.0
+    location: str = field(default="", compare=False, repr=False)  # "file:line: /sdf/..."
 
 
 @dataclass(frozen=True)
@@ -241,6 +242,7 @@ class Visual:
     material: Material | None = None
     transparency: float = 0.0
     cast_shadows: bool = True
+    location: str = field(default="", compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -327,6 +329,7 @@ class Link:
     must_be_base_link: bool = False
     velocity_decay_linear: float = 0.0
     velocity_decay_angular: float = 0.0
+    location: str = field(default="", compare=False, repr=False)
 
 
 INFINITE_LIMIT = 1e16  # SDF 1.4–1.9 default joint limit, read as "unlimited"
@@ -385,6 +388,7 @@ class Joint:
     gearbox_ratio: float = 1.0
     gearbox_reference_body: str = ""
     sensors: tuple[Sensor, ...] = ()
+    location: str = field(default="", compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -392,14 +396,20 @@ class Frame:
     name: str
     attached_to: str = ""
     pose: FramedPose = FramedPose()
+    location: str = field(default="", compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class Model:
-    """A model; nested models and resolved ``<include>``s live in ``models``."""
+    """A model; nested models and resolved ``<include>``s live in ``models``.
+
+    ``placement_frame`` (SDF 1.8) names the frame of this model that ``pose`` places: the model
+    frame then sits wherever that puts it.
+    """
 
     name: str
     pose: FramedPose = FramedPose()
+    placement_frame: str = ""
     static: bool = False
     self_collide: bool = False
     allow_auto_disable: bool = True
@@ -412,6 +422,7 @@ class Model:
     plugins: tuple[Plugin, ...] = ()
     source_uri: str = field(default="", compare=False)  # the include URI it came from
     source_dir: str = field(default="", compare=False)  # folder relative mesh URIs start from
+    location: str = field(default="", compare=False, repr=False)
 
     def link(self, name: str) -> Link:
         for link in self.links:
@@ -477,6 +488,7 @@ class World:
     lights: tuple[Light, ...] = ()
     frames: tuple[Frame, ...] = ()
     plugins: tuple[Plugin, ...] = ()
+    location: str = field(default="", compare=False, repr=False)
 
     def model(self, name: str) -> Model:
         for model in self.models:

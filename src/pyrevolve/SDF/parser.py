@@ -1,4 +1,4 @@
-"""Read SDF 1.4–1.11 XML into the object model, filling spec defaults per version.
+"""Read SDF 1.3–1.11 XML into the object model, filling spec defaults per version.
 
 Version semantics are normalised here (SDFormat's specification, sdformat.org/spec):
 ``//pose/@frame`` becomes ``relative_to``; an SDF 1.4 axis, and a 1.5/1.6 axis with
@@ -23,6 +23,7 @@ from lxml import etree
 
 from ..errors import SDFError, SDFWarning
 from . import elements as E
+from .frames import validate as validate_frames
 from .math import Quaternion, Vector3
 from .resolver import PARSER_VERSION, ModelPath, best_model_file
 
@@ -166,6 +167,7 @@ _KNOWN: dict[str, set[str]] = {
     },
     "physics": {
         "max_step_size",
+        "update_rate",  # SDF 1.3
         "real_time_factor",
         "real_time_update_rate",
         "max_contacts",
@@ -363,25 +365,13 @@ def canonical_xml(el: etree._Element) -> str:
     return etree.tostring(copy, encoding="unicode")
 
 
-def _unique(
-    ctx: _Context, parent: etree._Element, items: Iterable[tuple[etree._Element, str]], kind: str
-) -> None:
-    seen: set[str] = set()
-    for el, name in items:
-        if not name:
-            raise ctx.error(el, f"<{kind}> needs a name attribute")
-        if name in seen:
-            raise ctx.error(el, f"duplicate {kind} name '{name}' in {_element_path(parent)}")
-        seen.add(name)
-
-
 # --- geometry, surface, material ----------------------------------------------------------------
 
 
 def _geometry(ctx: _Context, owner: etree._Element) -> E.Geometry:
     geom = owner.find("geometry")
-    if geom is None:
-        raise ctx.error(owner, "missing <geometry>")
+    if geom is None:  # libsdformat fills in an empty geometry
+        return E.EmptyGeometry()
     ctx.check_children(geom, "geometry")
     shapes = [c for c in geom if isinstance(c.tag, str) and c.tag in _KNOWN["geometry"]]
     if not shapes:
@@ -600,6 +590,7 @@ def _link(ctx: _Context, el: etree._Element) -> E.Link:
                 surface=_surface(ctx, c),
                 max_contacts=ctx.integer(c, "max_contacts", 10),
                 laser_retro=ctx.number(c, "laser_retro", 0.0),
+                location=ctx.where(c),
             )
         )
     visuals = []
@@ -613,10 +604,9 @@ def _link(ctx: _Context, el: etree._Element) -> E.Link:
                 material=_material(ctx, v),
                 transparency=ctx.number(v, "transparency", 0.0),
                 cast_shadows=ctx.flag(v, "cast_shadows", True),
+                location=ctx.where(v),
             )
         )
-    _unique(ctx, el, ((c, c.get("name", "")) for c in el.findall("collision")), "collision")
-    _unique(ctx, el, ((v, v.get("name", "")) for v in el.findall("visual")), "visual")
     decay = el.find("velocity_decay")
     return E.Link(
         name=el.get("name", ""),
@@ -632,6 +622,7 @@ def _link(ctx: _Context, el: etree._Element) -> E.Link:
         must_be_base_link=ctx.flag(el, "must_be_base_link", False),
         velocity_decay_linear=ctx.number(decay, "linear", 0.0) if decay is not None else 0.0,
         velocity_decay_angular=ctx.number(decay, "angular", 0.0) if decay is not None else 0.0,
+        location=ctx.where(el),
     )
 
 
@@ -715,11 +706,12 @@ def _joint(ctx: _Context, el: etree._Element) -> E.Joint:
         gearbox_ratio=ctx.number(el, "gearbox_ratio", 1.0),
         gearbox_reference_body=ctx.value(el, "gearbox_reference_body", "", str),
         sensors=tuple(_sensor(ctx, s) for s in el.findall("sensor")),
+        location=ctx.where(el),
     )
 
 
 def _frame(ctx: _Context, el: etree._Element) -> E.Frame:
-    return E.Frame(el.get("name", ""), el.get("attached_to", ""), ctx.pose(el))
+    return E.Frame(el.get("name", ""), el.get("attached_to", ""), ctx.pose(el), ctx.where(el))
 
 
 def _plugin(ctx: _Context, el: etree._Element) -> E.Plugin:
@@ -741,6 +733,7 @@ def _model(ctx: _Context, el: etree._Element) -> E.Model:
         raise ctx.error(el, f"model name '{name}' must not contain '::'")
     links = tuple(_link(ctx, li) for li in el.findall("link"))
     joints = tuple(_joint(ctx, j) for j in el.findall("joint"))
+    frames = tuple(_frame(ctx, f) for f in el.findall("frame"))
     nested = [_model(ctx, m) for m in el.findall("model")]
     plugins = [_plugin(ctx, p) for p in el.findall("plugin")]
     for inc in el.findall("include"):
@@ -748,12 +741,10 @@ def _model(ctx: _Context, el: etree._Element) -> E.Model:
         if not isinstance(included, E.Model):
             raise ctx.error(inc, "a model may only include models")
         nested.append(included)
-    _unique(ctx, el, ((li, li.get("name", "")) for li in el.findall("link")), "link")
-    _unique(ctx, el, ((j, j.get("name", "")) for j in el.findall("joint")), "joint")
-    names = [m.name for m in nested]
-    if len(set(names)) != len(names):
-        dup = next(n for n in names if names.count(n) > 1)
-        raise ctx.error(el, f"duplicate nested model name '{dup}'")
+    if ctx.version < (1, 7):  # before 1.7 joints and links had separate names
+        taken = {m.name for m in nested} | {link.name for link in links}
+        joints = _renamed(ctx, el, taken, joints, "joint")
+        frames = _renamed(ctx, el, taken, frames, "frame")
     if not links and not nested and not ctx.flag(el, "static", False) and ctx.version >= (1, 7):
         raise ctx.error(el, "a non-static model needs at least one link")
     return E.Model(
@@ -764,13 +755,34 @@ def _model(ctx: _Context, el: etree._Element) -> E.Model:
         allow_auto_disable=ctx.flag(el, "allow_auto_disable", True),
         enable_wind=ctx.flag(el, "enable_wind", False),
         canonical_link=el.get("canonical_link", ""),
+        placement_frame=el.get("placement_frame", ""),
         links=links,
         joints=joints,
         models=tuple(nested),
-        frames=tuple(_frame(ctx, f) for f in el.findall("frame")),
+        frames=frames,
         plugins=tuple(plugins),
         source_dir=str(ctx.base_dir) if ctx.base_dir else "",
+        location=ctx.where(el),
     )
+
+
+def _renamed(
+    ctx: _Context, el: etree._Element, taken: set[str], items: Iterable[T], kind: str
+) -> tuple[T, ...]:
+    """``items`` (joints or frames), each whose name is in ``taken`` renamed ``name_kind`` with
+    a warning, as libsdformat does where names now share one frame namespace: joints and
+    frames reusing a link's name in files before SDF 1.7, world frames reusing a model's."""
+    out = []
+    for item in items:
+        name = item.name  # type: ignore[attr-defined]
+        if name in taken:
+            new = f"{name}_{kind}"
+            ctx.warn(el, f"{kind} name '{name}' is taken by a sibling; renamed '{new}'")
+            item = replace(item, name=new)  # type: ignore[type-var]
+            name = new
+        taken.add(name)
+        out.append(item)
+    return tuple(out)
 
 
 def _include(ctx: _Context, el: etree._Element) -> E.Model | E.Light:
@@ -798,6 +810,8 @@ def _include(ctx: _Context, el: etree._Element) -> E.Model | E.Light:
             overrides["pose"] = ctx.pose(el)
         if el.find("static") is not None:
             overrides["static"] = ctx.flag(el, "static", model.static)
+        if el.find("placement_frame") is not None:
+            overrides["placement_frame"] = ctx.value(el, "placement_frame", "", str)
         extra = tuple(_plugin(ctx, p) for p in el.findall("plugin"))
         if extra:
             overrides["plugins"] = model.plugins + extra
@@ -820,6 +834,12 @@ def _physics(ctx: _Context, el: etree._Element) -> tuple[E.Physics, Vector3 | No
     chosen = next((p for p in profiles if ctx.attr_flag(p, "default", False)), profiles[0])
     ctx.check_children(chosen, "physics")
     step = ctx.number(chosen, "max_step_size", 0.001)
+    update_rate = ctx.number(chosen, "real_time_update_rate", 1000.0)
+    if ctx.version < (1, 4):  # libsdformat's 1.3 -> 1.4 conversion moves these
+        update_rate = ctx.number(chosen, "update_rate", update_rate)
+        for engine in ("ode/solver", "bullet"):
+            if chosen.find(f"{engine}/dt") is not None:
+                step = ctx.number(chosen.find(engine), "dt", step)
     if step <= 0:
         raise ctx.error(chosen, f"max_step_size must be positive, got {step}")
     physics = E.Physics(
@@ -827,7 +847,7 @@ def _physics(ctx: _Context, el: etree._Element) -> tuple[E.Physics, Vector3 | No
         type=chosen.get("type", "ode"),
         max_step_size=step,
         real_time_factor=ctx.number(chosen, "real_time_factor", 1.0),
-        real_time_update_rate=ctx.number(chosen, "real_time_update_rate", 1000.0),
+        real_time_update_rate=update_rate,
         max_contacts=ctx.integer(chosen, "max_contacts", 20),
     )
     gravity = None
@@ -847,10 +867,6 @@ def _world(ctx: _Context, el: etree._Element) -> E.World:
     for inc in el.findall("include"):
         included = _include(ctx, inc)
         (models if isinstance(included, E.Model) else lights).append(included)  # type: ignore[arg-type]
-    names = [m.name for m in models]
-    for name in names:
-        if names.count(name) > 1:
-            raise ctx.error(el, f"duplicate model name '{name}' in the world")
     scene = E.Scene()
     scene_el = el.find("scene")
     if scene_el is not None:
@@ -869,8 +885,15 @@ def _world(ctx: _Context, el: etree._Element) -> E.World:
         scene=scene,
         models=tuple(models),
         lights=tuple(lights),
-        frames=tuple(_frame(ctx, f) for f in el.findall("frame")),
+        frames=_renamed(
+            ctx,
+            el,
+            {m.name for m in models},
+            (_frame(ctx, f) for f in el.findall("frame")),
+            "frame",
+        ),
         plugins=tuple(_plugin(ctx, p) for p in el.findall("plugin")),
+        location=ctx.where(el),
     )
 
 
@@ -895,10 +918,10 @@ def _parse_root(
             f"{source}:{root.sourceline}: <sdf> needs a version attribute such as "
             f'version="1.6", got {version_text!r}'
         ) from None
-    if not (1, 4) <= version <= PARSER_VERSION:
+    if not (1, 3) <= version <= PARSER_VERSION:
         raise SDFError(
             f"{source}:{root.sourceline}: SDF version {version_text} is not supported "
-            f"(1.4 to {PARSER_VERSION[0]}.{PARSER_VERSION[1]})"
+            f"(1.3 to {PARSER_VERSION[0]}.{PARSER_VERSION[1]})"
         )
     ctx = _Context(version, source, base_dir, model_path, include_stack)
     ctx.check_children(root, "sdf")
@@ -936,42 +959,63 @@ def _as_model_path(model_path: Iterable[Source] | ModelPath) -> ModelPath:
     return model_path if isinstance(model_path, ModelPath) else ModelPath(model_path)
 
 
+def _checked(root: E.SDFRoot, validate: bool) -> E.SDFRoot:
+    """``root``, after raising the first problem `frames.validate` finds (when asked)."""
+    if validate:
+        problems = validate_frames(root)
+        if problems:
+            more = len(problems) - 1
+            suffix = f" (and {more} more problem{'s' * (more > 1)}: revolve check lists them)"
+            raise SDFError(problems[0] + (suffix if more else ""))
+    return root
+
+
 def parse_string(
     text: str | bytes,
     *,
     model_path: Iterable[Source] | ModelPath = (),
     base_dir: Source | None = None,
     source: str = "<string>",
+    validate: bool = True,
 ) -> E.SDFRoot:
-    """Parse SDF text. Relative URIs resolve against ``base_dir``."""
+    """Parse SDF text. Relative URIs resolve against ``base_dir``. ``validate=False`` skips
+    the frame and name checks (`pyrevolve.SDF.validate` lists what they find)."""
     data = text.encode() if isinstance(text, str) else text
     root = _parse_bytes(data.strip(), source)
-    return _parse_root(
+    parsed = _parse_root(
         root, source, Path(base_dir) if base_dir else None, _as_model_path(model_path)
     )
+    return _checked(parsed, validate)
 
 
-def parse_file(path: Source, *, model_path: Iterable[Source] | ModelPath = ()) -> E.SDFRoot:
+def parse_file(
+    path: Source, *, model_path: Iterable[Source] | ModelPath = (), validate: bool = True
+) -> E.SDFRoot:
     """Parse an SDF file (a ``.sdf``/``.world`` file, or a model folder with model.config)."""
     p = Path(path)
     if p.is_dir():
         p = best_model_file(p)
     if not p.exists():
         raise SDFError(f"{p}: no such file")
-    return _parse_file(p, _as_model_path(model_path))
+    return _checked(_parse_file(p, _as_model_path(model_path)), validate)
 
 
-def parse(source: Source | bytes, *, model_path: Iterable[Source] | ModelPath = ()) -> E.SDFRoot:
+def parse(
+    source: Source | bytes,
+    *,
+    model_path: Iterable[Source] | ModelPath = (),
+    validate: bool = True,
+) -> E.SDFRoot:
     """Parse SDF given as text (anything starting with ``<``), a file path, or ``model://NAME``."""
     if isinstance(source, bytes):
-        return parse_string(source, model_path=model_path)
+        return parse_string(source, model_path=model_path, validate=validate)
     text = os.fspath(source)
     if text.lstrip().startswith("<"):
-        return parse_string(text, model_path=model_path)
+        return parse_string(text, model_path=model_path, validate=validate)
     if text.startswith("model://"):
         mp = _as_model_path(model_path)
-        return parse_file(mp.resolve(text), model_path=mp)
-    return parse_file(text, model_path=model_path)
+        return parse_file(mp.resolve(text), model_path=mp, validate=validate)
+    return parse_file(text, model_path=model_path, validate=validate)
 
 
 def _describe(source: Source | bytes) -> str:

@@ -2,7 +2,8 @@
 
 The search path is, in order: the paths a caller passes (``model_path=``, the CLI's
 ``--model-path``), then ``GAZEBO_MODEL_PATH``, ``SDF_PATH`` and ``GZ_SIM_RESOURCE_PATH``
-(colon-separated), as Gazebo users already set them.
+(colon-separated), as Gazebo users already set them. A relative URI (``<uri>box</uri>``) is
+looked up next to the file that names it first, then on the search path, as Gazebo does.
 """
 
 from __future__ import annotations
@@ -68,9 +69,17 @@ class ModelPath:
         if uri.startswith("file://"):
             uri = uri[len("file://") :]
         path = Path(uri).expanduser()
-        if not path.is_absolute() and base_dir is not None:
-            path = base_dir / path
-        return path
+        if path.is_absolute():
+            return path
+        local = base_dir / path if base_dir is not None else path
+        if local.exists() or uri.startswith(("./", "../")):
+            return local
+        # A bare name (<uri>box</uri>): libsdformat's findFile and Gazebo also look on the
+        # model path, after the including file's folder.
+        for base in self.paths:
+            if (base / path).exists():
+                return base / path
+        return local
 
 
 def best_model_file(folder: Path) -> Path:

@@ -7,21 +7,23 @@ import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ._common import EXIT_OK, add_model_path_argument, fmt, model_path_for
+from ._common import EXIT_ERROR, EXIT_OK, add_model_path_argument, error, fmt, model_path_for
 
 if TYPE_CHECKING:
     from ..SDF import elements as E
     from ..simulation.world import World
 
 DESCRIPTION = """\
-Parse an SDF file (a world, a model file, a model folder or model://NAME), compile it for
-MuJoCo (a model is inserted into the default world) and print its worlds, lights, models,
-links, joints and masses. SDF warnings are listed on stdout after the summary."""
+Parse an SDF file (a world, a model file, a model folder or model://NAME), validate it as
+libsdformat does (every name, relative_to, attached_to, canonical_link, placement_frame and
+joint end of every model and world; the whole frame graph resolved), compile it for MuJoCo (a
+model is inserted into the default world) and print its worlds, lights, models, links, joints
+and masses. SDF warnings are listed on stdout after the summary."""
 
 EPILOG = """\
 exit status:
-  0  the file parsed and compiled (warnings do not change this)
-  2  it did not; the error line says why (parse errors name the file and line)"""
+  0  the file parsed, validated and compiled (warnings do not change this)
+  2  it did not: one error line per problem, naming the file, line and element"""
 
 INDENT = "  "
 
@@ -38,12 +40,19 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "file", metavar="FILE", help="SDF world or model file, model folder or model://NAME"
     )
     add_model_path_argument(parser, "FILE's")
+    parser.add_argument(
+        "--poses",
+        action="store_true",
+        help="also print the resolved pose of every model, link, joint and frame (x y z in "
+        "m, roll pitch yaw in rad) in the world frame, or the model frame of a model file",
+    )
     parser.set_defaults(run=run)
     return parser
 
 
 def run(args: argparse.Namespace) -> int:
     from ..errors import SDFWarning
+    from ..SDF.frames import resolved_poses, validate
     from ..SDF.parser import parse
 
     source: str = args.file
@@ -51,7 +60,12 @@ def run(args: argparse.Namespace) -> int:
     model_path = model_path_for(args.model_path, near)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        root = parse(source, model_path=model_path)
+        root = parse(source, model_path=model_path, validate=False)
+        problems = validate(root)
+        if problems:
+            for problem in problems:
+                error(problem)
+            return EXIT_ERROR
         worlds = [_compile_world(w, model_path) for w in root.worlds]
         models = _compile_models(root.models, model_path) if root.models else None
 
@@ -67,6 +81,10 @@ def run(args: argparse.Namespace) -> int:
         _print_compiled(models, "", " into the default world")
     if not (root.worlds or root.models or root.lights):
         print("(no world, model or light)")
+    if args.poses:
+        for kind, scope, pose in resolved_poses(root):
+            values = " ".join(fmt(v) for v in (*pose.position, *pose.rpy))
+            print(f"pose {kind} {scope}: {values}")
 
     messages: list[str] = []
     for w in caught:

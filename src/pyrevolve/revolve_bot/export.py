@@ -128,14 +128,13 @@ def model_to_urdf(model: E.Model, name: str | None = None) -> etree._Element:
     frame: dict[str, Pose] = {}
     for link in model.links:
         joint = parent_joint.get(link.name)
-        key = graph.key("joint", joint.name) if joint else graph.key("link", link.name)
-        frame[link.name] = graph.resolve(key)
+        frame[link.name] = graph.resolve(joint.name if joint else link.name)
 
     robot = etree.Element("robot", name=name if name is not None else model.name)
     extension = etree.SubElement(robot, "mujoco")
     etree.SubElement(extension, "compiler", MUJOCO_URDF_COMPILER)
     for link in model.links:
-        _link(robot, link, frame[link.name].inverse() * graph.resolve(graph.key("link", link.name)))
+        _link(robot, link, frame[link.name].inverse() * graph.resolve(link.name))
     for joint in model.joints:
         _joint(robot, joint, frame[joint.parent].inverse() * frame[joint.child], graph, model)
     if model.plugins:
@@ -215,7 +214,7 @@ def _axis_in_joint(joint: E.Joint, axis: E.JointAxis, graph: FrameGraph, model: 
     direction = axis.xyz.normalized()
     if axis.expressed_in in ("", joint.name):
         return direction
-    x_mj = graph.resolve(graph.key("joint", joint.name))
+    x_mj = graph.resolve(joint.name)
     if axis.expressed_in == MODEL_FRAME:
         x_mf = Pose()
     elif axis.expressed_in in graph:

@@ -5,11 +5,19 @@ Mapping (SDFormat's specification at sdformat.org, and how Gazebo's ODE physics 
 * every link is a body named ``model::link`` (nested: ``model::nested::link``); a joint is a
   MuJoCo joint named ``model::joint``; geoms are ``model::link::collision``;
 * a non-static model's root links get a free joint; static models (and links of static
-  nested models) are welded to the world; fixed joints (and revolute/prismatic joints with
-  lower == upper) weld by nesting the child body without a joint, so masses stay exact;
-* universal and revolute2 become two hinges; a screw is a hinge plus a slide coupled by a
-  joint equality; a gearbox is a joint equality between the two hinges it couples; joints that
-  close a loop in the joint graph become connect/weld equality constraints;
+  nested models) are welded to the world; fixed joints (and joints whose every axis has
+  lower == upper: Gazebo holds such an axis still) weld by nesting the child body without a
+  joint, so masses stay exact;
+* universal and revolute2 become two hinges (an axis with lower == upper gets none: welded);
+  a screw is a hinge plus a slide coupled by a joint equality; a gearbox is a joint equality
+  between the two hinges it couples;
+* joints that close a loop in the joint graph: a fixed one is a weld equality, a ball one and a
+  free-turning revolute one connect equalities; a prismatic, screw, universal or revolute2 one
+  (or a revolute one with limits, damping, friction or a spring) is built as in
+  the tree on an auxiliary body ``model::joint::__loop__`` (no geoms, 0.1 % of the child's
+  mass, taken from the child) that hangs from the parent and is welded to the child;
+* a joint's parent or child may be a frame or a nested model (SDF 1.8): the joint moves the
+  link the frame is attached to, or the nested model's canonical link;
 * limits, damping, friction (frictionloss), springs map across; ``<gravity>false`` links get
   gravity compensation;
 * collisions: links of one model never collide unless ``self_collide``; the SDF bitmasks map
@@ -32,7 +40,7 @@ import numpy as np
 
 from ..errors import SDFError, SDFWarning
 from ..SDF import elements as E
-from ..SDF.frames import MODEL_FRAME, model_frame_graph
+from ..SDF.frames import MODEL_FRAME, model_frame_graph, model_placement
 from ..SDF.math import Pose, Quaternion, Vector3
 from ..SDF.resolver import ModelPath
 from .inertia import balanced_inertia
@@ -90,6 +98,7 @@ class CompiledModel:
     pose: Pose
     root_bodies: list[str] = field(default_factory=list)
     bodies: dict[str, str] = field(default_factory=dict)  # scoped link -> MuJoCo body
+    auxiliary_bodies: list[str] = field(default_factory=list)  # loop-closure bodies, no link
     joints: dict[str, list[str]] = field(default_factory=dict)  # scoped joint -> MuJoCo joints
     equalities: list[str] = field(default_factory=list)
     excludes: list[str] = field(default_factory=list)
@@ -180,18 +189,39 @@ class _Builder:
             self.record.plugins.append((scope, plugin))
 
     def _scoped_link(self, scope: str, name: str, joint: str) -> str:
+        """The link a joint's parent or child moves: a link, or the link a frame is attached
+        to, or a nested model's canonical link (SDF 1.8)."""
         if name == "world":
             return "world"
-        for candidate in (scope + name, name):
-            if candidate in self.links:
-                return candidate
-        raise SDFError(
-            f"model '{self.model.name}': joint '{joint}' refers to unknown link '{name}'"
-        )
+        try:
+            link = self.frames.link_of(self.frames.end_key(scope, name))
+        except SDFError:
+            link = ""
+        if link not in self.links:
+            raise SDFError(
+                f"model '{self.model.name}': joint '{joint}' refers to unknown link '{name}'"
+            )
+        return link
 
-    def pose_in_model(self, scoped: str, kind: str = "link") -> Pose:
-        """Pose in the model frame of the link (or ``kind``: joint, frame) named ``scoped``."""
-        return self.frames.resolve(self.frames.key(kind, scoped))
+    def pose_in_model(self, scoped: str) -> Pose:
+        """Pose in the model frame of the link, joint, frame or nested model ``scoped``."""
+        return self.frames.resolve(scoped)
+
+    def part_pose(self, scoped_link: str, pose: E.FramedPose) -> Pose:
+        """A collision's or visual's pose in its link frame; SDF 1.7 lets it be relative to
+        any frame of the model (``relative_to``)."""
+        scope = scoped_link.rpartition("::")[0]
+        frame = pose.relative_to
+        if not frame or frame == scoped_link.rpartition("::")[2]:
+            return pose.transform
+        key = self.frames.end_key(f"{scope}::" if scope else "", frame)
+        if key not in self.frames:
+            raise SDFError(
+                f"model '{self.model.name}' link '{scoped_link}': pose relative to unknown "
+                f"frame '{frame}'"
+            )
+        x_lf = self.pose_in_model(scoped_link).inverse() * self.frames.resolve(key)
+        return x_lf * pose.transform
 
     def body_name(self, scoped: str) -> str:
         return self.prefix + scoped
@@ -317,7 +347,7 @@ class _Builder:
     ) -> np.ndarray:
         x_m_child = self.pose_in_model(child)
         if axis.expressed_in in ("", scoped_joint.rpartition("::")[2]):
-            frame = self.pose_in_model(scoped_joint, "joint")
+            frame = self.pose_in_model(scoped_joint)
         elif axis.expressed_in == MODEL_FRAME:
             frame = self.pose_in_model(scope[:-2]) if scope else Pose()
         else:
@@ -333,17 +363,15 @@ class _Builder:
         return local.to_array()
 
     def _joint_pos_in_child(self, scoped_joint: str, child: str) -> list[float]:
-        x_cj = self.pose_in_model(child).inverse() * self.pose_in_model(scoped_joint, "joint")
+        x_cj = self.pose_in_model(child).inverse() * self.pose_in_model(scoped_joint)
         return list(x_cj.position)
 
     def _add_joint(self, scoped: str, joint: E.Joint, child: str, body: mujoco.MjsBody) -> None:
         scope = scoped[: len(scoped) - len(joint.name)]
         name = self.prefix + scoped
         pos = self._joint_pos_in_child(scoped, child)
-        kind = joint.type
+        kind = self._moving_type(joint)  # zero ranges weld (simple_arm_gripper's wrist joint)
         axis = joint.axis or E.JointAxis()
-        if kind in ("revolute", "prismatic") and axis.limited and axis.lower == axis.upper:
-            kind = "fixed"  # a zero range is a weld (e.g. simple_arm_gripper's wrist joint)
         if kind == "fixed":
             self.record.joints[scoped] = []
             return
@@ -367,22 +395,21 @@ class _Builder:
                 self.record.initial_positions[name] = axis.initial_position
             return
         if kind in ("universal", "revolute2"):
-            axis1, axis2 = self._two_axes(scoped, joint)
-            j1 = body.add_joint(
-                name=name,
-                type=mujoco.mjtJoint.mjJNT_HINGE,
-                pos=pos,
-                axis=self._axis_in_child(scoped, scope, axis1, child),
-            )
-            self._apply_axis(j1, axis1, limited=True)
-            j2 = body.add_joint(
-                name=f"{name}::axis2",
-                type=mujoco.mjtJoint.mjJNT_HINGE,
-                pos=pos,
-                axis=self._axis_in_child(scoped, scope, axis2, child),
-            )
-            self._apply_axis(j2, axis2, limited=True)
-            self.record.joints[scoped] = [name, f"{name}::axis2"]
+            names = []
+            for axis_k, name_k in zip(
+                self._two_axes(scoped, joint), (name, f"{name}::axis2"), strict=True
+            ):
+                if self._zero_range(axis_k):
+                    continue  # welded, as Gazebo holds it (MuJoCo rejects lower == upper)
+                j = body.add_joint(
+                    name=name_k,
+                    type=mujoco.mjtJoint.mjJNT_HINGE,
+                    pos=pos,
+                    axis=self._axis_in_child(scoped, scope, axis_k, child),
+                )
+                self._apply_axis(j, axis_k, limited=True)
+                names.append(name_k)
+            self.record.joints[scoped] = names  # only the hinges that exist
             return
         if kind == "screw":
             direction = self._axis_in_child(scoped, scope, axis, child)
@@ -448,17 +475,22 @@ class _Builder:
             j.actfrcrange = [-axis.effort, axis.effort]
 
     def _add_loop_closure(self, scoped: str, parent: str, child: str, joint: E.Joint) -> None:
-        """A joint whose child is already in the tree: an equality constraint instead."""
+        """A joint whose child is already in the tree: equality constraints instead (a weld
+        for a fixed joint, connects for a hinge or ball), or an auxiliary body carrying the
+        joint's DOFs for the joints no equality can express (`_add_loop_body`)."""
         name = self.prefix + scoped
         body1 = self.body_name(child)
         body2 = "world" if parent == "world" else self.body_name(parent)
         pos = self._joint_pos_in_child(scoped, child)
-        kind = joint.type
-        if kind in ("prismatic", "screw"):
-            raise SDFError(
-                f"model '{self.model.name}' joint '{scoped}': a {kind} joint that closes "
-                f"a kinematic loop is not supported"
-            )
+        kind = self._moving_type(joint)
+        axis = joint.axis or E.JointAxis()
+        # connects leave a hinge free; its limits, damping, friction and spring need a joint
+        limited = kind == "revolute" and axis.limited
+        damped = bool(axis.damping or axis.friction or axis.spring_stiffness)
+        hinge_dynamics = limited or (kind in ("revolute", "continuous") and damped)
+        if kind in ("prismatic", "screw", "universal", "revolute2") or hinge_dynamics:
+            self._add_loop_body(scoped, parent, child, joint)
+            return
         anchors = [pos]
         if kind == "fixed":
             self._add_equality(name, mujoco.mjtEq.mjEQ_WELD, body1, body2, pos)
@@ -474,7 +506,14 @@ class _Builder:
         self.record.joints[scoped] = []
 
     def _add_equality(
-        self, name: str, kind: mujoco.mjtEq, name1: str, name2: str, data: list[float]
+        self,
+        name: str,
+        kind: mujoco.mjtEq,
+        name1: str,
+        name2: str,
+        data: list[float],
+        *,
+        solimp: tuple[float, ...] | None = None,
     ) -> None:
         """An equality constraint (loop closure or joint coupling), stiff enough to hold:
         its time constant is two physics steps instead of MuJoCo's default 20 ms."""
@@ -486,7 +525,100 @@ class _Builder:
         eq = self.spec.add_equality(name=name, type=kind, objtype=objtype, name1=name1, name2=name2)
         eq.data[: len(data)] = data
         eq.solref = [2 * self.spec.option.timestep, 1.0]
+        if solimp is not None:
+            eq.solimp = list(solimp)
         self.record.equalities.append(eq.name)
+
+    @staticmethod
+    def _zero_range(axis: E.JointAxis | None) -> bool:
+        """A finite range with lower == upper: Gazebo's ODE holds such an axis still."""
+        return axis is not None and axis.limited and axis.lower == axis.upper
+
+    def _moving_type(self, joint: E.Joint) -> str:
+        """The joint's type, or "fixed" when none of its axes can move (all zero ranges)."""
+        if joint.type in ("revolute", "prismatic", "screw"):
+            return "fixed" if self._zero_range(joint.axis) else joint.type
+        if joint.type in ("universal", "revolute2"):
+            both = self._zero_range(joint.axis) and self._zero_range(joint.axis2)
+            return "fixed" if both else joint.type
+        return joint.type
+
+    LOOP_BODY_MASS_FRACTION = 1e-3
+    # MuJoCo regularises a constraint row by (1 − d)/d times an estimate of its inverse
+    # inertia, which for the constraints on the auxiliary body (the weld; the joint's limits,
+    # friction and screw coupling) is that of the light body alone, though the (heavier) child
+    # moves with it: at the default d ≈ 0.95 they come out hundreds of times too soft (the weld
+    # 0.7 mm off for a 2 kg slider under gravity; a screw that slips). d = 0.9999 brings them
+    # back to what they are in the tree (the weld 1 µm off).
+    LOOP_WELD_SOLIMP = (0.9999, 0.9999, 0.001, 0.5, 2.0)
+
+    def _add_loop_body(self, scoped: str, parent: str, child: str, joint: E.Joint) -> None:
+        """Close a loop through a prismatic, screw, universal or revolute2 joint.
+
+        No MuJoCo equality expresses these (a connect frees every rotation, a weld every
+        DOF), so the joint is built as in the tree (`_add_joint`: limits, damping, springs,
+        the screw's coupling) on an auxiliary body ``model::joint::__loop__``, a child of the
+        parent body placed where the child link is, and that body is welded to the child.
+
+        The auxiliary body needs a mass (MuJoCo rejects massless moving bodies): it takes the
+        share `LOOP_BODY_MASS_FRACTION` of the child's mass and inertia (same centre of mass and
+        axes), the child keeps the rest. Welded, it moves as a part of the child, so the pair
+        has the child's mass properties exactly, and the dynamics are those of the SDF up to the
+        weld's compliance (µm, see `LOOP_WELD_SOLIMP`). A child with ``<inertial auto>`` (its
+        mass known only when MuJoCo compiles) keeps its mass and the auxiliary body adds that
+        share of the SDF's ``<mass>`` (1 kg if none). It has no geoms.
+        """
+        name = self.prefix + scoped
+        link = self.links[child][0]
+        if parent == "world":
+            parent_body = self.spec.worldbody
+            pose = self.x_wm * self.pose_in_model(child)
+        else:
+            parent_body = self.spec.body(self.body_name(parent))
+            pose = self.pose_in_model(parent).inverse() * self.pose_in_model(child)
+        body = parent_body.add_body(name=f"{name}::__loop__")
+        _set_pose(body, pose)  # at rest (qpos0) its frame is the child's
+        if parent == "world":
+            self.record.root_bodies.append(body.name)  # so that remove_model deletes it
+        # a body of the model but no link: World counts its DOFs as the model's (to reset them)
+        self.record.auxiliary_bodies.append(body.name)
+        fraction = self.LOOP_BODY_MASS_FRACTION
+        child_body = self.spec.body(self.body_name(child))
+        body.explicitinertial = True
+        if child_body.explicitinertial:  # a share of the child's mass properties
+            body.ipos = list(child_body.ipos)
+            body.iquat = list(child_body.iquat)
+            for share, target in ((fraction, body), (1.0 - fraction, child_body)):
+                target.mass = share * child_body.mass
+                target.inertia = [share * v for v in child_body.inertia]
+                target.fullinertia = [share * v for v in child_body.fullinertia]  # NaN: unset
+        else:  # <inertial auto>: MuJoCo computes the child's when it compiles
+            body.mass = fraction * link.inertial.mass
+            body.inertia = [fraction * link.inertial.mass * 0.01] * 3
+        if not link.gravity:
+            body.gravcomp = 1.0
+        self._add_joint(scoped, joint, child, body)
+        for joint_name in self.record.joints[scoped]:
+            # the child's pose is the tree's: an initial position here would break the weld
+            self.record.initial_positions.pop(joint_name, None)
+        # the joint's limits, friction and (screw) coupling act on the light body too
+        for j in body.joints:
+            j.solimp_limit = list(self.LOOP_WELD_SOLIMP)
+            j.solimp_friction = list(self.LOOP_WELD_SOLIMP)
+        coupling = self.spec.equality(f"{name}::screw")
+        if coupling is not None:
+            coupling.solimp = list(self.LOOP_WELD_SOLIMP)
+        # data: the anchor in body2's frame, then in body1's (frames coincide: the same point),
+        # their relative orientation (none) and the torque scale
+        anchor = self._joint_pos_in_child(scoped, child)
+        self._add_equality(
+            f"{name}::loop",
+            mujoco.mjtEq.mjEQ_WELD,
+            self.body_name(child),
+            body.name,
+            [*anchor, *anchor, 1.0, 0.0, 0.0, 0.0, 1.0],
+            solimp=self.LOOP_WELD_SOLIMP,
+        )
 
     def _add_gearbox(
         self, scoped: str, scope: str, joint: E.Joint, parent: str, child: str
@@ -530,7 +662,12 @@ class _Builder:
     ) -> None:
         name = self._geom_name(scoped, collision.name, "collision")
         geom = self._add_shape(
-            body, name, collision.geometry, collision.pose.transform, scoped, collision=True
+            body,
+            name,
+            collision.geometry,
+            self.part_pose(scoped, collision.pose),
+            scoped,
+            collision=True,
         )
         if geom is None:
             return
@@ -563,7 +700,12 @@ class _Builder:
     ) -> None:
         name = self._geom_name(scoped, visual.name, "visual")
         geom = self._add_shape(
-            body, name, visual.geometry, visual.pose.transform, scoped, collision=False
+            body,
+            name,
+            visual.geometry,
+            self.part_pose(scoped, visual.pose),
+            scoped,
+            collision=False,
         )
         if geom is None:
             return
@@ -707,19 +849,8 @@ class _Builder:
                 self.record.excludes.append(ex.name)
 
     def _set_canonical(self) -> None:
-        def canonical(model: E.Model, scope: str) -> str | None:
-            if model.canonical_link:
-                return scope + model.canonical_link
-            if model.links:
-                return scope + model.links[0].name
-            for nested in model.models:
-                found = canonical(nested, f"{scope}{nested.name}::")
-                if found:
-                    return found
-            return None
-
-        scoped = canonical(self.model, "")
-        if scoped is None or scoped not in self.record.bodies:
+        scoped = self.frames.canonical_link()
+        if scoped not in self.record.bodies:
             return
         self.record.canonical_body = self.record.bodies[scoped]
         self.record.canonical_to_model = self.pose_in_model(scoped).inverse()
@@ -848,13 +979,14 @@ def add_model(
     pose: Pose | None = None,
     model_path: ModelPath | None = None,
 ) -> CompiledModel:
-    """Add ``model`` (at ``pose`` in the world, default its own pose) to ``spec``.
+    """Add ``model`` to ``spec`` with its model frame at ``pose`` in the world (default: where
+    its own ``<pose>`` and ``placement_frame`` put it).
 
     Raises `SDFError` for models that cannot be simulated. On error the spec may hold a part of
     the model: callers remove it with `remove_model` using ``partial_record``.
     """
     builder = _Builder(
-        spec, model, pose if pose is not None else model.pose.transform, model_path or ModelPath()
+        spec, model, pose if pose is not None else model_placement(model), model_path or ModelPath()
     )
     try:
         return builder.build()

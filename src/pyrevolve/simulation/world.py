@@ -21,8 +21,9 @@ import numpy as np
 
 from ..errors import InstabilityWarning, SDFError, SimulationError
 from ..SDF import elements as E
+from ..SDF.frames import model_placement, world_frame_graph
 from ..SDF.math import Pose, Quaternion, Vector3
-from ..SDF.parser import load_model, load_world, parse_string
+from ..SDF.parser import _describe, load_world, parse, parse_string
 from ..SDF.resolver import ModelPath
 from .compiler import (
     CompiledModel,
@@ -41,6 +42,7 @@ __all__ = [
     "Instability",
     "ModelSummary",
     "World",
+    "load_entity",
     "model_frame_pose",
 ]
 
@@ -72,7 +74,7 @@ DEFAULT_WORLD_SDF = """<sdf version="1.6">
   </world>
 </sdf>"""
 
-ModelSource = E.Model | str | os.PathLike[str] | bytes
+ModelSource = E.Model | E.Light | str | os.PathLike[str] | bytes
 _DIVERGENCE = (
     mujoco.mjtWarning.mjWARN_BADQPOS,
     mujoco.mjtWarning.mjWARN_BADQVEL,
@@ -166,13 +168,19 @@ class World(ClosesOnExit):
             timestep=self.timestep, gravity=sdf_world.gravity, scene=sdf_world.scene
         )
         self.spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
+        self._lights: dict[str, E.Light] = {}  # world lights: the file's and inserted ones
         for light in sdf_world.lights:
-            add_light(self.spec.worldbody, light, "")
+            light = replace(light, name=light.name or "light")
+            if light.name in self._lights:
+                raise SDFError(f"world '{sdf_world.name}': duplicate light name '{light.name}'")
+            self._add_light(light)
         self._records: dict[str, CompiledModel] = {}
+        frames = world_frame_graph(sdf_world)
         for model in sdf_world.models:
             if model.name in self._records:
                 raise SDFError(f"world '{sdf_world.name}': duplicate model name '{model.name}'")
-            self._records[model.name] = self._add_to_spec(model, None)
+            # relative_to another model or a world <frame>, and placement_frame, resolved
+            self._records[model.name] = self._add_to_spec(model, frames.resolve(model.name))
         assign_friction_priorities(self.spec)
         try:
             self.model: mujoco.MjModel = self.spec.compile()
@@ -222,6 +230,7 @@ class World(ClosesOnExit):
         world.model = copy.copy(self.model)
         world.data = mujoco.MjData(world.model)
         mujoco.mj_copyData(world.data, world.model, self.data)
+        world._lights = dict(self._lights)
         world._records = {}
         for name, record in self._records.items():
             if name in replaced:
@@ -255,6 +264,23 @@ class World(ClosesOnExit):
                 f"(models: {', '.join(self._records) or 'none'})"
             ) from None
 
+    def light_names(self) -> list[str]:
+        """Names of the world's lights (the world file's, then inserted ones), in order.
+
+        Lights inside models (a link's ``<light>``) are part of their model, not listed here.
+        """
+        return list(self._lights)
+
+    def light(self, name: str) -> E.Light:
+        """World light ``name`` as SDF (its pose is where it is: world lights do not move)."""
+        try:
+            return self._lights[name]
+        except KeyError:
+            raise SimulationError(
+                f"no light named '{name}' in the world "
+                f"(lights: {', '.join(self._lights) or 'none'})"
+            ) from None
+
     def insert_model(
         self, source: ModelSource, pose: Pose | Vector3 | None = None, *, name: str | None = None
     ) -> str:
@@ -262,21 +288,30 @@ class World(ClosesOnExit):
 
         ``pose`` replaces the model's own pose. The state of every other model is kept bitwise.
         A model that fails to parse or compile raises and leaves the world as it was.
+
+        Like Gazebo's insert, SDF holding no ``<model>`` but a single ``<light>`` (the `sun`
+        model) adds a world light instead, named ``name`` or the light's own name, at
+        ``pose`` or its own pose; it is listed by `light_names` and removed by `delete_model`.
+        Models and world lights share one namespace: a name either uses is refused.
         """
-        model = (
-            source
-            if isinstance(source, E.Model)
-            else load_model(source, model_path=self.model_path)
-        )
+        entity = load_entity(source, model_path=self.model_path)
         if name:
-            model = replace(model, name=name)
-        if model.name in self._records:
-            raise SimulationError(f"a model named '{model.name}' is already in the world")
-        if "::" in model.name or not model.name:
-            raise SimulationError(f"invalid model name '{model.name}'")
+            entity = replace(entity, name=name)
+        kind = "light" if isinstance(entity, E.Light) else "model"
+        if entity.name in self._records or entity.name in self._lights:
+            what = "model" if entity.name in self._records else "light"
+            raise SimulationError(f"a {what} named '{entity.name}' is already in the world")
+        if "::" in entity.name or not entity.name:
+            raise SimulationError(f"invalid {kind} name '{entity.name}'")
         placement = None
         if pose is not None:
             placement = Pose(pose) if isinstance(pose, Vector3) else pose
+        if isinstance(entity, E.Light):
+            return self._insert_light(entity, placement)
+        model = entity
+        if placement is not None and model.placement_frame:
+            # ``pose`` places the model's placement_frame, as an <include><pose> does
+            placement = model_placement(replace(model, pose=E.FramedPose.of(placement)))
         record = self._add_to_spec(model, placement)
         try:
             self._recompile()
@@ -294,6 +329,39 @@ class World(ClosesOnExit):
             self.delete_model(model.name)
             raise
         return model.name
+
+    def _insert_light(self, light: E.Light, pose: Pose | None) -> str:
+        if pose is not None:
+            light = replace(light, pose=E.FramedPose.of(pose))
+        self._add_light(light)
+        try:
+            self._recompile()
+        except Exception:
+            self._remove_light(light.name)
+            assign_friction_priorities(self.spec)
+            raise
+        self._forward_after_recompile()
+        return light.name
+
+    def _add_light(self, light: E.Light) -> None:
+        """Put world light ``light`` into the spec (not compiled yet) and the light list."""
+        existed = self.spec.light(light.name) is not None
+        try:
+            add_light(self.spec.worldbody, light, "")
+        except Exception as exc:
+            element = None if existed else self.spec.light(light.name)
+            if element is not None:  # added, then refused (e.g. an unknown type): take it out
+                self.spec.delete(element)
+            if isinstance(exc, ValueError):  # MuJoCo's refusal, e.g. a repeated name
+                raise SimulationError(f"light '{light.name}' cannot be added: {exc}") from None
+            raise
+        self._lights[light.name] = light
+
+    def _remove_light(self, name: str) -> None:
+        element = self.spec.light(name)
+        if element is not None:
+            self.spec.delete(element)
+        del self._lights[name]
 
     def _add_to_spec(self, model: E.Model, pose: Pose | None) -> CompiledModel:
         """Compile ``model`` into the spec and let its plugins add what they need."""
@@ -322,13 +390,30 @@ class World(ClosesOnExit):
         return list(self._plugins.get(name, []))
 
     def delete_model(self, name: str) -> None:
-        """Remove a model; the others keep their state."""
+        """Remove a model, or a world light (Gazebo's entity delete); the rest keep their state."""
+        if name not in self._records and name in self._lights:
+            self.delete_light(name)
+            return
         record = self.record(name)
         for plugin in self._plugins.pop(name, []):
             plugin.detach()
         remove_model(self.spec, record)
         del self._records[name]
         self._recompile()
+        self._forward_after_recompile()
+
+    def delete_light(self, name: str) -> None:
+        """Remove world light ``name`` (the world file's or an inserted one)."""
+        light = self.light(name)
+        self._remove_light(name)
+        try:
+            self._recompile()
+        except Exception:
+            self._add_light(light)
+            raise
+        self._forward_after_recompile()
+
+    def _forward_after_recompile(self) -> None:
         self._reindex()
         mujoco.mj_forward(self.model, self.data)
 
@@ -358,9 +443,11 @@ class World(ClosesOnExit):
         for index, (model_name, record) in enumerate(self._records.items()):
             self._model_index[model_name] = index
             dofs, qpos = [], []
-            for scoped, body_name in record.bodies.items():
+            bodies = [*record.bodies.items(), *((None, b) for b in record.auxiliary_bodies)]
+            for scoped, body_name in bodies:
                 bid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, body_name)
-                self._body_owner[bid] = (model_name, scoped)
+                if scoped is not None:  # a link (auxiliary bodies only own DOFs)
+                    self._body_owner[bid] = (model_name, scoped)
                 body_model[bid] = index
                 for j in range(m.body_jntadr[bid], m.body_jntadr[bid] + m.body_jntnum[bid]):
                     width_q, width_v = _joint_widths(m.jnt_type[j])
@@ -600,7 +687,8 @@ class World(ClosesOnExit):
         return self.link_velocity(name, scoped)
 
     def joint_position(self, model: str, joint: str) -> np.ndarray:
-        """Position(s) of an SDF joint (two values for universal/revolute2/screw)."""
+        """Position(s) of an SDF joint: one per MuJoCo joint it became (two for screw and for
+        universal/revolute2, one for those with a zero-range axis, none for a weld)."""
         names = self.record(model).joints.get(joint)
         if names is None:
             raise SimulationError(f"model '{model}' has no joint '{joint}'")
@@ -698,18 +786,23 @@ class World(ClosesOnExit):
         return float(
             sum(
                 self.model.body_mass[mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, b)]
-                for b in record.bodies.values()
+                for b in (*record.bodies.values(), *record.auxiliary_bodies)
             )
         )
 
     def to_sdf(self) -> E.World:
-        """The world as SDF with every model at its current pose (a snapshot)."""
+        """The world as SDF with every model at its current pose, and its lights (a snapshot)."""
         models = []
         for name, record in self._records.items():
             models.append(
-                replace(record.model, name=name, pose=E.FramedPose.of(self.model_pose(name)))
+                replace(
+                    record.model,
+                    name=name,
+                    pose=E.FramedPose.of(self.model_pose(name)),
+                    placement_frame="",
+                )
             )
-        return replace(self.sdf, models=tuple(models))
+        return replace(self.sdf, models=tuple(models), lights=tuple(self._lights.values()))
 
     def summary(self) -> list[ModelSummary]:
         """Per model: final pose, mass, and the instabilities it went through."""
@@ -798,3 +891,19 @@ def _joint_widths(jtype: int) -> tuple[int, int]:
     if jtype == mujoco.mjtJoint.mjJNT_BALL:
         return 4, 3
     return 1, 1
+
+
+def load_entity(
+    source: ModelSource, *, model_path: Iterable[str | os.PathLike[str]] | ModelPath = ()
+) -> E.Model | E.Light:
+    """What `World.insert_model` inserts from ``source``: its one ``<model>``, or, as Gazebo
+    does for a file like the `sun` model, its one ``<light>`` when it holds no model."""
+    if isinstance(source, E.Model | E.Light):
+        return source
+    root = parse(source, model_path=model_path)
+    if len(root.models) == 1:
+        return root.models[0]
+    if not root.models and len(root.lights) == 1:
+        return root.lights[0]
+    found = f"{len(root.models)} <model> and {len(root.lights)} <light> elements"
+    raise SDFError(f"{_describe(source)}: expected one <model> or one <light>, found {found}")
