@@ -26,7 +26,7 @@ INSERT_HELP = (
     "insert a model: an SDF file, a model folder, model://NAME or a bare NAME found on the "
     "model path; append @x,y,z or @x,y,z,roll,pitch,yaw (metres, radians) to place it, "
     "e.g. --insert model://wood_cube_10cm@0,0,1 (repeatable; a repeated model gets a _2, _3... "
-    "suffix)"
+    "suffix); a file holding only a <light>, like model://sun, adds a world light"
 )
 MODEL_PATH_HELP = (
     "folder searched for model://NAME before GAZEBO_MODEL_PATH (repeatable); the {what} "
@@ -210,19 +210,20 @@ def build_world(
 
 
 def insert(world: World, item: Insert) -> str:
-    """Insert one ``--insert`` model, renaming it ``NAME_2``... if the name is taken."""
-    from ..SDF.parser import load_model
+    """Insert one ``--insert`` model (or a light-only file such as ``model://sun``, as a
+    world light), renaming it ``NAME_2``... if the name is taken by a model or light."""
+    from ..simulation.world import load_entity
 
     source = item.source
     if not Path(source).exists() and not source.startswith("model://") and _bare_name(source):
         source = f"model://{source}"
-    model = load_model(source, model_path=world.model_path)
-    taken = set(world.model_names())
-    name, n = model.name, 1
+    entity = load_entity(source, model_path=world.model_path)
+    taken = set(world.model_names()) | set(world.light_names())
+    name, n = entity.name, 1
     while name in taken:
         n += 1
-        name = f"{model.name}_{n}"
-    return world.insert_model(model, item.placement(), name=name)
+        name = f"{entity.name}_{n}"
+    return world.insert_model(entity, item.placement(), name=name)
 
 
 def _bare_name(text: str) -> bool:

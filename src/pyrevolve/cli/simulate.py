@@ -15,6 +15,8 @@ from ._common import (
     EXIT_UNSTABLE,
     add_world_arguments,
     build_world,
+    fmt,
+    insert,
     non_negative_float,
     positive_float,
 )
@@ -89,8 +91,12 @@ def run(args: argparse.Namespace) -> int:
         folder = args.video.parent
         if not folder.is_dir():
             raise FileNotFoundError(2, "no such folder for the video", str(folder))
-    world = build_world(args.world, args.insert, args.model_path, args.timestep)
+    world = build_world(args.world, [], args.model_path, args.timestep)
     try:
+        for item in args.insert:
+            name = insert(world, item)
+            if name in world.light_names():  # models show in the summary table; lights here
+                print(light_line(world, name))
         stop_video = None
         if args.video is not None:
             stop_video = world.record_video(args.video, fps=args.fps, width=640, height=480)
@@ -110,6 +116,17 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_OK if world.stable else EXIT_UNSTABLE
     finally:
         world.close()
+
+
+def light_line(world: World, name: str) -> str:
+    """``light sun_2: directional at 0 0 10, direction -0.5 0.1 -0.9, shadows`` (the
+    direction as the SDF gives it, in the light's frame)."""
+    light = world.light(name)
+    pose = light.pose.transform
+    where = " ".join(fmt(v) for v in pose.position)
+    direction = " ".join(fmt(v) for v in light.direction)
+    shadows = ", shadows" if light.cast_shadows else ""
+    return f"light {name}: {light.type} at {where}, direction {direction}{shadows}"
 
 
 def run_with_progress(

@@ -21,9 +21,8 @@ from typing import Any
 
 from ..errors import RevolveError
 from ..SDF.math import Pose, Vector3
-from ..SDF.parser import load_model
 from ..SDF.writer import write
-from ..simulation.world import World
+from ..simulation.world import World, load_entity
 from .protocol import FrameTooLarge, ProtocolError, encode, read_frame
 
 __all__ = ["READY_LINE", "SimulatorServer"]
@@ -205,7 +204,7 @@ class SimulatorServer:
         for name, due in sorted(self.death_times.items(), key=lambda item: item[1]):
             if due <= now:
                 del self.death_times[name]
-                if name in self.world.model_names():
+                if name in self.world.model_names() or name in self.world.light_names():
                     self.world.delete_model(name)
                     self.log(
                         f"Model `{name}` removed at the end of its life (t={self.world.time:.3f} s)"
@@ -337,8 +336,9 @@ class SimulatorServer:
         sdf = message.get("data")
         if not isinstance(sdf, str) or not sdf.strip():
             raise RevolveError("insert_sdf needs the SDF text in 'data'")
-        model = load_model(sdf, model_path=self.world.model_path)
-        return self._place(model, message)
+        # one <model>, or a light-only file (Gazebo's `sun` model) inserted as a world light
+        entity = load_entity(sdf, model_path=self.world.model_path)
+        return self._place(entity, message)
 
     def _insert_robot(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
         """A robot sent as its YAML: the server builds the SDF object model itself, which
@@ -365,10 +365,14 @@ class SimulatorServer:
         name = self.world.insert_model(model, placement)
         if lifetime is not None and lifetime > 0:
             self.death_times[name] = self.world.time + float(lifetime)
+        is_light = name in self.world.light_names()
         self.log(
-            f"Model `{name}` inserted, world now contains {len(self.world.model_names())} models."
+            f"{'Light' if is_light else 'Model'} `{name}` inserted, world now contains "
+            f"{len(self.world.model_names())} models."
         )
-        pose_now = self.world.model_pose(name)
+        pose_now = (
+            self.world.light(name).pose.transform if is_light else self.world.model_pose(name)
+        )
         return {
             "name": name,
             "time": self.world.time,
@@ -383,7 +387,8 @@ class SimulatorServer:
         name = message.get("data")
         if not isinstance(name, str):
             raise RevolveError("delete needs the model name in 'data'")
-        if message.get("request") != "delete_model" and name not in self.world.model_names():
+        present = name in self.world.model_names() or name in self.world.light_names()
+        if message.get("request") != "delete_model" and not present:
             warnings.warn(f"no model named '{name}' to delete; nothing deleted", stacklevel=1)
             return {"name": name, "time": self.world.time, "response": "success"}
         self.world.delete_model(name)
