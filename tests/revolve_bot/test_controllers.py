@@ -11,13 +11,14 @@ from lxml import etree
 
 from pyrevolve.errors import RobotWarning
 from pyrevolve.revolve_bot import RevolveBot
-from pyrevolve.revolve_bot.brain.base import RV_NS
+from pyrevolve.revolve_bot.brain.base import RV_NS, Brain
 from pyrevolve.revolve_bot.controllers import (
     CPGBrain,
     NeuralNetworkBrain,
     RobotController,
     oscillator,
 )
+from pyrevolve.revolve_bot.controllers.bo_cpg import BayesianCPGBrain
 from pyrevolve.revolve_bot.cpg_topology import coupled_pairs, cpg_topology
 from pyrevolve.SDF import elements as E
 from pyrevolve.SDF.math import Vector3
@@ -212,8 +213,12 @@ def test_touch_sensors_report_contact() -> None:
 
 
 def test_unsupported_brain_warns_once_and_holds_position() -> None:
-    with pytest.warns(RobotWarning, match="brain type 'bo-cpg' has no controller"):
-        world, plugin = robot_world("spider13.yaml", z=0.05)
+    robot = load("spider13.yaml")
+    robot._brain = Brain.from_yaml({"type": "cpg-target"})  # Revolve's, with no controller here
+    world = World()
+    with pytest.warns(RobotWarning, match="brain type 'cpg-target' has no controller"):
+        world.insert_model(robot.to_sdf_model(Vector3(0, 0, 0.05)))
+    (plugin,) = world.plugins(str(robot.id))
     world.run_for(2.0)
     assert (plugin.last_outputs == 0.5).all()  # every target is the straight position
     q = np.array([world.data.joint(m.joint).qpos[0] for m in plugin.motors])
@@ -222,9 +227,11 @@ def test_unsupported_brain_warns_once_and_holds_position() -> None:
     assert (np.sign(world.data.ctrl[np.abs(q) > 0.01]) == -np.sign(q[np.abs(q) > 0.01])).all()
 
 
-def test_learner_that_is_not_run_is_said_once() -> None:
-    with pytest.warns(RobotWarning, match="learner 'bo' is not run"):
-        robot_world("spider_cpg_bo.yaml")
+def test_a_cpg_with_a_bo_learner_learns_its_weights() -> None:
+    # Revolve's BrainFactory makes learner "bo" + controller "cpg" the bo-cpg brain
+    with pytest.warns(RobotWarning, match="weights in the robot file are not used"):
+        _world, plugin = robot_world("spider_cpg_bo.yaml")
+    assert isinstance(plugin.brain, BayesianCPGBrain)
 
 
 def test_a_fork_with_another_brain_runs_as_a_world_built_for_that_brain() -> None:

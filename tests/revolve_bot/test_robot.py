@@ -12,7 +12,14 @@ import pytest
 import yaml
 
 from pyrevolve.errors import RobotWarning
-from pyrevolve.revolve_bot import ActiveHingeModule, BrainCPG, RevolveBot, RobotError
+from pyrevolve.revolve_bot import (
+    ActiveHingeModule,
+    Brain,
+    BrainCPG,
+    RevolveBot,
+    RobotError,
+    UnsupportedBrain,
+)
 from pyrevolve.revolve_bot.cpg_topology import cpg_topology
 from pyrevolve.SDF import parse_string
 from pyrevolve.SDF.math import Vector3
@@ -284,8 +291,10 @@ def test_unknown_keys_warn() -> None:
 
 def test_unsupported_brain_types_load_and_keep_their_section() -> None:
     robot = load("spider13.yaml")
-    assert robot.brain.kind == "bo-cpg"
-    assert yaml.safe_load(robot.to_yaml())["brain"]["type"] == "bo-cpg"
+    robot._brain = Brain.from_yaml({"type": "cpg-target", "controller": {"target": [1, 0]}})
+    assert isinstance(robot.brain, UnsupportedBrain) and robot.brain.kind == "cpg-target"
+    saved = yaml.safe_load(robot.to_yaml())["brain"]
+    assert saved == {"type": "cpg-target", "controller": {"target": [1, 0]}}
 
 
 def test_semicolon_values_are_read_as_what_they_spell() -> None:

@@ -31,18 +31,20 @@ def test_the_shipped_tutorials_are_the_seeds_unchanged() -> None:
 class Tutorial:
     """``./revolve.py --simulator-cmd=mujoco --manager ./TUTORIAL`` on a free port."""
 
-    def __init__(self, script: str):
-        self.port = free_port()
+    def __init__(self, script: str | None, *extra: str, port: int | None = None):
+        """``script`` None: the simulator alone (no manager), as Revolve's users started it."""
+        self.port = port or free_port()
+        manager = ["--manager", f"./{script}"] if script else []
         env = {**os.environ, "PYTHONUNBUFFERED": "1"}
         self.process = subprocess.Popen(
             [
                 sys.executable,
                 "revolve.py",
                 "--simulator-cmd=mujoco",
-                "--manager",
-                f"./{script}",
+                *manager,
                 "--port-start",
                 str(self.port),
+                *extra,
             ],
             cwd=ROOT,
             stdout=subprocess.PIPE,
@@ -125,3 +127,28 @@ def test_tutorial3_inserts_spider_and_prints_its_fitness_as_it_walks() -> None:
     finally:
         run.stop()
         sdf.unlink(missing_ok=True)
+
+
+def test_revolves_bo_learner_manager_learns(tmp_path: Path) -> None:
+    """Revolve's experiments/bo_learner/manager.py, unchanged, against a simulator started on
+    its own (as Revolve's users ran Gazebo), on one of its robot files with 10 s evaluations:
+    the simulator reports each BO evaluation and the best so far."""
+    folder = ROOT / "tests" / "data" / "revolve_bo_learner"
+    robot = tmp_path / "spider9.yaml"
+    text = (folder / "yaml" / "spider9.yaml").read_text()
+    robot.write_text(text.replace("evaluation_rate: 60", "evaluation_rate: 10"))
+    simulator = Tutorial(None)
+    manager = None
+    try:
+        simulator.wait_for(r"listening on 127\.0\.0\.1")
+        script = (folder / "manager.py").relative_to(ROOT)
+        manager = Tutorial(str(script), "--robot-yaml", str(robot), port=simulator.port)
+        first = simulator.wait_for(r"evaluation 1/1500 at t=10\.\d s: fitness", timeout=120)
+        second = simulator.wait_for(r"evaluation 2/1500 at t=20\.\d s: fitness", timeout=120)
+        best = [float(line.rpartition("best ")[2]) for line in (first, second)]
+        assert best[1] >= best[0]
+        assert set(models(simulator.port)) == {"tol_ground", "example_spider"}  # the file's id
+    finally:
+        if manager is not None:
+            manager.stop()
+        simulator.stop()

@@ -261,10 +261,31 @@ def run_check(args: argparse.Namespace) -> int:
 
 def _brain_summary(robot: RevolveBot) -> str:
     from ..revolve_bot import BrainCPG, BrainFixedAngle, BrainNN, UnsupportedBrain
+    from ..revolve_bot.brain import BrainCPGBO, BrainCPPNCPG, BrainRLPowerSplines
 
     brain = robot.brain
     if brain is None:
         return f"none ({HOLD})"
+    if isinstance(brain, BrainCPGBO):
+        from ..revolve_bot.cpg_topology import cpg_topology
+
+        hinges, pairs = cpg_topology(robot)
+        n = len(hinges) + len(pairs)
+        return (
+            f"bo-cpg, learns {_plural(n, 'CPG weight')} online: "
+            f"{brain.parameter('n_init_samples')} {brain.parameter('init_method')} samples + "
+            f"{brain.parameter('n_learning_iterations')} UCB steps of "
+            f"{fmt(brain.parameter('evaluation_rate'))} s"
+        )
+    if isinstance(brain, BrainRLPowerSplines):
+        return (
+            f"rlpower-splines, learns spline policies online: "
+            f"{brain.parameter('max_evaluations')} evaluations of "
+            f"{fmt(brain.parameter('evaluation_rate'))} s"
+        )
+    if isinstance(brain, BrainCPPNCPG):
+        origin = "its CPPN" if brain.genome else "Revolve's initial CPPN genome"
+        return f"cppn-cpg, CPG weights from {origin}"
     if isinstance(brain, BrainCPG):
         from ..revolve_bot.cpg_topology import cpg_topology
 

@@ -6,10 +6,11 @@ from __future__ import annotations
 
 import argparse
 import asyncio
+import logging
 import signal
 import sys
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from .. import __version__
@@ -89,6 +90,7 @@ def run(args: argparse.Namespace) -> int:
                 _print(f"notice: {exc}; running headless")
         else:
             _print("notice: no display for the live viewer (DISPLAY is not set); running headless")
+    _show_learning(_print)
     server = SimulatorServer(
         world,
         host=host,
@@ -128,6 +130,20 @@ def run(args: argparse.Namespace) -> int:
         return int(exc.code or 0)
     _print("simulator stopped")
     return 0
+
+
+def _show_learning(sink: Callable[[str], None]) -> None:
+    """Learning brains' evaluations (``pyrevolve.learning``) become status lines, as Revolve's
+    C++ learners printed theirs to Gazebo's output."""
+
+    class _Lines(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            sink(self.format(record))
+
+    learning = logging.getLogger("pyrevolve.learning")
+    if not any(isinstance(h, _Lines) for h in learning.handlers):
+        learning.addHandler(_Lines())
+    learning.setLevel(logging.INFO)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -608,6 +608,12 @@ class World(ClosesOnExit):
         warnings.warn(str(event), InstabilityWarning, stacklevel=3)
         self._reset_models(culprits or list(self._records))
 
+    def reset_model(self, name: str) -> None:
+        """Put model ``name`` back where it was inserted, at rest; the others keep their state
+        (what a learning brain's ``reset_robot_position`` asks for between evaluations)."""
+        self.record(name)
+        self._reset_models([name])
+
     def _reset_models(self, names: list[str]) -> None:
         """Put the named models back at their inserted pose, at rest; others keep their state."""
         m, d = self.model, self.data

@@ -114,14 +114,11 @@ class Brain(abc.ABC):
 
 
 class UnsupportedBrain(Brain):
-    """A brain type this implementation has no controller for (``bo-cpg``, ``cppn-cpg``,
-    ``rlpower-splines``...). It is kept verbatim for saving; in the simulation the robot's
-    motors hold their position and a warning says so."""
+    """A brain type this implementation has no controller for (e.g. ``cpg-target``). It is
+    kept verbatim for saving; in the simulation the robot's motors hold their position and a
+    warning says so."""
 
     LEARNERS: ClassVar[dict[str, tuple[str, str]]] = {
-        "bo-cpg": ("bo", "cpg"),
-        "cppn-cpg": ("offline", "cppn-cpg"),
-        "rlpower-splines": ("rlpower", "spline"),
         "cpg-target": ("offline", "cpg-target"),
     }
 

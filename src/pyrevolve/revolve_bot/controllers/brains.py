@@ -20,7 +20,15 @@ from ..brain.base import RV, clean_value
 from ..cpg_topology import coupled_pairs, hinge_order
 from ..modules import RobotError
 
-__all__ = ["CPGBrain", "FixedOutputBrain", "NeuralNetworkBrain", "RuntimeBrain", "oscillator"]
+__all__ = [
+    "CPGBrain",
+    "FixedOutputBrain",
+    "NeuralNetworkBrain",
+    "RuntimeBrain",
+    "cpg_parameters",
+    "oscillator",
+    "servomotor_coordinates",
+]
 
 
 class RuntimeBrain(abc.ABC):
@@ -49,6 +57,31 @@ class FixedOutputBrain(RuntimeBrain):
 def _attr(el: etree._Element, name: str, default: object) -> object:
     value = el.get(name)
     return default if value is None else clean_value(value)
+
+
+def cpg_parameters(controller: etree._Element) -> dict[str, float | bool]:
+    """The CPG's parameters from an ``rv:controller`` element (`CPGBrain`'s keywords)."""
+    return {
+        "range_ub": float(_attr(controller, "range_ub", 1.0)),
+        "init_neuron_state": float(_attr(controller, "init_neuron_state", 0.707)),
+        "reset_neuron_random": bool(_attr(controller, "reset_neuron_random", False)),
+        "use_frame_of_reference": bool(_attr(controller, "use_frame_of_reference", False)),
+        "signal_factor_all": float(_attr(controller, "signal_factor_all", 1.0)),
+        "signal_factor_mid": float(_attr(controller, "signal_factor_mid", 2.5)),
+        "signal_factor_left_right": float(_attr(controller, "signal_factor_left_right", 2.5)),
+        "abs_output_bound": float(_attr(controller, "abs_output_bound", 1.0)),
+    }
+
+
+def servomotor_coordinates(config: etree._Element) -> list[tuple[int, int, int]]:
+    """The grid coordinates of the ``rv:servomotor`` elements, in motor order (z = 0 when
+    the SDF gives only x and y, as ours does)."""
+    cells = []
+    for el in config.iter(f"{RV}servomotor"):
+        values = [int(float(v)) for v in (el.get("coordinates") or "0;0").split(";") if v.strip()]
+        x, y, z = [*values, 0, 0, 0][:3]
+        cells.append((x, y, z))
+    return cells
 
 
 class CPGBrain(RuntimeBrain):
@@ -117,19 +150,12 @@ class CPGBrain(RuntimeBrain):
             weights = [float(v) for v in text.split(";") if v.strip()]
         except ValueError:
             raise RobotError(f"rv:controller weights {text!r} are not numbers") from None
-        return cls(
-            coordinates,
-            weights,
-            range_ub=float(_attr(controller, "range_ub", 1.0)),
-            init_neuron_state=float(_attr(controller, "init_neuron_state", 0.707)),
-            reset_neuron_random=bool(_attr(controller, "reset_neuron_random", False)),
-            use_frame_of_reference=bool(_attr(controller, "use_frame_of_reference", False)),
-            signal_factor_all=float(_attr(controller, "signal_factor_all", 1.0)),
-            signal_factor_mid=float(_attr(controller, "signal_factor_mid", 2.5)),
-            signal_factor_left_right=float(_attr(controller, "signal_factor_left_right", 2.5)),
-            abs_output_bound=float(_attr(controller, "abs_output_bound", 1.0)),
-            seed=seed,
-        )
+        return cls(coordinates, weights, **cpg_parameters(controller), seed=seed)
+
+    @staticmethod
+    def weight_count(coordinates: Sequence[tuple[int, int]]) -> int:
+        """Weights a CPG of hinges at ``coordinates`` needs: one per hinge and coupled pair."""
+        return len(coordinates) + len(coupled_pairs(coordinates))
 
     def reset(self) -> None:
         n = len(self.order)

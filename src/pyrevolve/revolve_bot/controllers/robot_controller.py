@@ -25,10 +25,21 @@ from lxml import etree
 
 from ...errors import RobotWarning, SimulationError
 from ..brain.base import RV
-from .brains import CPGBrain, FixedOutputBrain, NeuralNetworkBrain, RuntimeBrain, stable_seed
+from .bo_cpg import BayesianCPGBrain
+from .brains import (
+    CPGBrain,
+    FixedOutputBrain,
+    NeuralNetworkBrain,
+    RuntimeBrain,
+    servomotor_coordinates,
+    stable_seed,
+)
+from .learning import LearningBrain
+from .rlpower import RLPowerBrain
 
 if TYPE_CHECKING:
     from ...SDF import elements as E
+    from ...SDF.math import Pose
     from ...simulation.compiler import CompiledModel
     from ...simulation.world import World
 
@@ -124,6 +135,8 @@ class RobotController:
         self.motors = self._motors(record, config)
         self.sensors = self._sensors(record, config)
         self.brain = self._brain(config)
+        if isinstance(self.brain, LearningBrain):
+            self.brain.attach(self)
         self.start_time = world.time
         self.last_outputs = np.full(len(self.motors), 0.5)
         self._bind()
@@ -178,6 +191,19 @@ class RobotController:
         kind = controller.get("type", "none") if controller is not None else "none"
         n = len(self.motors)
         learning = learner is not None and learner.get("type", "offline") not in ("offline", "none")
+        if learning and kind == "cpg" and controller is not None and learner.get("type") == "bo":
+            # Revolve's BrainFactory: learner "bo" + controller "cpg" is the DifferentialCPG
+            # whose weights BO learns (bo-cpg), whatever weights the file gives
+            if controller.get("weights"):
+                warnings.warn(
+                    f"robot '{self.name}': learner 'bo' learns the CPG weights; the weights "
+                    f"in the robot file are not used",
+                    RobotWarning,
+                    stacklevel=3,
+                )
+            return BayesianCPGBrain.from_element(
+                controller, learner, self._coordinates(config), stable_seed(self.name), self.name
+            )
         if learning and kind == "cpg" and controller is not None and controller.get("weights"):
             warnings.warn(
                 f"robot '{self.name}': learner '{learner.get('type')}' is not run here; "
@@ -189,15 +215,24 @@ class RobotController:
             self._hold_warning(controller.get("brain", kind))
             return FixedOutputBrain(n)
         if kind == "cpg" and controller is not None and controller.get("weights"):
-            coordinates = []
-            for el in config.iter(f"{RV}servomotor"):
-                values = (el.get("coordinates") or "0;0").split(";")
-                coordinates.append((int(float(values[0])), int(float(values[1]))))
-            return CPGBrain.from_element(controller, coordinates, seed=stable_seed(self.name))
+            return CPGBrain.from_element(
+                controller, self._coordinates(config), seed=stable_seed(self.name)
+            )
+        if kind == "cppn-cpg" and controller is not None:
+            from .cppn_cpg import cppn_cpg_brain  # a CPGBrain with the CPPN's weights
+
+            return cppn_cpg_brain(
+                controller, config, seed=stable_seed(self.name), robot_id=self.name
+            )
         if kind == "ann" and controller is not None:
             return NeuralNetworkBrain.from_element(
                 controller, self._input_parts(), [m.part_id for m in self.motors]
             )
+        if kind == "spline" and learner is not None and learner.get("type") == "rlpower":
+            # Revolve's RobotController: learner "rlpower" + controller "spline" is RLPower
+            if not n:  # Revolve makes no brain for a robot without motors
+                return FixedOutputBrain(0)
+            return RLPowerBrain.from_element(learner, n, stable_seed(self.name))
         if kind == "fixed-angle" and controller is not None:
             return FixedOutputBrain(n, self._angle_output(float(controller.get("angle", "0"))))
         if kind == "none":
@@ -210,6 +245,11 @@ class RobotController:
             return FixedOutputBrain(n)
         self._hold_warning(kind)
         return FixedOutputBrain(n)
+
+    @staticmethod
+    def _coordinates(config: etree._Element) -> list[tuple[int, int]]:
+        """Each motor's grid coordinates (the CPG's topology)."""
+        return [(x, y) for x, y, _z in servomotor_coordinates(config)]
 
     def _hold_warning(self, kind: str) -> None:
         warnings.warn(
@@ -297,3 +337,10 @@ class RobotController:
 
     def detach(self) -> None:
         self._remove()
+
+    # --- what a learning brain sees of the robot (`learning.RobotBody`) -----------------------
+    def pose(self) -> Pose:
+        return self.world.model_pose(self.name)
+
+    def reset_pose(self) -> None:
+        self.world.reset_model(self.name)
