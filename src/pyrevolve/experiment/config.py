@@ -20,7 +20,7 @@ from .learning import LearningSettings
 
 __all__ = ["ExperimentConfig", "load_experiment"]
 
-GENOTYPES = ("direct_tree", "plasticoding")
+GENOTYPES = ("direct_tree", "plasticoding", "cppnwin")
 MANAGEMENT = ("steady_state", "generational")
 EVALUATORS = ("serial", "process", "dask")
 

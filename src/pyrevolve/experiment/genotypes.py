@@ -46,7 +46,7 @@ def genotype_operators(
     crossover_probability: float,
     mutation_probability: float,
 ) -> GenotypeOperators:
-    """The operators of genotype ``kind`` (``direct_tree`` or ``plasticoding``)."""
+    """The operators of genotype ``kind`` (``direct_tree``, ``plasticoding`` or ``cppnwin``)."""
     if kind == "direct_tree":
         from ..genotype import direct_tree as dt
 
@@ -73,4 +73,17 @@ def genotype_operators(
             pc.CrossoverConfig(crossover_probability),
             lambda text, i: pc.Plasticoding.from_text(text, i, conf),
         )
-    raise ExperimentError(f"genotype: unknown type {kind!r} (direct_tree, plasticoding)")
+    if kind == "cppnwin":
+        from ..genotype import cppnwin as cw
+
+        conf = _config(cw.CppnwinConfig, values, seed)
+        return GenotypeOperators(
+            conf,
+            cw.random_cppnwin,
+            cw.cppnwin_mutation,
+            cw.CppnwinMutationConfig(mutation_probability, conf),
+            cw.cppnwin_crossover,
+            cw.CppnwinCrossoverConfig(crossover_probability),
+            lambda text, i: cw.CppnwinGenotype.from_text(text, i, conf),
+        )
+    raise ExperimentError(f"genotype: unknown type {kind!r} (direct_tree, plasticoding, cppnwin)")
