@@ -1,4 +1,5 @@
-"""CMA-ES learning of CPG weights: the batched evaluation equals the one-at-a-time one."""
+"""CMA-ES and BO learning of CPG weights: the batched evaluation equals the one-at-a-time one;
+both learners make a still spider walk, reproducibly."""
 
 from __future__ import annotations
 
@@ -14,6 +15,7 @@ from pyrevolve.experiment.learning import (
     evaluate_weights_batch,
     learn_and_evaluate,
     learn_cpg_weights,
+    learn_cpg_weights_bo,
 )
 from pyrevolve.revolve_bot.modules import RobotError
 
@@ -72,6 +74,21 @@ def test_learning_makes_a_still_spider_walk_and_is_deterministic() -> None:
     again = learn_cpg_weights(STILL, SETTINGS, budget=40, popsize=8, seed=3, nthread=1)
     assert again.best_weights == first.best_weights
     assert again.history == first.history
+
+
+def test_bo_learning_makes_a_still_spider_walk_and_is_deterministic() -> None:
+    first = learn_cpg_weights_bo(STILL, SETTINGS, budget=12, init_samples=6, seed=4, nthread=2)
+    assert first.evaluations == 12  # the own weights, 6 LHS samples (one batch), 5 UCB steps
+    assert len(first.history) == 6  # after the batch, then after each step
+    assert first.initial_fitness == evaluate(STILL, SETTINGS).fitness < 1e-9
+    assert first.best_fitness is not None and first.best_fitness > 0.01
+    assert first.history == sorted(first.history)  # best so far never drops
+    # the UCB steps improve on the hypercube's best: measured 0.0124 -> 0.0158 on this seed
+    assert first.history[-1] > first.history[0]
+    (check,) = evaluate_weights_batch(STILL, SETTINGS, [first.best_weights])
+    assert check == first.best_fitness
+    again = learn_cpg_weights_bo(STILL, SETTINGS, budget=12, init_samples=6, seed=4, nthread=1)
+    assert again.best_weights == first.best_weights and again.history == first.history
 
 
 def test_learn_and_evaluate_scores_the_learned_weights() -> None:

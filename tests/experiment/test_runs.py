@@ -122,27 +122,33 @@ def test_killed_runs_resume_to_the_uninterrupted_result(tmp_path: Path) -> None:
     path.write_text(yaml.safe_dump(data))
     command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
     for stop_after in (3, 9, 16):  # individuals stored: in generation 0, 1 and 2
-        process = subprocess.Popen(
-            command,
-            cwd=ROOT,
-            stdout=subprocess.DEVNULL,
-            stderr=subprocess.DEVNULL,
-            start_new_session=True,
-        )
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and process.poll() is None:
-            db = killed / "experiment.sqlite"
-            if db.exists() and _count(db) >= stop_after:
-                break
-            time.sleep(0.005)
-        os.killpg(process.pid, signal.SIGKILL)  # the runner and its workers, at once
-        process.wait()
+        kill_when_stored(command, killed, stop_after)
         store = open_store(killed)
         assert not store.finished and len(store.individuals()) < 24  # really killed mid-run
         store.close()
     result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     assert contents(killed) == contents(reference)
+
+
+def kill_when_stored(command: list[str], output: Path, individuals: int) -> None:
+    """Run ``command`` and SIGKILL it (the runner and its workers, at once) as soon as its
+    database holds ``individuals`` individuals."""
+    process = subprocess.Popen(
+        command,
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and process.poll() is None:
+        db = output / "experiment.sqlite"
+        if db.exists() and _count(db) >= individuals:
+            break
+        time.sleep(0.005)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
 
 
 def _count(db: Path) -> int:
@@ -321,3 +327,44 @@ def test_a_resume_on_the_same_software_does_not_warn(tmp_path: Path) -> None:
     store = open_store(tmp_path)
     assert len(store.software_sessions()) == 2
     store.close()
+
+
+def cppnwin_bo(tmp: Path, evaluator: str, workers: int | None = None) -> dict:
+    """CPPNWIN bodies whose CPG brains BO learns before their fitness counts."""
+    data = experiment(tmp, evaluator=evaluator, workers=workers, generations=2, size=3)
+    data["seed"] = 6  # random CPPNWIN bodies often have fewer than two hinges: here 4 of 6 learn
+    data["genotype"] = "cppnwin"
+    data["genotype_config"] = {"max_parts": 8}
+    data["population"].update(crossover_probability=1.0, mutation_probability=1.0)
+    data["simulation"]["evaluation_time"] = 1.0
+    data["learning"] = {"type": "bo", "budget": 5, "init_samples": 2}
+    return data
+
+
+def test_cppnwin_with_bo_learning_is_the_same_under_every_evaluator_and_resumes(
+    tmp_path: Path,
+) -> None:
+    pytest.importorskip("dask.distributed")
+    reference = tmp_path / "serial"
+    run(cppnwin_bo(reference, "serial"))
+    rows = contents(reference)
+    store = open_store(reference)
+    learned = [i for i in store.individuals() if "learned over 5 evaluations" in i.message]
+    store.close()
+    assert len(learned) == 4, rows  # bodies with at least two CPG weights learn
+    run(cppnwin_bo(tmp_path / "process", "process", workers=2))
+    assert contents(tmp_path / "process") == rows
+    run(cppnwin_bo(tmp_path / "dask", "dask", workers=2))
+    assert contents(tmp_path / "dask") == rows
+    # SIGKILL mid-run, then resume
+    killed = tmp_path / "killed"
+    path = tmp_path / "killed.yaml"
+    path.write_text(yaml.safe_dump(cppnwin_bo(killed, "process", workers=2)))
+    command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
+    kill_when_stored(command, killed, 4)  # into generation 1
+    store = open_store(killed)
+    assert not store.finished and len(store.individuals()) < 6
+    store.close()
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert contents(killed) == rows

@@ -12,8 +12,9 @@ import yaml
 
 from pyrevolve.revolve_bot import RevolveBot
 from pyrevolve.revolve_bot.brain import Brain, BrainCPG, BrainCPGBO
-from pyrevolve.revolve_bot.controllers.bo_cpg import BayesianCPGBrain, latin_hypercube
-from pyrevolve.revolve_bot.controllers.learning import Evaluation, Evaluator
+from pyrevolve.revolve_bot.controllers.bayes_opt import BayesianOptimizer, latin_hypercube
+from pyrevolve.revolve_bot.controllers.bo_cpg import BayesianCPGBrain
+from pyrevolve.revolve_bot.controllers.learning import Evaluator
 from pyrevolve.revolve_bot.modules import RobotError
 from pyrevolve.SDF.math import Pose, Quaternion, Vector3
 from pyrevolve.simulation import World
@@ -100,16 +101,12 @@ def test_gait_fitness_is_revolves_last_step_speed() -> None:
 
 
 def test_gaussian_process_is_the_matern_posterior_around_the_data_mean() -> None:
-    brain = BayesianCPGBrain(
-        [(0, 1), (0, -1)], {}, n_init_samples=2, kernel_sigma_sq=0.3, kernel_l=0.7, seed=1
-    )
-    xs = [(0.2,) * brain.n_weights, (0.7,) * brain.n_weights]
+    optimizer = BayesianOptimizer(3, n_init_samples=2, sigma_sq=0.3, length=0.7, seed=1)
+    xs = [(0.2,) * 3, (0.7,) * 3]
     ys = [1.0, 3.0]
-    brain.history = [
-        Evaluation(i, i, y, max(ys[: i + 1]), x)
-        for i, (x, y) in enumerate(zip(xs, ys, strict=True))
-    ]
-    gp, mean = brain.gaussian_process()
+    for x, y in zip(xs, ys, strict=True):
+        optimizer.tell(x, y)
+    gp, mean = optimizer.gaussian_process()
     assert mean == 2.0
 
     def k(a: np.ndarray, b: np.ndarray) -> float:
@@ -118,7 +115,7 @@ def test_gaussian_process_is_the_matern_posterior_around_the_data_mean() -> None
 
     x = np.array(xs)
     gram = np.array([[k(a, b) for b in x] for a in x]) + 1e-8 * np.eye(2)
-    query = np.full(brain.n_weights, 0.4)
+    query = np.full(3, 0.4)
     kq = np.array([k(query, a) for a in x])
     mu = mean + kq @ np.linalg.solve(gram, np.array(ys) - mean)
     var = k(query, query) - kq @ np.linalg.solve(gram, kq)
@@ -146,20 +143,31 @@ def spider13_world(n_init: int, n_learning: int, rate: float, seed: int = 5) -> 
 
 
 def test_bo_beats_its_latin_hypercube_on_a_smooth_objective() -> None:
-    """The optimiser alone, on 1 − 4·|x − c|²/n over 10 CPG weights (values in Revolve's
+    """The optimiser alone, on 1 − 4·|x − c|²/n over 10 dimensions (values in Revolve's
     kernel's range): 15 UCB steps after 10 LHS samples get within a few % of the optimum."""
-    coordinates = [(0, 1), (0, -1), (1, 0), (-1, 0)]
     for seed in range(2):
-        brain = BayesianCPGBrain(coordinates, {}, n_init_samples=10, seed=seed)
-        target = np.random.default_rng(100 + seed).random(brain.n_weights)
-        for i in range(25):
-            x = tuple(brain.next_parameters())
-            y = float(1.0 - 4.0 * np.sum((np.asarray(x) - target) ** 2) / brain.n_weights)
-            if y > brain.best_fitness:
-                brain.best_fitness, brain.best_parameters = y, x
-            brain.history.append(Evaluation(i, float(i), y, brain.best_fitness, x))
-        initial = max(e.fitness for e in brain.history[:10])
-        assert initial < 0.85 < 0.95 < brain.best_fitness
+        optimizer = BayesianOptimizer(10, n_init_samples=10, seed=seed)
+        target = np.random.default_rng(100 + seed).random(10)
+        for _ in range(25):
+            x = optimizer.ask()
+            optimizer.tell(x, float(1.0 - 4.0 * np.sum((x - target) ** 2) / 10))
+        initial = max(optimizer.y[:10])
+        best = optimizer.best
+        assert best is not None
+        assert initial < 0.85 < 0.95 < best[1]
+
+
+def test_the_initial_samples_can_be_asked_at_once() -> None:
+    one, other = BayesianOptimizer(4, n_init_samples=6, seed=3), BayesianOptimizer(4, seed=3)
+    batch = one.ask_initial()
+    assert batch.shape == (6, 4)
+    one_by_one = BayesianOptimizer(4, n_init_samples=6, seed=3)
+    np.testing.assert_array_equal(batch, [one_by_one.ask() for _ in range(6)])
+    assert other.initial.shape == (50, 4)
+    for x in batch:
+        one.tell(x, float(x.sum()))
+    after = one.ask()  # no initial sample left: a UCB step inside the box
+    assert after.shape == (4,) and (after >= 0).all() and (after <= 1).all()
 
 
 def test_bo_learns_spider13_beyond_its_initial_samples(tmp_path: Path) -> None:
@@ -169,7 +177,7 @@ def test_bo_learns_spider13_beyond_its_initial_samples(tmp_path: Path) -> None:
     world.run_for((n_init + n_learning + 1) * rate)
     history = brain.history
     assert len(history) == n_init + n_learning
-    assert [e.parameters for e in history[:n_init]] == [tuple(s) for s in brain.initial]
+    assert [e.parameters for e in history[:n_init]] == [tuple(s) for s in brain.optimizer.initial]
     initial_best = max(e.fitness for e in history[:n_init])
     assert brain.best_fitness > initial_best  # BO found better weights than the hypercube
     assert brain.best_fitness == max(e.fitness for e in history)

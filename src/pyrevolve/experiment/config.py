@@ -202,10 +202,12 @@ def _validate(config: ExperimentConfig) -> None:
     except RevolveError as exc:
         raise ExperimentError(f"simulation.fitness: {exc}") from None
     learning = config.learning
-    if learning.type not in ("none", "cmaes"):
-        raise ExperimentError(f"learning.type: unknown {learning.type!r} (none, cmaes)")
+    if learning.type not in ("none", "cmaes", "bo"):
+        raise ExperimentError(f"learning.type: unknown {learning.type!r} (none, cmaes, bo)")
     if learning.budget < 1 or not learning.sigma > 0:
         raise ExperimentError("learning: budget must be at least 1 and sigma positive")
+    if learning.init_samples is not None and learning.init_samples < 1:
+        raise ExperimentError("learning.init_samples: must be at least 1")
     if not 0.0 <= p.mutation_probability <= 1.0:
         raise ExperimentError(
             f"population.mutation_probability: must be in [0, 1], got {p.mutation_probability}"

@@ -1,5 +1,5 @@
-"""CMA-ES "infancy" learning of a robot's CPG weights (the infancy of Revolve's triangle of
-life: a body's brain learns before its fitness counts).
+"""CMA-ES and Bayesian-optimisation "infancy" learning of a robot's CPG weights (the infancy
+of Revolve's triangle of life: a body's brain learns before its fitness counts).
 
 Every CMA generation is evaluated as `mujoco.batch.Batch`es of the robot's compiled model
 (the one `evaluate` forks), one per thread: a group's candidates step in lockstep, and at
@@ -47,7 +47,12 @@ if TYPE_CHECKING:
     from ..simulation.compiler import CompiledModel
     from ..simulation.world import World
 
-__all__ = ["LearningResult", "evaluate_weights_batch", "learn_cpg_weights"]
+__all__ = [
+    "LearningResult",
+    "evaluate_weights_batch",
+    "learn_cpg_weights",
+    "learn_cpg_weights_bo",
+]
 
 _DIVERGENCE = [
     int(mujoco.mjtWarning.mjWARN_BADQPOS),
@@ -364,21 +369,90 @@ def learn_cpg_weights(
     )
 
 
+def learn_cpg_weights_bo(
+    robot_yaml: str,
+    settings: SimulationSettings,
+    *,
+    budget: int = 50,
+    init_samples: int | None = None,
+    seed: int = 0,
+    batch: bool = True,
+    nthread: int | None = None,
+) -> LearningResult:
+    """Bayesian optimisation of the robot's CPG weights (`BayesianOptimizer` with the kernel
+    and UCB settings of Revolve's bo-cpg experiments), maximising ``settings.fitness``.
+
+    ``budget`` counts every simulation, the robot's own weights included. The initial
+    samples (``init_samples``, default a fifth of the budget) and the own weights run as one
+    batch; the UCB steps then run one at a time, each depending on all before it. A failed
+    simulation is told to the GP as the worst value seen, so it is not proposed again.
+    """
+    from ..revolve_bot.brain.bo_cpg import BO_DEFAULTS
+    from ..revolve_bot.controllers.bayes_opt import BayesianOptimizer
+
+    start = time.perf_counter()
+    setup = _Setup(robot_yaml, settings)
+    x0 = list(setup.initial_weights)
+    n_init = max(1, min(budget - 1, init_samples if init_samples else budget // 5))
+    optimizer = BayesianOptimizer(
+        len(x0),
+        n_init_samples=n_init,
+        noise=BO_DEFAULTS["kernel_noise"],
+        sigma_sq=BO_DEFAULTS["kernel_sigma_sq"],
+        length=BO_DEFAULTS["kernel_l"],
+        alpha=BO_DEFAULTS["acqui_ucb_alpha"],
+        seed=seed,
+    )
+    first = [x0, *optimizer.ask_initial().tolist()][:budget]
+    values = setup.evaluate(first, batch=batch, nthread=nthread)
+    initial = values[0]
+    tried: list[tuple[list[float], float | None]] = list(zip(first, values, strict=True))
+    history: list[float | None] = []
+
+    def best() -> tuple[list[float], float | None]:
+        scored = [(w, v) for w, v in tried if v is not None]
+        return max(scored, key=lambda item: item[1]) if scored else (x0, None)  # type: ignore[arg-type,return-value]
+
+    def tell(weights: list[float], value: float | None) -> None:
+        finite = [v for _w, v in tried if v is not None]
+        optimizer.tell(weights, value if value is not None else min(finite, default=0.0))
+
+    for weights, value in tried:
+        tell(weights, value)
+    history.append(best()[1])
+    while len(tried) < budget:
+        weights = optimizer.ask().tolist()
+        (value,) = setup.evaluate([weights], batch=batch, nthread=nthread)
+        tried.append((weights, value))
+        tell(weights, value)
+        history.append(best()[1])
+    best_weights, best_fitness = best()
+    return LearningResult(
+        [float(w) for w in best_weights],
+        best_fitness,
+        len(tried),
+        history,
+        time.perf_counter() - start,
+        initial_fitness=initial,
+    )
+
+
 @dataclass(frozen=True)
 class LearningSettings:
     """Per-individual learning before its fitness is recorded (Revolve's "infancy")."""
 
-    type: str = "none"  # none | cmaes
+    type: str = "none"  # none | cmaes | bo
     budget: int = 50  # evaluations per individual
-    sigma: float = 0.5
-    popsize: int | None = None
+    sigma: float = 0.5  # cmaes: initial step size
+    popsize: int | None = None  # cmaes
+    init_samples: int | None = None  # bo: Latin-hypercube samples (default budget // 5)
     nthread: int | None = 1  # threads of one batch (the evaluator already runs one per core)
 
 
 def learn_and_evaluate(
     robot_yaml: str, settings: SimulationSettings, learning: LearningSettings
 ) -> Evaluation:
-    """CMA-ES on the robot's CPG weights, then the evaluation of the best weights; the
+    """CMA-ES or BO on the robot's CPG weights, then the evaluation of the best weights; the
     robot with the learned weights is returned in ``Evaluation.phenotype`` (the genotype is not
     changed: what is inherited is the body and the original weights)."""
     from ..revolve_bot import RevolveBot
@@ -392,15 +466,26 @@ def learn_and_evaluate(
         or len(robot.brain.weights) < 2
     ):
         return evaluate(robot_yaml, settings)
-    result = learn_cpg_weights(
-        robot_yaml,
-        settings,
-        budget=learning.budget,
-        sigma=learning.sigma,
-        popsize=learning.popsize,
-        seed=_stable_seed(settings.seed, "learning", str(robot.id)),
-        nthread=learning.nthread,
-    )
+    seed = _stable_seed(settings.seed, "learning", str(robot.id))
+    if learning.type == "bo":
+        result = learn_cpg_weights_bo(
+            robot_yaml,
+            settings,
+            budget=learning.budget,
+            init_samples=learning.init_samples,
+            seed=seed,
+            nthread=learning.nthread,
+        )
+    else:
+        result = learn_cpg_weights(
+            robot_yaml,
+            settings,
+            budget=learning.budget,
+            sigma=learning.sigma,
+            popsize=learning.popsize,
+            seed=seed,
+            nthread=learning.nthread,
+        )
     robot.brain.weights = list(result.best_weights)
     learned = robot.to_yaml()
     evaluation = evaluate(learned, settings)

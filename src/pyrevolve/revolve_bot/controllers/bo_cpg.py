@@ -4,20 +4,11 @@ the Limbo library).
 
 As Revolve does it: each weight vector in [0, 1]ⁿ (n = hinges + coupled pairs; weight w maps
 to w·2·range_ub − range_ub) drives the CPG for ``evaluation_rate`` seconds and is scored by
-Revolve's directed-locomotion `Evaluator`. The first ``n_init_samples`` vectors are a Latin
-hypercube (``LHS``: one sample per 1/n-wide stratum of every weight, strata shuffled per
-weight) or uniform (``RS``); after that each vector maximises UCB, μ(x) + α·σ(x), of a
-Gaussian process fitted to every vector tried so far: a Matérn-5/2 kernel with
-``kernel_sigma_sq`` and ``kernel_l``, ``kernel_noise`` on its diagonal, and the mean of the
-observations as its prior mean (Limbo's ``mean::Data``). After ``n_learning_iterations`` the
-best vector stays. The neuron state is reset whenever the weights change.
-
-The GP is scikit-learn's `GaussianProcessRegressor` with the hyperparameters fixed (Limbo's
-GP does not fit them; ``kernel_optimize_noise`` fits only the noise, by maximum likelihood).
-The acquisition is maximised over the box by L-BFGS-B from the best of 1000 seeded random
-points and the best vector so far (Limbo used NLopt's DIRECT), so runs are reproducible.
-Revolve always used UCB whatever ``acquisition_function`` said (its EI and GP-UCB branches
-were commented out); so does this.
+Revolve's directed-locomotion `Evaluator`; `BayesianOptimizer` (initial Latin-hypercube or
+uniform samples, then UCB on a Matérn-5/2 GP) proposes the next vector. After
+``n_learning_iterations`` the best vector stays. The neuron state is reset whenever the
+weights change. Revolve always used UCB whatever ``acquisition_function`` said (its EI and
+GP-UCB branches were commented out); so does this.
 """
 
 from __future__ import annotations
@@ -33,21 +24,11 @@ from ...errors import RobotWarning
 from ..brain.base import clean_value
 from ..brain.cpg import BrainCPG
 from ..modules import RobotError
+from .bayes_opt import BayesianOptimizer
 from .brains import CPGBrain, cpg_parameters
 from .learning import Evaluator, LearningBrain
 
-__all__ = ["BayesianCPGBrain", "latin_hypercube"]
-
-RANDOM_CANDIDATES = 1000  # points the acquisition is evaluated at before local refinement
-REFINED_STARTS = 3  # of which the best are refined by L-BFGS-B
-REFINE_ITERATIONS = 30
-
-
-def latin_hypercube(rng: np.random.Generator, n_samples: int, dimensions: int) -> np.ndarray:
-    """Revolve's LHS: sample i of weight j lies in stratum perm_j[i] of width 1/n_samples."""
-    width = 1.0 / n_samples
-    strata = np.stack([rng.permutation(n_samples) for _ in range(dimensions)], axis=1)
-    return strata * width + rng.random((n_samples, dimensions)) * width
+__all__ = ["BayesianCPGBrain"]
 
 
 class BayesianCPGBrain(LearningBrain):
@@ -79,21 +60,23 @@ class BayesianCPGBrain(LearningBrain):
         self.coordinates = list(coordinates)
         self.cpg_options = dict(cpg)
         self.n_weights = CPGBrain.weight_count(self.coordinates)
-        self.rng = np.random.default_rng(seed)
-        if init_method == "LHS":
-            self.initial = latin_hypercube(self.rng, n_init_samples, self.n_weights)
-        elif init_method == "RS":
-            self.initial = self.rng.random((n_init_samples, self.n_weights))
-        else:
-            raise RobotError(f"init_method must be LHS or RS, got {init_method!r}")
-        self.kernel_noise = kernel_noise
-        self.optimize_noise = kernel_optimize_noise
-        self.sigma_sq = kernel_sigma_sq
-        self.length = kernel_l
-        self.alpha = acqui_ucb_alpha
+        try:
+            self.optimizer = BayesianOptimizer(
+                self.n_weights,
+                n_init_samples=n_init_samples,
+                init_method=init_method,
+                noise=kernel_noise,
+                optimize_noise=kernel_optimize_noise,
+                sigma_sq=kernel_sigma_sq,
+                length=kernel_l,
+                alpha=acqui_ucb_alpha,
+                seed=seed,
+            )
+        except ValueError as exc:
+            raise RobotError(f"bo-cpg learner: {exc}") from None
         self.reset_robot = reset_robot_position
         self.output = Path(output_directory) if output_directory else None
-        self.apply_parameters(self.initial[0])  # replaced on the first update
+        self.apply_parameters(self.optimizer.initial[0])  # replaced on the first update
 
     @classmethod
     def from_element(
@@ -135,10 +118,7 @@ class BayesianCPGBrain(LearningBrain):
 
     # --- the learning loop (LearningBrain) ---------------------------------------------------
     def next_parameters(self) -> Sequence[float]:
-        done = len(self.history)
-        if done < len(self.initial):
-            return self.initial[done].tolist()
-        return self._maximise_ucb().tolist()
+        return self.optimizer.ask().tolist()
 
     def apply_parameters(self, parameters: Sequence[float]) -> None:
         self.cpg = CPGBrain(self.coordinates, list(parameters), **self.cpg_options)  # type: ignore[arg-type]
@@ -148,9 +128,10 @@ class BayesianCPGBrain(LearningBrain):
 
     def _record(self, time: float) -> None:
         super()._record(time)
+        last = self.history[-1]
+        self.optimizer.tell(last.parameters, last.fitness)
         if self.output is not None:  # Revolve's fitnesses.txt and samples.txt
             self.output.mkdir(parents=True, exist_ok=True)
-            last = self.history[-1]
             with (self.output / "fitnesses.txt").open("a") as f:
                 f.write(f"{last.fitness!r}\n")
             with (self.output / "samples.txt").open("a") as f:
@@ -162,50 +143,3 @@ class BayesianCPGBrain(LearningBrain):
         if self.best_parameters is None:
             raise RobotError("no evaluation has finished yet: there is no best brain")
         return BrainCPG(dict(self.cpg_options), list(self.best_parameters))
-
-    # --- Bayesian optimisation -----------------------------------------------------------------
-    def gaussian_process(self) -> tuple[object, float]:
-        """The GP fitted to every evaluation so far, and the prior mean it was fitted around."""
-        from sklearn.gaussian_process import GaussianProcessRegressor
-        from sklearn.gaussian_process.kernels import ConstantKernel, Matern, WhiteKernel
-
-        x = np.array([e.parameters for e in self.history])
-        y = np.array([e.fitness for e in self.history])
-        mean = float(y.mean())
-        kernel = ConstantKernel(self.sigma_sq, "fixed") * Matern(self.length, "fixed", nu=2.5)
-        if self.optimize_noise:
-            kernel = kernel + WhiteKernel(max(self.kernel_noise, 1e-10), (1e-10, 1.0))
-            gp = GaussianProcessRegressor(kernel, alpha=1e-10, normalize_y=False)
-        else:
-            gp = GaussianProcessRegressor(
-                kernel, alpha=max(self.kernel_noise, 1e-12), optimizer=None, normalize_y=False
-            )
-        gp.fit(x, y - mean)
-        return gp, mean
-
-    def _maximise_ucb(self) -> np.ndarray:
-        from scipy.optimize import minimize
-
-        gp, _mean = self.gaussian_process()
-
-        def negative_ucb(points: np.ndarray) -> np.ndarray:
-            mu, sigma = gp.predict(np.atleast_2d(points), return_std=True)  # type: ignore[attr-defined]
-            return -(mu + self.alpha * sigma)
-
-        candidates = self.rng.random((RANDOM_CANDIDATES, self.n_weights))
-        if self.best_parameters is not None:
-            candidates = np.vstack([candidates, self.best_parameters])
-        scores = negative_ucb(candidates)
-        best_x, best_score = candidates[np.argmin(scores)], float(scores.min())
-        bounds = [(0.0, 1.0)] * self.n_weights
-        for start in candidates[np.argsort(scores)[:REFINED_STARTS]]:
-            result = minimize(
-                lambda p: float(negative_ucb(p)[0]),
-                start,
-                method="L-BFGS-B",
-                bounds=bounds,
-                options={"maxiter": REFINE_ITERATIONS},
-            )
-            if result.fun < best_score:
-                best_x, best_score = np.clip(result.x, 0.0, 1.0), float(result.fun)
-        return best_x
