@@ -203,3 +203,26 @@ def test_bo_is_reproducible_on_a_seed() -> None:
     _robot, world, brain = spider13_world(2, 2, 1.0, seed=10)
     world.run_for(4.5)
     assert [(e.fitness, e.parameters) for e in brain.history] != runs[0]
+
+
+def test_reset_robot_position_puts_the_robot_back_between_evaluations() -> None:
+    data = yaml.safe_load(SPIDER13.read_text())
+    data["id"] = "spider13"
+    data["brain"] = {
+        "type": "bo-cpg",
+        "learner": {"n_init_samples": 3, "evaluation_rate": 2.0},
+        "meta": {"reset_robot_position": True},
+    }
+    robot = RevolveBot()
+    robot.load_yaml(yaml.safe_dump(data))
+    world = World()
+    world.insert_model(robot.to_sdf_model(Vector3(0, 0, 0.05)))
+    start = world.model_pose("spider13").position
+    world.run_for(2.0)  # ticks at 8 Hz from t = 0.125: the first period ends at t = 2.25
+    moved = world.model_pose("spider13").position
+    assert math.dist(tuple(moved), tuple(start)) > 1e-3
+    world.run_for(0.27)  # the period ended: scored, and the robot is back (0.02 s ago)
+    (plugin,) = world.plugins("spider13")
+    assert len(plugin.brain.history) == 1
+    back = world.model_pose("spider13").position
+    assert math.dist(tuple(back), tuple(start)) < 0.2 * math.dist(tuple(moved), tuple(start))
