@@ -62,10 +62,11 @@ def test_learning_makes_a_still_spider_walk_and_is_deterministic() -> None:
     assert len(first.history) == 5
     assert first.best_fitness is not None and first.initial_fitness is not None
     # measured: it starts still (2.8e-18), the first generation's best is 0.0197 and the
-    # last 0.0215 (≈ 0.10 m in the 4.8 s window). A learner that does not apply, rank or
-    # follow its candidates stays near 0 or at the first generation's best.
+    # last 0.0215 (≈ 0.10 m in the 4.8 s window) on MuJoCo 4.1; 0.0145 on 4.0.1, the lowest
+    # version pyproject allows. A learner that does not apply, rank or follow its candidates
+    # stays near 0 or at the first generation's best.
     assert first.initial_fitness < 1e-9
-    assert first.best_fitness > 0.015
+    assert first.best_fitness > 0.01
     assert first.history[-1] > 1.05 * first.history[0]  # later generations do better
     assert first.history == sorted(first.history)  # best so far never drops
     assert all(0.0 <= w <= 1.0 for w in first.best_weights)
