@@ -16,23 +16,54 @@ on other versions warns (`ReproducibilityWarning`).
 
 ``revolve evolve`` does not use this (it resumes from its database, one committed row per
 individual); this is the compatibility path for Revolve manager scripts.
+
+The experiment name and run are plain names (they are folder names): anything else, such as
+``../elsewhere``, is a `RevolveError`. Files are written whole or not at all. Run by the
+launcher (``./revolve.py --manager``), a Ctrl-C stops the manager and the launcher calls
+`interrupt_experiments`: each live experiment is recorded as interrupted (``status.txt``) and
+one line says how to resume it; when the manager's ``run()`` returns, `finish_experiments`
+records them as finished.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
+import weakref
 from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
 from .errors import RevolveError
 from .evolution.individual import Individual
-from .experiment.revolve_layout import RevolveLayout
+from .experiment.names import check_plain_name
+from .experiment.revolve_layout import RevolveLayout, render_pictures
 from .genotype.random_streams import call_with_rng, rng_for
 from .software import KEYS, software_versions, warn_on_resume
 
-__all__ = ["ExperimentManagement"]
+__all__ = ["ExperimentManagement", "finish_experiments", "interrupt_experiments"]
+
+_LIVE: weakref.WeakSet[ExperimentManagement] = weakref.WeakSet()  # started or resumed
+
+
+def interrupt_experiments(command: str = "") -> list[str]:
+    """After Ctrl-C: record every experiment started or resumed in this process as
+    interrupted; one line for each, saying how to resume it (``command``: the command line
+    that ran it)."""
+    lines = []
+    for management in list(_LIVE):
+        lines.append(management.mark_interrupted(command))
+    _LIVE.clear()
+    return lines
+
+
+def finish_experiments() -> None:
+    """After the manager's ``run()`` returned: record its experiments as finished."""
+    for management in list(_LIVE):
+        with contextlib.suppress(OSError):
+            management.layout.write_status("finished")
+    _LIVE.clear()
 
 
 def _as_dict(measures: Any) -> dict[str, Any] | None:
@@ -64,9 +95,12 @@ class ExperimentManagement:
         manager = getattr(settings, "manager", None) or ""
         name = getattr(settings, "experiment_name", None) or "default_experiment"
         run = str(getattr(settings, "run", "1"))
+        check_plain_name(name, "--experiment-name")  # data/NAME/RUN stays inside data/
+        check_plain_name(run, "--run")
         self._experiment_folder = Path(os.path.dirname(manager)) / "data" / name / run
         self.layout = RevolveLayout(self._experiment_folder)
         self._fitness_cache: tuple[tuple[int, int] | None, dict[int, float | None]] | None = None
+        self.last_generation: int | None = None  # the last complete snapshot
 
     @property
     def experiment_folder(self) -> Path:
@@ -86,6 +120,7 @@ class ExperimentManagement:
             shutil.rmtree(self._experiment_folder)
         self.layout.create()
         self.layout.append_software(0, software_versions())
+        self._started()
 
     def experiment_is_new(self) -> bool:
         """True when there is nothing to resume (no folder, or no fitness recorded yet)."""
@@ -119,8 +154,7 @@ class ExperimentManagement:
         folder = self._experiment_folder / dirpath
         folder.mkdir(parents=True, exist_ok=True)
         body, brain = self.layout.picture_names(individual.id)
-        individual.phenotype.render_body(folder / body)
-        individual.phenotype.render_brain(folder / brain)
+        render_pictures(individual.phenotype, folder / body, folder / brain)
 
     def export_failed_eval_robot(self, individual: Individual) -> None:
         self.layout.write_failed(
@@ -138,6 +172,7 @@ class ExperimentManagement:
         folder.mkdir(parents=True)
         for individual in individuals:
             self.layout.write_pictures(gen_num, individual.id, individual.phenotype)
+        self.last_generation = gen_num
 
     # --- resuming ------------------------------------------------------------------------------
     def update_recovery_state(self, generation: int, next_id: int) -> None:
@@ -187,6 +222,27 @@ class ExperimentManagement:
         recorded = {k: v for k, v in sessions[-1].items() if k in KEYS} if sessions else None
         warn_on_resume(f"experiment {self._experiment_folder}", recorded, current)
         self.layout.append_software(from_generation, current)
+        self.last_generation = from_generation - 1 if from_generation > 0 else None
+        self._started()
+
+    # --- Ctrl-C --------------------------------------------------------------------------------
+    def _started(self) -> None:
+        self.layout.write_status("running")
+        _LIVE.add(self)
+
+    def mark_interrupted(self, command: str = "") -> str:
+        """Record that the run was stopped by Ctrl-C (status.txt: interrupted); the line that
+        says where it stopped and how to resume."""
+        _LIVE.discard(self)
+        with contextlib.suppress(OSError):  # a full disk: the line still comes; resume works
+            self.layout.write_status("interrupted")
+        where = (
+            "before its first complete generation"
+            if self.last_generation is None
+            else f"after generation {self.last_generation}"
+        )
+        how = f"`{command}` resumes it" if command else "running it again resumes it"
+        return f"interrupted: experiment {self._experiment_folder} stopped {where}; {how}"
 
     def _fitness(self) -> dict[int, float | None]:
         """fitness.csv, read again only when it changed (a recovery loads many individuals)."""

@@ -11,8 +11,10 @@ As in Revolve, the options are those of `pyrevolve.parser` and, checked in this 
 
 ``STARTING`` and ``FINISHED`` are printed around the run. Ctrl-C prints "Got CtrlC, shutting
 down.", a connection reset "Got disconnect / connection reset - shutting down."; both exit 0
-once every simulator the run started is stopped. A manager that raises exits 1 with the
-traceback; a missing manager file or a bad option exits 2.
+once every simulator the run started is stopped, except that a Ctrl-C that stops an experiment
+an `ExperimentManagement` started or resumed records it as interrupted (``status.txt``;
+finished when the manager returns), prints one line saying how to resume it and exits 130. A
+manager that raises exits 1 with the traceback; a missing manager file or a bad option exits 2.
 """
 
 from __future__ import annotations
@@ -24,6 +26,7 @@ import importlib.util
 import inspect
 import itertools
 import os
+import shlex
 import sys
 import traceback
 from collections.abc import Iterator, Sequence
@@ -40,6 +43,7 @@ __all__ = ["LauncherError", "load_manager", "main"]
 EXIT_OK = 0
 EXIT_FAILED = 1
 EXIT_USAGE = 2
+EXIT_INTERRUPTED = 130
 
 _CTRL_C = "Got CtrlC, shutting down."
 _RESET = "Got disconnect / connection reset - shutting down."
@@ -68,9 +72,19 @@ def main(argv: Sequence[str] | None = None, prog: str | None = None) -> int:
         os.environ.setdefault(ADDRESS_VARIABLE, f"127.0.0.1:{settings.port_start}")
         try:
             code = asyncio.run(_run(settings))
+            if code == EXIT_OK and "pyrevolve.experiment_management" in sys.modules:
+                sys.modules["pyrevolve.experiment_management"].finish_experiments()
         except KeyboardInterrupt:
             print(_CTRL_C, flush=True)
             code = EXIT_OK
+            if "pyrevolve.experiment_management" in sys.modules:  # the manager used it
+                program = prog.split() if prog else [sys.argv[0]]
+                command = shlex.join([*program, *args])
+                for line in sys.modules["pyrevolve.experiment_management"].interrupt_experiments(
+                    command
+                ):
+                    print(line, file=sys.stderr, flush=True)
+                    code = EXIT_INTERRUPTED
         except ConnectionResetError:
             print(_RESET, flush=True)
             code = EXIT_OK

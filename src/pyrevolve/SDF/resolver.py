@@ -27,10 +27,32 @@ def _version_tuple(text: str) -> tuple[int, int]:
     return int(major), int(minor or 0)
 
 
+def _check_model_name(name: str, uri: str) -> None:
+    if (
+        not name
+        or name in (".", "..")
+        or any(c in name for c in ("/", "\\", "\0"))
+        or os.path.isabs(name)
+    ):
+        raise SDFError(
+            f"{uri}: invalid model name {name!r} (a model name is one folder name, "
+            f"without '/', '..' or an absolute path)"
+        )
+
+
 class ModelPath:
     """An ordered list of folders searched for ``model://NAME``."""
 
-    def __init__(self, paths: Iterable[str | os.PathLike[str]] = (), *, use_env: bool = True):
+    def __init__(
+        self,
+        paths: Iterable[str | os.PathLike[str]] = (),
+        *,
+        use_env: bool = True,
+        confined: bool = False,
+    ):
+        #: when true, `resolve` refuses any path outside the folders of the search path
+        #: (what the simulator server uses for the files its clients name)
+        self.confined = confined
         entries: list[Path] = [Path(p) for p in paths]
         if use_env:
             for var in _ENV_VARS:
@@ -44,12 +66,39 @@ class ModelPath:
 
     def extended(self, paths: Iterable[str | os.PathLike[str]]) -> ModelPath:
         """A new search path with ``paths`` searched first."""
-        out = ModelPath(use_env=False)
+        out = ModelPath(use_env=False, confined=self.confined)
         out.paths = ModelPath([*paths, *self.paths], use_env=False).paths
         return out
 
+    def confine(self) -> ModelPath:
+        """The same search path, resolving only to files inside its folders."""
+        out = ModelPath(use_env=False, confined=True)
+        out.paths = self.paths
+        return out
+
+    def contains(self, path: str | os.PathLike[str]) -> bool:
+        """Whether ``path`` (symbolic links followed) lies inside a folder of the path."""
+        real = os.path.realpath(path)
+        for base in self.paths:
+            root = os.path.realpath(base)
+            if real == root or real.startswith(root.rstrip(os.sep) + os.sep):
+                return True
+        return False
+
+    def _confined(self, uri: str, path: Path) -> Path:
+        if self.confined and not self.contains(path):
+            roots = ", ".join(str(p) for p in self.paths) or "(empty)"
+            raise SDFError(
+                f"{uri}: {path} is outside the model path ({roots}); only files on the "
+                f"model path may be used here"
+            )
+        return path
+
     def find_model(self, name: str) -> Path:
-        """The folder of model ``name``; the error lists every folder searched."""
+        """The folder of model ``name``; the error lists every folder searched. A name is one
+        folder name: one with ``/``, ``..`` or an absolute path is refused (a ``model://`` URI
+        never leaves the model path)."""
+        _check_model_name(name, f"model://{name}")
         for base in self.paths:
             candidate = base / name
             if candidate.is_dir():
@@ -64,22 +113,27 @@ class ModelPath:
         """A ``model://``, ``file://``, absolute or relative URI as a local path (may not exist)."""
         if uri.startswith("model://"):
             name, _, rest = uri[len("model://") :].partition("/")
+            _check_model_name(name, uri)
+            inner = os.path.normpath(rest) if rest else ""
+            if os.path.isabs(rest) or inner == ".." or inner.startswith(".." + os.sep):
+                raise SDFError(f"{uri}: the path after model://{name} leaves the model's folder")
             folder = self.find_model(name)
-            return folder / rest if rest else folder
+            return self._confined(uri, folder / rest if rest else folder)
+        original = uri
         if uri.startswith("file://"):
             uri = uri[len("file://") :]
         path = Path(uri).expanduser()
         if path.is_absolute():
-            return path
+            return self._confined(original, path)
         local = base_dir / path if base_dir is not None else path
         if local.exists() or uri.startswith(("./", "../")):
-            return local
+            return self._confined(original, local)
         # A bare name (<uri>box</uri>): libsdformat's findFile and Gazebo also look on the
         # model path, after the including file's folder.
         for base in self.paths:
             if (base / path).exists():
-                return base / path
-        return local
+                return self._confined(original, base / path)
+        return self._confined(original, local)
 
 
 def best_model_file(folder: Path) -> Path:

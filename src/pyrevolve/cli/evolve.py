@@ -3,17 +3,23 @@
 from __future__ import annotations
 
 import argparse
+import shlex
 import sys
 from typing import Any
+
+from ._common import EXIT_INTERRUPTED
 
 __all__ = ["add_parser", "run"]
 
 EPILOG = """\
-Killing a run (Ctrl-C or SIGKILL) and giving the same command again continues it exactly:
+Ctrl-C stops a run within moments (a second Ctrl-C at once) and says how to resume it.
+Stopping a run (Ctrl-C or SIGKILL) and giving the same command again continues it exactly:
 what was evaluated is read back from the database, and the finished experiment equals an
-uninterrupted run with the same seed. A finished experiment says so and exits.
+uninterrupted run with the same seed. A finished experiment says so and exits. One run at a
+time holds an experiment: a second is refused, naming the host and PID of the first.
 
-exit status: 0 finished (or already finished), 2 bad experiment file"""
+exit status: 0 finished (or already finished), 2 bad experiment file, experiment held by
+another run, or a file or database that cannot be written (e.g. a full disk), 130 Ctrl-C"""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -48,9 +54,17 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 def run(args: argparse.Namespace) -> int:
     from ..experiment.config import load_experiment
-    from ..experiment.runner import ExperimentRun
+    from ..experiment.interrupts import exit_at_once_on_sigint
+    from ..experiment.runner import ExperimentRun, RunInterrupted
 
     config = load_experiment(args.experiment)
+    # first the run lock and the database: a run refused prints only why
+    run = ExperimentRun(
+        config,
+        report=lambda line: print(line, flush=True),
+        progress=not args.quiet and sys.stderr.isatty(),
+        resume_hint=f"`revolve evolve {shlex.quote(str(args.experiment))}` resumes it",
+    )
     print(
         f"experiment '{config.name}': population {config.population.size}, offspring "
         f"{config.offspring_size}, {config.population.generations} generations, "
@@ -58,12 +72,14 @@ def run(args: argparse.Namespace) -> int:
         f"output {config.output_dir}",
         flush=True,
     )
-    run = ExperimentRun(
-        config,
-        report=lambda line: print(line, flush=True),
-        progress=not args.quiet and sys.stderr.isatty(),
-    )
-    ran = run.run()
+    try:
+        ran = run.run()
+    except RunInterrupted as exc:
+        exit_at_once_on_sigint()  # a second Ctrl-C while the process ends: no traceback
+        print(str(exc), file=sys.stderr, flush=True)
+        return EXIT_INTERRUPTED
+    finally:
+        run.store.close()
     if ran and not args.no_report:
         _report(str(config.output_dir), None, not args.no_video)
     return 0

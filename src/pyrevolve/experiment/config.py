@@ -47,6 +47,7 @@ class EvaluatorSection:
     timeout: float = 600.0  # wall-clock seconds per evaluation before a worker is replaced
     max_attempts: int = 3
     address: str | None = None  # dask: a scheduler address; none starts a local cluster
+    cluster_wait: float = 180.0  # dask: seconds to wait for a lost scheduler or workers
 
 
 @dataclass(frozen=True)
@@ -136,7 +137,9 @@ def _typed(value: Any, annotation: Any, where: str) -> Any:
 
 def _validate(config: ExperimentConfig) -> None:
     from ..evolution import fitness
+    from .names import check_plain_name
 
+    check_plain_name(config.name, "name", ExperimentError)  # output/NAME stays in output/
     p, s, e = config.population, config.simulation, config.evaluator
     checks = [
         (
@@ -193,6 +196,10 @@ def _validate(config: ExperimentConfig) -> None:
         ),
         (e.timeout > 0, f"evaluator.timeout: must be positive, got {e.timeout}"),
         (e.max_attempts >= 1, f"evaluator.max_attempts: must be at least 1, got {e.max_attempts}"),
+        (
+            e.cluster_wait > 0,
+            f"evaluator.cluster_wait: must be positive, got {e.cluster_wait}",
+        ),
     ]
     for ok, message in checks:
         if not ok:

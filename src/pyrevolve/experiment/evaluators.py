@@ -7,6 +7,11 @@ per-evaluation wall-clock timeout is killed and replaced, and the job is retried
 ``max_attempts`` failed attempts the job's evaluation is ``status="failed"``. Because an
 evaluation is a pure function of its inputs, the results do not depend on the evaluator or
 the number of workers.
+
+Failures of the evaluation machinery are not failures of the individual: when the workers
+cannot run at all (a process pool whose workers never start, a Dask cluster that is gone),
+`evaluate_many` raises `ClusterUnavailable` instead of returning failed evaluations, so
+nothing is stored for the individuals it did not evaluate and a rerun evaluates them.
 """
 
 from __future__ import annotations
@@ -15,17 +20,32 @@ import abc
 import contextlib
 import multiprocessing
 import os
+import signal
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
+from ..errors import RevolveError
 from .evaluation import Evaluation, SimulationSettings, evaluate
 
-__all__ = ["Evaluator", "ProcessEvaluator", "SerialEvaluator", "make_evaluator"]
+__all__ = [
+    "ClusterUnavailable",
+    "Evaluator",
+    "ProcessEvaluator",
+    "SerialEvaluator",
+    "make_evaluator",
+]
 
 EvaluateFunction = Callable[[str, SimulationSettings], Evaluation]
+
+
+class ClusterUnavailable(RevolveError, RuntimeError):
+    """The workers cannot evaluate anything (a pool that cannot start, a Dask cluster with no
+    scheduler or no workers for longer than the evaluator's ``cluster_wait``): an
+    infrastructure failure, never recorded as an individual's failure. The evaluations that
+    finished before it were reported through ``progress``; the others were not."""
 
 
 def safe_evaluate(function: EvaluateFunction, job: str, settings: SimulationSettings) -> Evaluation:
@@ -88,6 +108,7 @@ def _worker_main(connection: Connection, function: EvaluateFunction) -> None:
     """A worker process: say it is ready (its imports done, so they do not count against an
     evaluation's timeout), then receive (job, settings) and send back the evaluation, until
     None."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle
     connection.send(_READY)
     while True:
         try:
@@ -134,14 +155,19 @@ class ProcessEvaluator(Evaluator):
         self.context = multiprocessing.get_context(start_method)
         self.workers: list[_Worker] = []
         self.replaced = 0  # workers killed or lost and started again
-        self.startup_failures = 0
+        self.startup_failures = 0  # in a row: reset when a worker gets ready
 
     def _start_worker(self) -> _Worker:
-        parent, child = self.context.Pipe()
-        process = self.context.Process(
-            target=_worker_main, args=(child, self.function), daemon=True
-        )
-        process.start()
+        try:
+            parent, child = self.context.Pipe()
+            process = self.context.Process(
+                target=_worker_main, args=(child, self.function), daemon=True
+            )
+            process.start()
+        except OSError as exc:  # no processes or file descriptors left, no forkserver
+            raise ClusterUnavailable(
+                f"cannot start evaluation worker processes: {exc.strerror or exc}"
+            ) from None
         child.close()
         return _Worker(process, parent, created=time.monotonic())
 
@@ -232,14 +258,17 @@ class ProcessEvaluator(Evaluator):
             with contextlib.suppress(EOFError, OSError):
                 if worker.connection.recv() == _READY:
                     worker.ready = True
+                    self.startup_failures = 0
                     return worker
         elif worker.process.is_alive() and now - worker.created < _STARTUP_TIMEOUT:
             return worker
         self._stop_worker(worker)
         self.startup_failures += 1
         if self.startup_failures > 3 * self.size:
-            raise RuntimeError(
-                f"worker processes keep failing to start (last exit code "
+            # a pool that cannot start is not the individuals' failure: nothing is recorded
+            # for the jobs not yet evaluated, and a rerun evaluates them
+            raise ClusterUnavailable(
+                f"evaluation worker processes keep failing to start (last exit code "
                 f"{worker.process.exitcode}); see their output above"
             )
         return self._start_worker()
@@ -257,12 +286,16 @@ class ProcessEvaluator(Evaluator):
 def make_evaluator(
     kind: str, *, workers: int | None = None, timeout: float = 600.0, **options: Any
 ) -> Evaluator:
-    """``serial``, ``process`` or ``dask`` (``address=`` a scheduler; none: a local cluster)."""
+    """``serial``, ``process`` or ``dask`` (``address=`` a scheduler, none: a local cluster;
+    ``cluster_wait=`` seconds to wait for a lost cluster)."""
     if kind == "serial":
         options.pop("max_attempts", None)
         options.pop("address", None)
+        options.pop("cluster_wait", None)
         return SerialEvaluator(**options)
     if kind == "process":
+        options.pop("address", None)
+        options.pop("cluster_wait", None)
         return ProcessEvaluator(workers, timeout=timeout, **options)
     if kind == "dask":
         from .dask_evaluator import DaskEvaluator

@@ -1,5 +1,9 @@
 """Experiment reports: fitness over generations (PNG), the best individuals (table), the best
-robot as YAML, SDF and pictures, and a video of it walking when headless rendering works."""
+robot as YAML, SDF and pictures, and a video of it walking when headless rendering works.
+
+Every file is written whole or not at all (`pyrevolve.experiment.safe_io.atomic_path`): on a
+full disk the report stops with an OSError naming the file, and no empty or cut-off file is
+left (a file from an earlier report stays as it was)."""
 
 from __future__ import annotations
 
@@ -13,6 +17,7 @@ from sqlalchemy.orm import Session
 
 from ..errors import RenderingUnavailable, RevolveError
 from ..software import describe, differences
+from .safe_io import atomic_path, remove_partials, storage_errors, write_text_atomically
 from .storage import ExperimentRow, ExperimentStore, SoftwareSession
 
 __all__ = ["open_store", "write_report"]
@@ -23,14 +28,17 @@ def open_store(output_dir: Path, database: str | None = None) -> ExperimentStore
     url = database or f"sqlite:///{Path(output_dir) / 'experiment.sqlite'}"
     if url.startswith("sqlite:///") and not Path(url.removeprefix("sqlite:///")).is_file():
         raise RevolveError(f"{output_dir}: no experiment database (experiment.sqlite) here")
-    engine = create_engine(url)
-    with Session(engine) as session:
-        row = session.scalars(select(ExperimentRow)).first()
-        if row is None:
-            raise RevolveError(f"{url}: the database holds no experiment")
-        name, seed, config = row.name, row.seed, row.config
-    engine.dispose()
-    return ExperimentStore(url, name, seed=seed, config=config)
+    with storage_errors(url, resume=False):
+        engine = create_engine(url)
+        try:
+            with Session(engine) as session:
+                row = session.scalars(select(ExperimentRow)).first()
+                if row is None:
+                    raise RevolveError(f"{url}: the database holds no experiment")
+                name, seed, config = row.name, row.seed, row.config
+        finally:
+            engine.dispose()
+        return ExperimentStore(url, name, seed=seed, config=config)
 
 
 def _fitness_plot(store: ExperimentStore, path: Path) -> None:
@@ -54,7 +62,8 @@ def _fitness_plot(store: ExperimentStore, path: Path) -> None:
     ax.grid(alpha=0.3)
     ax.legend()
     figure.tight_layout()
-    figure.savefig(path)
+    with atomic_path(path) as partial:
+        figure.savefig(partial)
 
 
 def _software_lines(sessions: list[SoftwareSession]) -> list[str]:
@@ -76,13 +85,25 @@ def write_report(
     video: bool = True,
     video_seconds: float = 10.0,
 ) -> dict[str, Path]:
-    """Write the report files into ``output_dir/report``; returns them by kind."""
-    from ..revolve_bot import RevolveBot
-
+    """Write the report files into ``output_dir/report``; returns them by kind. Each file is
+    replaced whole (a failure leaves the earlier one, or none)."""
     output = Path(output_dir)
     store = open_store(output, database)
+    try:
+        with storage_errors(store.url, resume=False):
+            return _write_report(store, output, video, video_seconds)
+    finally:
+        store.close()
+
+
+def _write_report(
+    store: ExperimentStore, output: Path, video: bool, video_seconds: float
+) -> dict[str, Path]:
+    from ..revolve_bot import RevolveBot
+
     folder = output / "report"
     folder.mkdir(parents=True, exist_ok=True)
+    remove_partials(folder)  # of a report killed mid-write
     files: dict[str, Path] = {}
     individuals = [i for i in store.individuals() if i.fitness is not None]
     if not store.generations() or not individuals:
@@ -102,18 +123,23 @@ def write_report(
         )
     sessions = store.software_sessions()
     files["best_table"] = folder / "best_individuals.txt"
-    files["best_table"].write_text("\n".join([*_software_lines(sessions), *lines]) + "\n")
+    write_text_atomically(
+        files["best_table"], "\n".join([*_software_lines(sessions), *lines]) + "\n"
+    )
     best = ranked[0]
     robot = RevolveBot()
     robot.load_yaml(best.phenotype)
     files["best_yaml"] = folder / "best_robot.yaml"
-    files["best_yaml"].write_text(best.phenotype)
+    write_text_atomically(files["best_yaml"], best.phenotype)
     files["best_sdf"] = folder / "best_robot.sdf"
-    robot.save_file(files["best_sdf"], conf_type="sdf")
+    with atomic_path(files["best_sdf"]) as partial:
+        robot.save_file(partial, conf_type="sdf")
     files["best_body"] = folder / "best_body.png"
-    robot.render_body(files["best_body"])
+    with atomic_path(files["best_body"]) as partial:
+        robot.render_body(partial)
     files["best_brain"] = folder / "best_brain.png"
-    robot.render_brain(files["best_brain"])
+    with atomic_path(files["best_brain"]) as partial:
+        robot.render_brain(partial)
     summary = {
         "experiment": store.name,
         "best_id": best.id,
@@ -123,15 +149,15 @@ def write_report(
         "software": [s.to_dict() for s in sessions],
     }
     files["summary"] = folder / "summary.json"
-    files["summary"].write_text(json.dumps(summary, indent=2))
+    write_text_atomically(files["summary"], json.dumps(summary, indent=2))
     if video:
         path = folder / "best_robot.mp4"
         try:
-            _walk_video(robot, store.config, path, video_seconds)
+            with atomic_path(path) as partial:
+                _walk_video(robot, store.config, partial, video_seconds)
             files["video"] = path
         except RenderingUnavailable as exc:
-            (folder / "video_unavailable.txt").write_text(f"{exc}\n")
-    store.close()
+            write_text_atomically(folder / "video_unavailable.txt", f"{exc}\n")
     return files
 
 

@@ -10,10 +10,14 @@ revolve`` from a database::
     ROOT/data_fullevolution/failed_eval_robots/               genotype + phenotype of failed ones
     ROOT/selectedpop_{gen}/body_{id}.png, brain_{id}.png      per survivor of generation gen
     ROOT/software.json                   the software of each session (start, resumes); ours
+    ROOT/status.txt                      running, interrupted (by Ctrl-C) or finished; ours
     ROOT/selectedpop_to_recover.txt      "generation next_id" (later Revolve's recovery state)
 
 Numbers are written with ``repr`` (floats round-trip exactly), so a run resumed from these files
-continues with the very fitness values it stored.
+continues with the very fitness values it stored. Every file is written whole or not at all
+(written beside, then renamed into place), so a run killed or stopped by a full disk leaves no
+empty or cut-off file; fitness.csv is appended a line at a time, and a last line without its
+newline (cut off) is ignored.
 """
 
 from __future__ import annotations
@@ -27,6 +31,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..software import SoftwareSession
+from .safe_io import atomic_path, write_text_atomically
 
 if TYPE_CHECKING:
     from ..revolve_bot import RevolveBot
@@ -68,10 +73,17 @@ def key_value_lines(values: Mapping[str, Any]) -> str:
 
 
 def _replace(path: Path, text: str) -> None:
-    """Write ``path`` atomically: a process killed meanwhile leaves the old file or the new."""
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text(text)
-    os.replace(partial, path)
+    """Write ``path`` atomically: a process killed meanwhile (or a full disk) leaves the old
+    file or the new, never a part of one."""
+    write_text_atomically(path, text)
+
+
+def render_pictures(robot: Any, body: Path, brain: Path) -> None:
+    """``robot``'s body and brain pictures, each written whole or not at all."""
+    with atomic_path(body) as partial:
+        robot.render_body(partial)
+    with atomic_path(brain) as partial:
+        robot.render_brain(partial)
 
 
 class RevolveLayout:
@@ -88,6 +100,7 @@ class RevolveLayout:
         self.fitness_file = self.data / "fitness.csv"
         self.software_file = self.root / "software.json"
         self.recovery_file = self.root / "selectedpop_to_recover.txt"
+        self.status_file = self.root / "status.txt"
 
     def create(self) -> None:
         for folder in (self.phenotypes, self.genotypes, self.behavioural, self.failed):
@@ -98,22 +111,22 @@ class RevolveLayout:
 
     # --- writing -------------------------------------------------------------------------------
     def write_genotype(self, robot_id: Any, genotype_text: str) -> None:
-        (self.genotypes / f"genotype_{robot_id}.txt").write_text(genotype_text)
+        _replace(self.genotypes / f"genotype_{robot_id}.txt", genotype_text)
 
     def write_phenotype(self, robot_id: Any, phenotype_yaml: str) -> None:
-        (self.phenotypes / f"{robot_id}.yaml").write_text(phenotype_yaml)
+        _replace(self.phenotypes / f"{robot_id}.yaml", phenotype_yaml)
 
     def write_measurements(self, robot_id: Any, morphology: Mapping[str, Any]) -> None:
         path = self.descriptors / f"phenotype_measurements_{robot_id}.txt"
-        path.write_text(key_value_lines(morphology))
+        _replace(path, key_value_lines(morphology))
 
     def write_behaviour(self, robot_id: Any, behaviour: Mapping[str, Any]) -> None:
         path = self.behavioural / f"behavior_desc_{robot_id}.txt"
-        path.write_text(key_value_lines(behaviour))
+        _replace(path, key_value_lines(behaviour))
 
     def write_fitness(self, rows: Iterable[tuple[Any, Any]]) -> None:
         """The whole fitness.csv at once."""
-        self.fitness_file.write_text("".join(f"{i},{text(f)}\n" for i, f in rows))
+        _replace(self.fitness_file, "".join(f"{i},{text(f)}\n" for i, f in rows))
 
     def append_fitness(self, robot_id: Any, fitness: Any) -> None:
         """One line, written with a single call and flushed: a killed run leaves whole lines
@@ -124,9 +137,9 @@ class RevolveLayout:
     def write_failed(
         self, robot_id: Any, genotype_text: str, phenotype_yaml: str, why: str
     ) -> None:
-        (self.failed / f"genotype_{robot_id}.txt").write_text(genotype_text)
-        (self.failed / f"{robot_id}.yaml").write_text(phenotype_yaml)
-        (self.failed / f"{robot_id}.txt").write_text(f"{why}\n")
+        _replace(self.failed / f"genotype_{robot_id}.txt", genotype_text)
+        _replace(self.failed / f"{robot_id}.yaml", phenotype_yaml)
+        _replace(self.failed / f"{robot_id}.txt", f"{why}\n")
 
     def write_software(self, sessions: Iterable[Mapping[str, Any]]) -> None:
         """software.json: one entry per session, ``from_generation``, ``started`` and the
@@ -136,6 +149,16 @@ class RevolveLayout:
     def write_recovery_state(self, generation: int, next_id: int) -> None:
         """``generation next_id`` in selectedpop_to_recover.txt."""
         _replace(self.recovery_file, f"{generation} {next_id}")
+
+    def write_status(self, status: str) -> None:
+        """``running``, ``interrupted`` or ``finished`` in status.txt."""
+        _replace(self.status_file, f"{status}\n")
+
+    def read_status(self) -> str | None:
+        """What status.txt says (None: no such file, e.g. a folder Revolve itself wrote)."""
+        if not self.status_file.is_file():
+            return None
+        return self.status_file.read_text().strip() or None
 
     def append_software(self, from_generation: int, versions: Mapping[str, str]) -> None:
         session = SoftwareSession(time.time(), from_generation, dict(versions))
@@ -155,7 +178,8 @@ class RevolveLayout:
             source = self.generation_folder(earlier)
             if all((source / name).is_file() for name in names):
                 for name in names:
-                    shutil.copyfile(source / name, folder / name)
+                    with atomic_path(folder / name) as partial:
+                        shutil.copyfile(source / name, partial)
                 return
             if not source.is_dir():
                 break
@@ -165,16 +189,20 @@ class RevolveLayout:
             loaded = RevolveBot()
             loaded.load_yaml(robot)
             robot = loaded
-        robot.render_body(folder / names[0])
-        robot.render_brain(folder / names[1])
+        render_pictures(robot, folder / names[0], folder / names[1])
 
     # --- reading -------------------------------------------------------------------------------
     def read_fitness(self) -> dict[int, float | None]:
-        """id → fitness from fitness.csv; a later line for an id wins, broken lines are skipped."""
+        """id → fitness from fitness.csv; a later line for an id wins, broken lines are skipped,
+        and so is a last line without its newline (cut off: its number may be too)."""
         out: dict[int, float | None] = {}
         if not self.fitness_file.is_file():
             return out
-        for line in self.fitness_file.read_text().splitlines():
+        content = self.fitness_file.read_text()
+        lines = content.splitlines()
+        if lines and not content.endswith("\n"):
+            lines.pop()
+        for line in lines:
             robot_id, _, value = line.partition(",")
             try:
                 out[int(robot_id)] = None if value == "None" else float(value)

@@ -4,29 +4,90 @@ Resume is exact: every random choice is drawn from a stream keyed by (seed, purp
 re-running a generation regenerates the same offspring; those already evaluated are read from
 the database instead of simulated again. Killing the process at any moment and running the same
 command again therefore continues where it stopped and ends with the same experiment.
+
+Ctrl-C (SIGINT) stops a run within moments: evaluations in flight are dropped, no database
+write is cut in two, the experiment is recorded as ``interrupted`` and `RunInterrupted` says how
+to resume; a second Ctrl-C exits at once (`pyrevolve.experiment.interrupts`). Only one run at a
+time holds an experiment (`pyrevolve.experiment.run_lock`); a second is refused with
+`ExperimentLocked`, naming the live run's host and PID. A database that cannot be written (a
+full disk) ends the run with a `StorageError`: one line naming the file and the problem.
 """
 
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import functools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from typing import Any
 
+from sqlalchemy.exc import OperationalError
+
 from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
 from ..software import software_versions, warn_on_resume
 from .config import ExperimentConfig
 from .evaluation import Evaluation, SimulationSettings
-from .evaluators import Evaluator, make_evaluator
+from .evaluators import ClusterUnavailable, Evaluator, make_evaluator
 from .genotypes import genotype_operators
+from .interrupts import Interrupts, RunInterrupted
+from .run_lock import ExperimentLocked, RunLock
+from .safe_io import StorageError, storage_errors
 from .storage import ExperimentStore, StoredIndividual
 
-__all__ = ["ExperimentRun", "run_experiment"]
+__all__ = [
+    "ExperimentLocked",
+    "ExperimentRun",
+    "RunInterrupted",
+    "StorageError",
+    "run_experiment",
+]
 
 Reporter = Callable[[str], None]
+
+
+def _make_evaluator_deaf_to_sigint(kind: str, **options: Any) -> Evaluator:
+    """`make_evaluator`, with SIGINT blocked while it starts worker processes (and the threads
+    that later start more: Dask's), which inherit that: a Ctrl-C sent to the whole process
+    group, as a terminal sends it, then reaches only this process, which stops them. A Ctrl-C
+    that came meanwhile is delivered when SIGINT is unblocked, as `RunInterrupted`."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return make_evaluator(kind, **options)
+    from multiprocessing import resource_tracker
+
+    with contextlib.suppress(OSError):  # first: starting it unblocks SIGINT again
+        resource_tracker.ensure_running()
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    evaluator = None
+    try:
+        if kind == "process":
+            from multiprocessing import forkserver
+
+            with contextlib.suppress(OSError):  # the evaluator reports a pool that cannot start
+                forkserver.ensure_running()  # its forked workers inherit the blocked SIGINT
+        evaluator = make_evaluator(kind, **options)
+    finally:
+        try:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)  # a held-back Ctrl-C: now
+        except RunInterrupted:
+            if evaluator is not None:
+                _abandon(evaluator)
+                evaluator.close()
+            raise
+    return evaluator
+
+
+def _abandon(evaluator: Evaluator) -> None:
+    """After Ctrl-C the evaluations in flight are dropped: kill the worker processes now
+    instead of waiting for their evaluations to end (`Evaluator.close` then tidies up)."""
+    for worker in getattr(evaluator, "workers", ()):
+        with contextlib.suppress(Exception):
+            worker.process.kill()
 
 
 class StoredEvaluator:
@@ -39,8 +100,10 @@ class StoredEvaluator:
         evaluator: Evaluator,
         settings: SimulationSettings,
         on_result: Callable[[StoredIndividual, bool], None] | None = None,
+        interrupts: Interrupts | None = None,
     ):
         self.store = store
+        self.interrupts = interrupts or Interrupts()
         self.evaluator = evaluator
         self.settings = settings
         self.generation = 0
@@ -81,7 +144,8 @@ class StoredEvaluator:
                 morphology=robot._morphological_measurements.to_dict(),
                 seconds=evaluation.seconds,
             )
-            self.store.save_individual(row)  # committed before the next one is looked at
+            with self.interrupts.deferred():  # Ctrl-C waits for the row to be committed
+                self.store.save_individual(row)  # committed before the next one is looked at
             self.evaluated += 1
             results[i] = (evaluation.fitness, _measures(evaluation.behaviour))
             if self.on_result is not None:
@@ -115,8 +179,15 @@ class ExperimentRun:
         report: Reporter = print,
         progress: bool = True,
         evaluate_function: Any = None,
+        resume_hint: str = "",
     ):
+        """Opens (or creates) the experiment's database, holding its run lock from here to the
+        end of `run` (`ExperimentLocked` if a live run holds it). ``resume_hint`` ends the line
+        a Ctrl-C prints (default: "run it again to resume")."""
         self.config = config
+        self.resume_hint = resume_hint or "run it again to resume"
+        self.generation = 0  # the generation being made (for the Ctrl-C line)
+        self.interrupts = Interrupts(self._stopped_at_once)
         self.report = report
         self.progress = progress
         self.settings = replace(config.simulation, seed=config.seed)
@@ -129,9 +200,16 @@ class ExperimentRun:
             mutation_probability=config.population.mutation_probability,
         )
         config.output_dir.mkdir(parents=True, exist_ok=True)
-        self.store = ExperimentStore(
-            config.database_url, config.name, seed=config.seed, config=config.to_dict()
-        )
+        self.lock = RunLock(config.database_url, config.name, config.output_dir)
+        self.lock.acquire()  # before the database is touched: no second run writes to it
+        try:
+            with storage_errors(config.database_url):
+                self.store = ExperimentStore(
+                    config.database_url, config.name, seed=config.seed, config=config.to_dict()
+                )
+        except BaseException:
+            self.lock.release()
+            raise
 
     def population_config(self, evaluator: StoredEvaluator) -> Any:
         from ..evolution.pop_management.generational import generational_population_management
@@ -176,7 +254,56 @@ class ExperimentRun:
         )
 
     def run(self) -> bool:
-        """Run to the end; returns False if the experiment had already finished."""
+        """Run to the end; returns False if the experiment had already finished.
+
+        Ctrl-C raises `RunInterrupted` (its message: where the run stopped and how to resume)
+        with the experiment recorded as interrupted; a database that cannot be written raises
+        `StorageError`. Either way the run lock is released and a rerun resumes."""
+        url = self.config.database_url
+        try:
+            with self.interrupts, storage_errors(url):
+                self.lock.acquire()
+                if self.store.status == "interrupted":
+                    self.store.set_status("running")
+                try:
+                    return self._run_to_the_end()
+                except RunInterrupted:
+                    raise RunInterrupted(self._stopped()) from None
+        finally:
+            self.lock.release()
+
+    def _stopped(self) -> str:
+        """The experiment is stopped by Ctrl-C: record that; the line that says so."""
+        stored = ""
+        with contextlib.suppress(Exception):  # a full disk, a lost server: the line still comes
+            self.store.set_status("interrupted")
+            stored = f" with {self._stored_count()} individuals stored"
+        return (
+            f"interrupted: experiment '{self.config.name}' stopped in generation "
+            f"{self.generation}{stored}; {self.resume_hint}"
+        )
+
+    def _stored_count(self) -> int:
+        from sqlalchemy import func, select
+        from sqlalchemy.orm import Session
+
+        from .storage import IndividualRow
+
+        with Session(self.store.engine) as session:
+            return session.scalar(
+                select(func.count())
+                .select_from(IndividualRow)
+                .where(IndividualRow.experiment_id == self.store.experiment_id)
+            )
+
+    def _stopped_at_once(self) -> str:
+        """The line of a second Ctrl-C, which ends the process at once."""
+        return (
+            f"interrupted: experiment '{self.config.name}' stopped at once in generation "
+            f"{self.generation}; {self.resume_hint}"
+        )
+
+    def _run_to_the_end(self) -> bool:
         if self.store.finished:
             self.report(
                 f"experiment '{self.config.name}' has already finished "
@@ -193,9 +320,20 @@ class ExperimentRun:
             options["function"] = functools.partial(_learn, learning=self.config.learning)
         if e.type == "dask":
             options["address"] = e.address
-        evaluator = make_evaluator(e.type, workers=e.workers, timeout=e.timeout, **options)
+            options["cluster_wait"] = e.cluster_wait
+        evaluator = _make_evaluator_deaf_to_sigint(
+            e.type, workers=e.workers, timeout=e.timeout, **options
+        )
         try:
             asyncio.run(self._run(evaluator))
+        except (RunInterrupted, OperationalError):  # Ctrl-C, or the database cannot be written
+            _abandon(evaluator)  # the evaluations in flight are dropped: no waiting for them
+            raise
+        except ClusterUnavailable as exc:  # the workers' failure, not the individuals'
+            raise ClusterUnavailable(
+                f"{exc}; experiment '{self.config.name}' stopped with everything evaluated "
+                f"so far saved: run the same command again to continue it"
+            ) from None
         finally:
             evaluator.close()
         self.store.mark_finished()
@@ -216,7 +354,9 @@ class ExperimentRun:
 
         c = self.config
         counter = _Progress(self, c.population.size)
-        batch = StoredEvaluator(self.store, evaluator, self.settings, counter.result)
+        batch = StoredEvaluator(
+            self.store, evaluator, self.settings, counter.result, self.interrupts
+        )
         population = Population(self.population_config(batch), None, evaluator=batch)
         generations = self.store.generations()
         if generations:
@@ -238,22 +378,29 @@ class ExperimentRun:
             )
         else:
             gen_num = 0
-            batch.generation = 0
+            batch.generation = self.generation = 0
             counter.start(0, c.population.size)
-            await population.init_pop()
+            try:
+                await population.init_pop()
+            finally:
+                counter.stop()
             self._finish_generation(0, population, counter)
         while gen_num < c.population.generations - 1:
             gen_num += 1
-            batch.generation = gen_num
+            batch.generation = self.generation = gen_num
             counter.start(gen_num, c.offspring_size)
-            population = await population.next_gen(gen_num)
+            try:
+                population = await population.next_gen(gen_num)
+            finally:
+                counter.stop()
             self._finish_generation(gen_num, population, counter)
 
     def _finish_generation(self, number: int, population: Any, counter: _Progress) -> None:
         members = [ind.id for ind in population.individuals]
         fitnesses = [ind.fitness for ind in population.individuals]
         seconds = counter.stop()
-        self.store.save_generation(number, members, fitnesses, counter.evaluated, seconds)
+        with self.interrupts.deferred():
+            self.store.save_generation(number, members, fitnesses, counter.evaluated, seconds)
         values = [f for f in fitnesses if f is not None]
         rate = counter.evaluated / seconds if seconds > 0 else 0.0
         best = max(values) if values else float("nan")

@@ -134,6 +134,20 @@ def _sqlite_pragmas(connection: Any, _record: Any) -> None:
     cursor.close()
 
 
+# settings of how evaluations run, not of what they give: a resumed run may change them (a
+# Dask cluster started again has a new address; an older run's config lacks cluster_wait)
+_HOW_IT_RUNS = {"evaluator": ("type", "workers", "address", "cluster_wait")}
+
+
+def _defining(config: dict[str, Any]) -> dict[str, Any]:
+    """``config`` without the settings in `_HOW_IT_RUNS` (what a resumed run must repeat)."""
+    out = dict(config)
+    for section, keys in _HOW_IT_RUNS.items():
+        if isinstance(out.get(section), dict):
+            out[section] = {k: v for k, v in out[section].items() if k not in keys}
+    return out
+
+
 class ExperimentStore:
     """One experiment in a database (created on first use, found again on resume)."""
 
@@ -154,7 +168,7 @@ class ExperimentStore:
                 session.commit()
                 self.is_new = True
             else:
-                if row.seed != seed or row.config != canonical:
+                if row.seed != seed or _defining(row.config) != _defining(canonical):
                     raise RevolveError(
                         f"experiment '{name}' in {url} was started with a different configuration; "
                         f"use a new name or output folder to start another one"
@@ -171,6 +185,19 @@ class ExperimentStore:
         with Session(self.engine) as session:
             row = session.get(ExperimentRow, self.experiment_id)
             row.status, row.finished = "finished", time.time()
+            session.commit()
+
+    @property
+    def status(self) -> str:
+        """``running``, ``interrupted`` (stopped by Ctrl-C: running it again resumes) or
+        ``finished``."""
+        with Session(self.engine) as session:
+            return session.get(ExperimentRow, self.experiment_id).status
+
+    def set_status(self, status: str) -> None:
+        """Record ``running`` or ``interrupted`` (`mark_finished` records ``finished``)."""
+        with Session(self.engine) as session:
+            session.get(ExperimentRow, self.experiment_id).status = status
             session.commit()
 
     def software_sessions(self) -> list[SoftwareSession]:

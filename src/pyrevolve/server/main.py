@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import logging
+import math
 import signal
 import sys
 import warnings
@@ -15,6 +16,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..errors import RevolveError
+from .limits import Limits
 
 __all__ = ["add_arguments", "main", "run"]
 
@@ -53,6 +55,43 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         action="store_true",
         help="exit when the process that started this one ends",
     )
+    defaults = Limits()
+    parser.add_argument(
+        "--max-connections",
+        type=int,
+        default=defaults.max_connections,
+        metavar="N",
+        help=f"clients connected at once; more are refused (default {defaults.max_connections})",
+    )
+    parser.add_argument(
+        "--max-buffered",
+        type=_mebibytes,
+        default=defaults.max_buffered,
+        metavar="MIB",
+        help="MiB buffered for frames still arriving, all clients together; a frame that "
+        f"would pass it is refused (default {defaults.max_buffered // 2**20})",
+    )
+    parser.add_argument(
+        "--frame-timeout",
+        type=float,
+        default=defaults.frame_timeout,
+        metavar="S",
+        help="seconds a frame may take to arrive once it has begun; a slower one closes the "
+        f"connection (default {defaults.frame_timeout:g})",
+    )
+    parser.add_argument(
+        "--allow-any-path",
+        action="store_true",
+        help="let requests name files anywhere (default: only on the model path and in the "
+        "world's folder) and let learners write their output_directory",
+    )
+
+
+def _mebibytes(text: str) -> int:
+    value = float(text)
+    if not (value >= 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"not a size in MiB: {text}")
+    return int(value * 2**20)
 
 
 def _print(line: str) -> None:
@@ -91,6 +130,15 @@ def run(args: argparse.Namespace) -> int:
         else:
             _print("notice: no display for the live viewer (DISPLAY is not set); running headless")
     _show_learning(_print)
+    try:
+        limits = Limits(
+            max_connections=args.max_connections,
+            max_buffered=args.max_buffered,
+            frame_timeout=args.frame_timeout,
+        )
+    except RevolveError as exc:
+        print(f"error: {exc}", file=sys.stderr, flush=True)
+        return 2
     server = SimulatorServer(
         world,
         host=host,
@@ -102,6 +150,8 @@ def run(args: argparse.Namespace) -> int:
         log=_print,
         exit_with_parent=args.exit_with_parent,
         viewer=viewer,
+        limits=limits,
+        allow_any_path=args.allow_any_path,
     )
 
     async def serve() -> None:
@@ -128,6 +178,13 @@ def run(args: argparse.Namespace) -> int:
         asyncio.run(serve())
     except SystemExit as exc:
         return int(exc.code or 0)
+    if server.exit_code:
+        print(
+            f"error: simulator stopped after a failure (exit status {server.exit_code})",
+            file=sys.stderr,
+            flush=True,
+        )
+        return server.exit_code
     _print("simulator stopped")
     return 0
 

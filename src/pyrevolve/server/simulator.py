@@ -5,31 +5,58 @@ time, never past a robot's death time) it serves the clients' requests, so a req
 sees a consistent world and is applied whole or not at all. Simulated time runs as fast as
 possible unless ``realtime``. Robot states (pose, ground contacts and time of every non-static
 model) are pushed to subscribed clients at the state update frequency, in simulated time.
+
+Hostile or broken clients cannot stop it: every request field is checked (`fields`), every
+malformed frame gets an error reply, a long ``step`` runs in chunks between which the other
+clients are served, the number of connections, the bytes buffered for unfinished frames and
+the time a frame may take to arrive are capped (`Limits`), files named in requests must lie on
+the model path, and an unexpected exception in the world loop is logged and the loop goes on.
 """
 
 from __future__ import annotations
 
 import asyncio
 import contextlib
+import inspect
 import math
 import os
 import time
+import traceback
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+import numpy as np
+from lxml import etree
+
 from ..errors import RevolveError
+from ..SDF import elements as E
 from ..SDF.math import Pose, Vector3
 from ..SDF.writer import write
 from ..simulation.world import World, load_entity
-from .protocol import FrameTooLarge, ProtocolError, encode, read_frame
+from . import fields
+from .limits import Limits
+from .protocol import HEADER, FrameTooLarge, ProtocolError, decode, encode
 
-__all__ = ["READY_LINE", "SimulatorServer"]
+__all__ = ["READY_LINE", "Limits", "SimulatorServer"]
 
 READY_LINE = "World plugin loaded."  # Revolve's supervisor waits for this line
 _WRITE_BUFFER_LIMIT = 8 * 1024 * 1024  # bytes queued for a slow client before states are skipped
 _CHUNK_WALL = 0.005  # seconds of wall time per chunk of physics steps
+_READ_LIMIT = 64 * 1024  # StreamReader buffer before it stops reading a client (x2)
+_SMALL_FRAME = 64 * 1024  # frames up to this size are not counted against max_buffered
+_MAX_REPLY_WARNINGS = 20  # warnings listed in one reply; the rest are counted
+_LOG_WINDOW = 10.0  # seconds; at most _LOG_WARNINGS warning lines per window
+_LOG_WARNINGS = 20
+_LOOP_FAILURES_FATAL = 100  # consecutive failing world-loop iterations before the server exits
+_MAX_STATE = 1e6  # metres: a body or geom beyond this (or not finite) is refused at insertion
+
+
+class _FrameRefused(ProtocolError):
+    """A frame the server will not read (over the buffer budget, or too slow): the connection
+    is closed after the error reply."""
 
 
 @dataclass(eq=False)
@@ -53,6 +80,9 @@ class _Client:
 class _Stats:
     requests: int = 0
     errors: int = 0
+    refused_connections: int = 0
+    timed_out_frames: int = 0
+    loop_failures: int = 0
     started: float = field(default_factory=time.perf_counter)
 
 
@@ -72,11 +102,20 @@ class SimulatorServer:
         log: Callable[[str], None] | None = None,
         exit_with_parent: bool = False,
         viewer: Any = None,
+        limits: Limits | None = None,
+        allow_any_path: bool = False,
     ):
         self.world = world
         self.host, self.port = host, port
         self.realtime = realtime
         self.verbose = verbose
+        self.limits = limits or Limits()
+        self.allow_any_path = allow_any_path
+        if not allow_any_path:
+            # files named in requests (includes, meshes, model://) stay on the model path,
+            # which holds the world's folder
+            world.model_path = world.model_path.confine()
+        self.exit_code = 0
         self._log_sink = log or (lambda line: print(line, flush=True))
         self.clients: set[_Client] = set()
         self.death_times: dict[str, float] = {}
@@ -86,10 +125,14 @@ class SimulatorServer:
         self._stop = asyncio.Event()
         self._server: asyncio.base_events.Server | None = None
         self._remove_states: Callable[[], None] | None = None
+        self._buffered = 0  # bytes reserved by frames being read (those over _SMALL_FRAME)
+        self._stepping = 0  # step requests in progress (the world loop waits for them)
+        self._chunk = 1  # physics steps per _CHUNK_WALL, as last measured
+        self._log_window = (0.0, 0, 0)  # (start, lines logged, lines suppressed)
         if paused:
             world.pause()
         self.set_state_frequency(state_frequency)
-        self._handlers: dict[str, Callable[[_Client, dict[str, Any]], dict[str, Any]]] = {
+        self._handlers: dict[str, Callable[[_Client, dict[str, Any]], Any]] = {
             "insert_sdf": self._insert,
             "insert_robot": self._insert_robot,
             "delete_model": self._delete,
@@ -108,8 +151,10 @@ class SimulatorServer:
     # --- lifecycle -----------------------------------------------------------------------------
     async def start(self) -> None:
         self._server = await asyncio.start_server(
-            self._serve_client, self.host, self.port, limit=2**20
+            self._serve_client, self.host, self.port, limit=_READ_LIMIT
         )
+        if self.port == 0:  # an ephemeral port: say which
+            self.port = self._server.sockets[0].getsockname()[1]
         self.log(READY_LINE)
 
     async def serve(self) -> None:
@@ -124,7 +169,9 @@ class SimulatorServer:
             await asyncio.gather(runner, return_exceptions=True)
             await self.close()
 
-    def stop(self) -> None:
+    def stop(self, exit_code: int | None = None) -> None:
+        if exit_code is not None:
+            self.exit_code = exit_code
         self._stop.set()
 
     def log(self, line: str) -> None:
@@ -149,47 +196,105 @@ class SimulatorServer:
 
     # --- the world loop ------------------------------------------------------------------------
     async def _run_world(self) -> None:
-        world = self.world
-        steps = 1
-        anchor: tuple[float, float] | None = None
-        last_parent_check = time.monotonic()
+        """Step the world between requests. It never dies silently: an exception is logged
+        with its traceback and the loop goes on; if every iteration fails for a while, the
+        server says why and exits with status 3 (rather than answering with a frozen clock)."""
+        self._anchor: tuple[float, float] | None = None
+        self._last_parent_check = time.monotonic()
+        failures = 0
         while not self._stop.is_set():
-            now = time.monotonic()
-            if self._parent is not None and now - last_parent_check > 0.5:
-                last_parent_check = now
-                if os.getppid() != self._parent:
-                    self.stop()
-                    self.log("parent process ended; simulator shutting down")
+            try:
+                await self._world_iteration()
+                failures = 0
+            except asyncio.CancelledError:
+                raise
+            except Exception as exc:
+                failures += 1
+                self.stats.loop_failures += 1
+                if failures <= 3 or failures % 20 == 0:
+                    self.log(
+                        f"error: the world loop failed (t={self._safe_time()}, failure "
+                        f"{failures} in a row); it goes on:\n{traceback.format_exc().rstrip()}"
+                    )
+                if failures >= _LOOP_FAILURES_FATAL:
+                    self.log(
+                        f"error: the world loop failed {failures} times in a row "
+                        f"({type(exc).__name__}: {exc}); simulator exiting"
+                    )
+                    self.stop(exit_code=3)
                     break
-            if world.paused:
-                anchor = None
-                self._sync_viewer()
-                await asyncio.sleep(0.005)
-                continue
-            k = steps
-            if self.death_times:
-                until = min(self.death_times.values()) - world.time
-                k = max(1, min(k, math.ceil(until / world.timestep - 1e-9)))
-            start = time.perf_counter()
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always")
-                world.step(k)
-            for warning in caught:
-                self.log(f"warning: {warning.message}")
-            elapsed = time.perf_counter() - start
-            if elapsed > 0:
-                steps = max(1, min(100_000, int(k * _CHUNK_WALL / elapsed)))
-            self._execute_death_sentences()
+                await asyncio.sleep(0.01)
+
+    def _safe_time(self) -> str:
+        try:
+            return f"{self.world.time:.3f} s"
+        except Exception:
+            return "?"
+
+    async def _world_iteration(self) -> None:
+        world = self.world
+        now = time.monotonic()
+        if self._parent is not None and now - self._last_parent_check > 0.5:
+            self._last_parent_check = now
+            if os.getppid() != self._parent:
+                self.stop()
+                self.log("parent process ended; simulator shutting down")
+                return
+        if world.paused or self._stepping:
+            # paused, or a client's `step` request is advancing the world
+            self._anchor = None
             self._sync_viewer()
-            if self.realtime:
-                factor = world.real_time_factor or 1.0
-                wall = time.perf_counter()
-                if anchor is None:
-                    anchor = (wall, world.time)
-                ahead = (world.time - anchor[1]) / factor - (wall - anchor[0])
-                await asyncio.sleep(max(0.0, ahead))
-            else:
-                await asyncio.sleep(0)
+            await asyncio.sleep(0.005)
+            return
+        k = self._bounded_by_deaths(self._chunk)
+        for note in self._timed_step(k):
+            self._log_warning(note)
+        self._execute_death_sentences()
+        self._sync_viewer()
+        if self.realtime:
+            factor = world.real_time_factor or 1.0
+            wall = time.perf_counter()
+            if self._anchor is None:
+                self._anchor = (wall, world.time)
+            ahead = (world.time - self._anchor[1]) / factor - (wall - self._anchor[0])
+            await asyncio.sleep(max(0.0, ahead))
+        else:
+            await asyncio.sleep(0)
+
+    def _bounded_by_deaths(self, k: int) -> int:
+        """``k`` steps, fewer if a model's life ends sooner (at least one)."""
+        if self.death_times:
+            until = min(self.death_times.values()) - self.world.time
+            k = max(1, min(k, math.ceil(until / self.world.timestep - 1e-9)))
+        return k
+
+    def _timed_step(self, k: int) -> list[str]:
+        """Step ``k`` times; returns the warnings raised, and adapts `_chunk` to the time
+        taken so that a chunk lasts about `_CHUNK_WALL`."""
+        start = time.perf_counter()
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            self.world.step(k)
+        elapsed = time.perf_counter() - start
+        if elapsed > 0:
+            self._chunk = max(1, min(100_000, int(k * _CHUNK_WALL / elapsed)))
+        return [str(w.message) for w in caught]
+
+    def _log_warning(self, note: str) -> None:
+        """A warning line; at most `_LOG_WARNINGS` per `_LOG_WINDOW` seconds (a model that
+        keeps diverging must not flood the log), the rest counted."""
+        now = time.monotonic()
+        start, logged, suppressed = self._log_window
+        if now - start > _LOG_WINDOW:
+            if suppressed:
+                self.log(f"warning: {suppressed} more warnings in the last {now - start:.0f} s")
+            start, logged, suppressed = now, 0, 0
+        if logged < _LOG_WARNINGS:
+            self.log(f"warning: {note}")
+            logged += 1
+        else:
+            suppressed += 1
+        self._log_window = (start, logged, suppressed)
 
     def _sync_viewer(self) -> None:
         if self.viewer is not None:
@@ -270,99 +375,207 @@ class SimulatorServer:
         client = _Client(
             writer, peer=f"{peer[0]}:{peer[1]}" if peer else "?", task=asyncio.current_task()
         )
+        if len(self.clients) >= self.limits.max_connections:
+            self.stats.refused_connections += 1
+            self._reply_error(
+                client,
+                None,
+                f"too many connections: this simulator serves at most "
+                f"{self.limits.max_connections} clients at once (--max-connections)",
+            )
+            if self.verbose:
+                self.log(f"client {client.peer} refused: too many connections")
+            await self._close_after_error(reader, writer)
+            return
         self.clients.add(client)
         if self.verbose:
             self.log(f"client {client.peer} connected")
         try:
             while True:
                 try:
-                    message = await read_frame(reader)
-                except FrameTooLarge as exc:
+                    message = await self._read_request(reader)
+                except (FrameTooLarge, _FrameRefused) as exc:
                     self._reply_error(client, None, str(exc))
+                    await self._close_after_error(reader, writer)
                     break  # the rest of the stream cannot be framed
                 except ProtocolError as exc:
                     self._reply_error(client, None, str(exc))
                     continue
-                reply = self.handle(client, message)
+                reply = await self.handle(client, message)
                 client.send(reply)
                 await writer.drain()
         except (asyncio.IncompleteReadError, ConnectionError):
             pass  # the client went away (possibly mid-frame): nothing was applied
+        except Exception:
+            self.log(
+                f"error: the connection of {client.peer} failed; it is closed:\n"
+                f"{traceback.format_exc().rstrip()}"
+            )
         finally:
             self.clients.discard(client)
             writer.close()
             if self.verbose:
                 self.log(f"client {client.peer} disconnected")
 
+    async def _read_request(self, reader: asyncio.StreamReader) -> dict[str, Any]:
+        """The next request. Waiting for a frame to begin has no time limit; once its first
+        byte is here the whole frame must follow within ``frame_timeout``. A frame over
+        `_SMALL_FRAME` bytes reserves its length against ``max_buffered`` while it arrives."""
+        limits = self.limits
+        first = await reader.readexactly(1)
+        try:
+            async with asyncio.timeout(limits.frame_timeout):
+                (length,) = HEADER.unpack(first + await reader.readexactly(HEADER.size - 1))
+                if length > limits.max_frame:
+                    raise FrameTooLarge(
+                        f"frame of {length} bytes is larger than the limit of {limits.max_frame}"
+                    )
+                reserved = length if length > _SMALL_FRAME else 0
+                if reserved and self._buffered + reserved > limits.max_buffered:
+                    raise _FrameRefused(
+                        f"server busy: a frame of {length} bytes would take the bytes buffered "
+                        f"for unfinished frames over the limit of {limits.max_buffered} "
+                        f"(--max-buffered); connection closed, send it again later"
+                    )
+                if not reserved:
+                    payload: bytes | bytearray = await reader.readexactly(length)
+                else:
+                    self._buffered += reserved
+                    try:
+                        payload = await _read_into(reader, length)
+                    finally:
+                        self._buffered -= reserved
+        except TimeoutError:
+            self.stats.timed_out_frames += 1
+            raise _FrameRefused(
+                f"frame not complete after {limits.frame_timeout:g} s (--frame-timeout); "
+                f"connection closed"
+            ) from None
+        return decode(payload)
+
+    async def _close_after_error(
+        self, reader: asyncio.StreamReader, writer: asyncio.StreamWriter
+    ) -> None:
+        """Close a connection whose last reply is an error, so that the client reads that
+        reply: send it and our end of the stream, then discard what the client still sends
+        (for at most a second and 1 MiB) rather than reset the connection under it."""
+        with contextlib.suppress(Exception):
+            await asyncio.wait_for(writer.drain(), 1.0)
+            if writer.can_write_eof():
+                writer.write_eof()
+            discarded = 0
+            async with asyncio.timeout(1.0):
+                while discarded < 2**20:
+                    chunk = await reader.read(_READ_LIMIT)
+                    if not chunk:
+                        break
+                    discarded += len(chunk)
+        writer.close()
+
     def _reply_error(self, client: _Client, request_id: Any, text: str) -> None:
         self.stats.errors += 1
         client.send({"id": request_id, "ok": False, "error": text})
 
-    def handle(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
+    async def handle(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
         """Apply one request; every failure becomes an error reply, never an exception."""
         self.stats.requests += 1
         request_id = message.get("id")
+        try:
+            fields.check_id(request_id)
+        except fields.FieldError as exc:
+            self.stats.errors += 1
+            return {"id": None, "ok": False, "error": str(exc)}
         name = message.get("request")
         handler = self._handlers.get(name) if isinstance(name, str) else None
         if handler is None:
             self.stats.errors += 1
             known = ", ".join(sorted(self._handlers))
+            shown = name if isinstance(name, str | None) else f"a JSON {type(name).__name__}"
             return {
                 "id": request_id,
                 "ok": False,
-                "error": f"unknown request {name!r} (known: {known})",
+                "error": f"unknown request {str(shown)[:60]!r} (known: {known})",
             }
         if self.verbose:
             self.log(f"request {name} from {client.peer}")
         try:
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always")
-                result = handler(client, message)
-            notes = [str(w.message) for w in caught]
-            for note in notes:
-                self.log(f"warning: {note}")
-            if notes:
-                result = {**result, "warnings": notes}
+            if inspect.iscoroutinefunction(handler):
+                # it collects its warnings itself: a warnings context must not span an await
+                result = await handler(client, message)
+            else:
+                with warnings.catch_warnings(record=True) as caught:
+                    warnings.simplefilter("always")
+                    result = handler(client, message)
+                notes = [str(w.message) for w in caught]
+                for note in notes:
+                    self._log_warning(note)
+                if notes:
+                    result = {**result, "warnings": notes}
+            if len(result.get("warnings", ())) > _MAX_REPLY_WARNINGS:
+                notes = result["warnings"]
+                more = len(notes) - _MAX_REPLY_WARNINGS
+                result["warnings"] = [*notes[:_MAX_REPLY_WARNINGS], f"... and {more} more"]
         except RevolveError as exc:
             self.stats.errors += 1
             return {"id": request_id, "ok": False, "error": str(exc)}
-        except (ValueError, TypeError, KeyError) as exc:
+        except (ValueError, TypeError, KeyError, ArithmeticError, RecursionError) as exc:
             self.stats.errors += 1
             return {"id": request_id, "ok": False, "error": f"bad {name} request: {exc}"}
+        except Exception as exc:
+            self.stats.errors += 1
+            self.log(
+                f"error: request {name} from {client.peer} failed:\n"
+                f"{traceback.format_exc().rstrip()}"
+            )
+            return {
+                "id": request_id,
+                "ok": False,
+                "error": f"internal error in {name}: {type(exc).__name__}: {exc}",
+            }
         return {"id": request_id, "ok": True, **result}
 
     # --- requests ------------------------------------------------------------------------------
     def _insert(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
-        sdf = message.get("data")
-        if not isinstance(sdf, str) or not sdf.strip():
-            raise RevolveError("insert_sdf needs the SDF text in 'data'")
+        sdf = fields.text(message, "data", "the SDF text of one model")
+        source: str | Path = sdf
+        if not sdf.lstrip().startswith("<"):
+            # a file or model:// URI: on the model path only (unless --allow-any-path)
+            source = self.world.model_path.resolve(sdf.strip())
         # one <model>, or a light-only file (Gazebo's `sun` model) inserted as a world light
-        entity = load_entity(sdf, model_path=self.world.model_path)
+        entity = load_entity(source, model_path=self.world.model_path)
         return self._place(entity, message)
 
     def _insert_robot(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
         """A robot sent as its YAML: the server builds the SDF object model itself, which
-        saves writing and parsing the robot's SDF (about 30 ms for spider)."""
+        saves writing and parsing the robot's SDF (about 30 ms for spider). The request's
+        ``name`` names the model (over the YAML's ``id``)."""
         from ..revolve_bot import RevolveBot
 
-        text = message.get("data")
-        if not isinstance(text, str):
-            raise RevolveError("insert_robot needs the robot YAML in 'data'")
-        rate = float(message.get("update_rate", 8.0))
-        robot = RevolveBot(_id=message.get("name"))
+        text = fields.text(message, "data", "the robot YAML")
+        name = fields.name(message, "name")
+        rate = fields.number(
+            message, "update_rate", 8.0, low=0, low_open=True, high=10_000, what="controller Hz"
+        )
+        robot = RevolveBot(_id=name)
         robot.load_yaml(text)
+        if name is not None:
+            robot._id = name  # the YAML's id would win otherwise
         return self._place(robot.to_sdf_model(update_rate=rate), message)
 
     def _place(self, model: Any, message: dict[str, Any]) -> dict[str, Any]:
-        lifetime = message.get("dbl_data")
-        if lifetime is not None and not isinstance(lifetime, int | float):
-            raise RevolveError("'dbl_data' (life timeout) must be a number")
-        pose = message.get("pose")
+        lifetime = fields.number(
+            message, "dbl_data", None, low=0, high=fields.MAX_LIFETIME, what="life timeout (s)"
+        )
+        values = fields.pose(message)
         placement = None
-        if pose is not None:
-            values = [float(v) for v in pose]
+        if values is not None:
             placement = Pose.from_xyz_rpy(*values) if len(values) == 6 else Pose(Vector3.of(values))
         name = self.world.insert_model(model, placement)
+        try:
+            self._check_inserted(name)
+        except Exception:
+            self.world.delete_model(name)
+            raise
         if lifetime is not None and lifetime > 0:
             self.death_times[name] = self.world.time + float(lifetime)
         is_light = name in self.world.light_names()
@@ -380,13 +593,58 @@ class SimulatorServer:
             "orientation": list(pose_now.rotation),
         }
 
+    def _check_inserted(self, name: str) -> None:
+        """Refuse a model whose numbers would stop the world: bodies or geoms that are not
+        finite or lie beyond ±`_MAX_STATE` m (from the SDF text, which the parser reads as
+        it is), and, unless any path is allowed, a learner that would write files."""
+        import mujoco
+
+        world = self.world
+        if name in world.light_names():
+            transform = world.light(name).pose.transform
+            arrays = {"pose": np.array([*transform.position, *transform.rotation])}
+            plugins: list[E.Plugin] = []
+        else:
+            record = world.record(name)
+            m, d = world.model, world.data
+            bodies = [*record.bodies.values(), *record.auxiliary_bodies]
+            ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, b) for b in bodies]
+            geoms = np.flatnonzero(np.isin(m.geom_bodyid, ids))
+            arrays = {
+                "body position": d.xpos[ids],
+                "body orientation": d.xquat[ids],
+                "mass": m.body_mass[ids],
+                "inertia": m.body_inertia[ids],
+                "geometry size": m.geom_size[geoms],
+                "geometry position": d.geom_xpos[geoms],
+            }
+            plugins = [plugin for _scope, plugin in record.plugins]
+        for what, values in arrays.items():
+            if not np.isfinite(values).all():
+                raise RevolveError(
+                    f"model '{name}': its {what} is not finite (NaN or infinity in its "
+                    f"SDF); not inserted"
+                )
+            bounded = what in ("pose", "body position", "geometry size", "geometry position")
+            if bounded and values.size and np.abs(values).max() > _MAX_STATE:
+                raise RevolveError(
+                    f"model '{name}': its {what} is beyond ±{_MAX_STATE:g} m; not inserted"
+                )
+        if not self.allow_any_path:
+            for plugin in plugins:
+                folder = _output_directory(plugin)
+                if folder:
+                    raise RevolveError(
+                        f"model '{name}': plugin '{plugin.name}' would write files to "
+                        f"output_directory {folder!r}; this simulator writes no files for "
+                        f"its clients (start it with --allow-any-path to allow it)"
+                    )
+
     def _delete(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
         """Delete a model. For Gazebo's request names (``entity_delete``, ``delete_robot``) a
         model that is not there is answered as Gazebo answers it, "success", with a warning;
         our own ``delete_model`` refuses it."""
-        name = message.get("data")
-        if not isinstance(name, str):
-            raise RevolveError("delete needs the model name in 'data'")
+        name = fields.text(message, "data", "the name of the model to delete")
         present = name in self.world.model_names() or name in self.world.light_names()
         if message.get("request") != "delete_model" and not present:
             warnings.warn(f"no model named '{name}' to delete; nothing deleted", stacklevel=1)
@@ -399,16 +657,14 @@ class SimulatorServer:
         return {"name": name, "time": self.world.time}
 
     def _pause(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
-        pause = message.get("data", True)
-        if not isinstance(pause, bool):
-            raise RevolveError("pause needs true or false in 'data'")
+        pause = fields.flag(message, "data", True)
         (self.world.pause if pause else self.world.resume)()
         return {"paused": self.world.paused, "time": self.world.time}
 
     def _reset(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
-        rall = bool(message.get("rall", False))
-        time_only = bool(message.get("time_only", True))
-        model_only = bool(message.get("model_only", False))
+        rall = fields.flag(message, "rall", False)
+        time_only = fields.flag(message, "time_only", True)
+        model_only = fields.flag(message, "model_only", False)
         self.world.reset(time=rall or time_only, models=rall or model_only)
         # death sentences count from now on a reset clock
         return {"time": self.world.time}
@@ -417,11 +673,14 @@ class SimulatorServer:
         return {"data": write(self.world.to_sdf()), "time": self.world.time}
 
     def _set_frequency(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
-        self.set_state_frequency(float(message.get("data", 5.0)))
+        frequency = fields.number(
+            message, "data", 5.0, low=1e-3, high=1000.0, what="updates per simulated second"
+        )
+        self.set_state_frequency(float(frequency))  # type: ignore[arg-type]
         return {"frequency": self.state_frequency}
 
     def _subscribe(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
-        client.subscribed = bool(message.get("data", True))
+        client.subscribed = fields.flag(message, "data", True)
         return {"subscribed": client.subscribed, "frequency": self.state_frequency}
 
     def _model_list(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
@@ -443,10 +702,70 @@ class SimulatorServer:
             )
         return {"models": models, "time": self.world.time, "paused": self.world.paused}
 
-    def _step(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
-        steps = int(message.get("data", 1))
-        if not 0 <= steps <= 10_000_000:
-            raise RevolveError(f"step count {steps} out of range")
-        self.world.step(steps)
-        self._execute_death_sentences()
-        return {"time": self.world.time}
+    async def _step(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
+        """``data`` physics steps, in chunks of about `_CHUNK_WALL` of wall time with the
+        other clients served between them (the world loop waits meanwhile). The steps are
+        the same as one ``World.step(n)``: the state after them is bitwise the same."""
+        steps = fields.number(
+            message,
+            "data",
+            1,
+            low=0,
+            high=fields.MAX_STEPS,
+            integer=True,
+            what="number of physics steps",
+        )
+        remaining = int(steps)  # type: ignore[arg-type]
+        notes: list[str] = []
+        self._stepping += 1
+        try:
+            while remaining > 0 and not self._stop.is_set():
+                k = self._bounded_by_deaths(min(remaining, self._chunk))
+                for note in self._timed_step(k):
+                    self._log_warning(note)
+                    notes.append(note)
+                remaining -= k
+                self._execute_death_sentences()
+                if remaining > 0:
+                    await asyncio.sleep(0)
+        finally:
+            self._stepping -= 1
+        result: dict[str, Any] = {"time": self.world.time}
+        if notes:
+            result["warnings"] = notes
+        return result
+
+
+async def _read_into(reader: asyncio.StreamReader, length: int) -> bytearray:
+    """``length`` bytes, read into one buffer of exactly that size (``readexactly`` grows its
+    buffer by steps and holds up to an eighth more, then copies it)."""
+    buffer = bytearray(length)  # zero pages: memory is used only as the bytes arrive
+    view = memoryview(buffer)
+    got = 0
+    try:
+        while got < length:
+            chunk = await reader.read(min(length - got, 1 << 20))
+            if not chunk:
+                raise asyncio.IncompleteReadError(bytes(view[:got]), length)
+            view[got : got + len(chunk)] = chunk
+            got += len(chunk)
+    finally:
+        view.release()
+    return buffer
+
+
+def _output_directory(plugin: E.Plugin) -> str:
+    """The ``output_directory`` a plugin (a learner) would write to, or ""."""
+    try:
+        root = plugin.element
+    except etree.XMLSyntaxError:
+        return ""
+    for el in root.iter():
+        if not isinstance(el.tag, str):
+            continue
+        for key, value in el.attrib.items():
+            if etree.QName(key).localname == "output_directory" and value.strip():
+                return value.strip()
+        if etree.QName(el).localname == "output_directory" and (el.text or "").strip():
+            return (el.text or "").strip()
+    return ""
