@@ -77,7 +77,7 @@ def test_floor_is_lava_is_revolves_formula_on_the_recorded_contacts(
     expected = h / c if h >= 0 else h * c
     assert c > 1.0  # the contacts matter: not the 0.0001 of a robot that never touched
     assert result.fitness == pytest.approx(expected, rel=1e-12)
-    assert result.fitness == pytest.approx(-0.0333, abs=1e-4)  # spider walks towards −y
+    assert result.fitness == pytest.approx(-0.0336, abs=1e-4)  # spider walks towards −y
 
 
 def test_a_robot_resting_on_its_core_touches_at_the_core_boxs_four_corners(

@@ -23,7 +23,9 @@ Mapping (SDFormat's specification at sdformat.org, and how Gazebo's ODE physics 
 * collisions: links of one model never collide unless ``self_collide``; the SDF bitmasks map
   to contype/conaffinity; friction combines by Gazebo's min rule through geom priorities (a
   lower μ wins), negative μ means "infinite"; the solver uses elliptic friction cones, which
-  keep μ ≥ 10 contacts stable;
+  keep μ ≥ 10 contacts stable; at steps of `COLD_START_TIMESTEP` and longer it starts from the
+  unconstrained acceleration rather than the last step's (`new_spec`), and a model of one
+  kinematic tree skips constraint-island discovery (`tune_compiled`);
 * visual geoms are group 1 and never collide; collision geoms are group 3 (hidden) and the only
   ones counted for ``<inertial auto="true">``.
 """
@@ -47,6 +49,7 @@ from .inertia import balanced_inertia
 from .meshes import load_mesh
 
 __all__ = [
+    "COLD_START_TIMESTEP",
     "COLLISION_GROUP",
     "INFINITE_FRICTION",
     "VISUAL_GROUP",
@@ -56,6 +59,7 @@ __all__ = [
     "assign_friction_priorities",
     "new_spec",
     "remove_model",
+    "tune_compiled",
 ]
 
 VISUAL_GROUP = 1
@@ -113,6 +117,13 @@ class CompiledModel:
 
 
 STANDARD_GRAVITY = Vector3(0.0, 0.0, -9.8)
+# From this step on (plane.world's 5 ms) the constraint solver starts cold, from the
+# unconstrained acceleration: a walking robot's contacts change so much from one step to the
+# next that Newton needs fewer iterations from there than from the last step's solution (3.0
+# against 3.7 per step for spider, 6-13 % off a step; the solution meets the same tolerance).
+# At 1-2 ms the warm start is faster, at 3-4 ms the two are within a few per cent
+# (bench/step_profile.py --timesteps, bench/RESULTS.md).
+COLD_START_TIMESTEP = 0.0045
 
 
 def new_spec(
@@ -129,12 +140,23 @@ def new_spec(
     spec.option.gravity = list(gravity)
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    if timestep >= COLD_START_TIMESTEP:
+        spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_WARMSTART
     spec.visual.global_.offwidth = 1920
     spec.visual.global_.offheight = 1080
     if scene is not None:
         spec.visual.headlight.ambient = [0.5 * c for c in scene.ambient[:3]]
         spec.visual.headlight.diffuse = [0.3, 0.3, 0.3]
     return spec
+
+
+def tune_compiled(model: mujoco.MjModel) -> None:
+    """Set the options that depend on what the spec compiled to: a model of one kinematic tree
+    (an evaluation: one robot on static ground) can only form one constraint island, so
+    island discovery is switched off; the simulation is bitwise the same, 1-2 % faster. A spec
+    compiles with islands on again, so this is applied after every compile."""
+    if model.ntree <= 1:
+        model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_ISLAND
 
 
 # --- geometry ------------------------------------------------------------------------------------

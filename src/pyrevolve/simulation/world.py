@@ -32,6 +32,7 @@ from .compiler import (
     assign_friction_priorities,
     new_spec,
     remove_model,
+    tune_compiled,
 )
 from .plugins import ModelPlugin, plugin_class
 from .render import ClosesOnExit
@@ -186,6 +187,7 @@ class World(ClosesOnExit):
             self.model: mujoco.MjModel = self.spec.compile()
         except ValueError as exc:
             raise SimulationError(f"world '{sdf_world.name}' does not compile: {exc}") from None
+        tune_compiled(self.model)
         self.data = mujoco.MjData(self.model)
         self._init_runtime()
         for record in self._records.values():
@@ -423,6 +425,7 @@ class World(ClosesOnExit):
             model, data = self.spec.recompile(self.model, self.data)
         except ValueError as exc:
             raise SimulationError(f"model does not compile: {exc}") from None
+        tune_compiled(model)
         # The MjData that recompile returns steps ~10 % slower than a freshly allocated one
         # (measured with mujoco 4.0.1, bench/step_overhead.py); copy the state into a new one.
         fresh = mujoco.MjData(model)
