@@ -101,3 +101,17 @@ def test_installed_packages_are_compared_with_the_pins_for_this_platform(
     )
     (found,) = lock_tool.installed_differences(lock)
     assert found.startswith("pytest ") and found.endswith("(locked 0.0.1)")
+
+
+def test_the_optional_warp_extra_stays_out_of_the_lock(lock_tool: ModuleType) -> None:
+    """MuJoCo Warp (``[warp]``) is an optional GPU backend whose results are not bitwise those
+    of the CPU path anyway: the lock holds the set experiments reproduce with (the
+    dependencies and the test extra), so the check neither needs nor wants it."""
+    import tomllib
+
+    extras = tomllib.loads(PYPROJECT.read_text())["project"]["optional-dependencies"]
+    assert any(r.startswith("mujoco-warp") for r in extras["warp"])
+    assert "warp" not in lock_tool.EXTRAS
+    names = {r.name for r in lock_tool.project_requirements(PYPROJECT)}
+    assert "mujoco-warp" not in names
+    assert "mujoco-warp" not in {p.name for p in lock_tool.read_lock(LOCK.read_text())}

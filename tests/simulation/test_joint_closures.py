@@ -335,6 +335,7 @@ def test_a_screw_loop_closure_turns_as_it_falls() -> None:
 def test_a_limited_revolute_loop_closure_keeps_its_limit() -> None:
     """A second hinge on the pendulum's axis closes a loop; its ±0.2 rad limit stops a swing
     that would reach 0.5 rad (connect equalities alone would leave the hinge free)."""
+
     def hinge(name: str, xyz_limit: str) -> str:
         return (
             f'<joint name="{name}" type="revolute"><parent>world</parent><child>bob</child>'

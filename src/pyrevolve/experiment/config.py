@@ -91,6 +91,8 @@ class ExperimentConfig:
         data = plain(self)
         for key in ("source", "output", "database"):
             data.pop(key, None)
+        if data["learning"].get("device") == "cpu":  # as runs stored before it existed
+            del data["learning"]["device"]
         return data
 
 
@@ -215,6 +217,14 @@ def _validate(config: ExperimentConfig) -> None:
         raise ExperimentError("learning: budget must be at least 1 and sigma positive")
     if learning.init_samples is not None and learning.init_samples < 1:
         raise ExperimentError("learning.init_samples: must be at least 1")
+    if learning.device not in ("cpu", "warp"):
+        raise ExperimentError(f"learning.device: unknown {learning.device!r} (cpu, warp)")
+    if learning.device == "warp" and learning.type != "none" and not _warp_installed():
+        raise ExperimentError(
+            "learning.device: 'warp' needs the optional MuJoCo Warp package (mujoco-warp), "
+            "which is not installed here; install it with `pip install -e '.[warp]'`, or "
+            "learn with device 'cpu'"
+        )
     if not 0.0 <= p.mutation_probability <= 1.0:
         raise ExperimentError(
             f"population.mutation_probability: must be in [0, 1], got {p.mutation_probability}"
@@ -230,6 +240,16 @@ def _validate(config: ExperimentConfig) -> None:
     )  # checks genotype_config
     if not Path(s.world).is_file():
         raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
+
+
+def _warp_installed() -> bool:
+    """Whether MuJoCo Warp (the ``[warp]`` extra) can be imported, without importing it."""
+    import importlib.util
+
+    try:
+        return importlib.util.find_spec("mujoco_warp") is not None
+    except (ImportError, ValueError):
+        return False
 
 
 def load_experiment(path: str | os.PathLike[str]) -> ExperimentConfig:

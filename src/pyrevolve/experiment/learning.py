@@ -8,6 +8,12 @@ numpy. The result is bitwise what `evaluate` gives for the same weights (the one
 path, ``batch=False``, is `evaluate`'s own: a fork of the world with its `RobotController`):
 same insertion height, CPG reset state, tick times (first tick at ``t = period``), servo rule,
 and pose samples with their ground-contact counts for the fitness.
+
+With ``device="warp"`` (``learning: {device: warp}``) a generation runs instead as one
+MuJoCo Warp batch of N worlds (`warp_batch`, imported only then): the same loop, ticks and
+pose samples, the CPGs and servo rule as device kernels, the same `RobotManager`s and `score`.
+Warp simulates in float32, so its fitness agrees with this path within a tolerance, not
+bitwise. The learned weights are evaluated by `evaluate` on the CPU either way.
 """
 
 from __future__ import annotations
@@ -60,6 +66,7 @@ _DIVERGENCE = [
     int(mujoco.mjtWarning.mjWARN_BADQACC),
 ]
 _CHECK_EVERY = 100  # steps between stability checks, as in World.step
+DEVICES = ("cpu", "warp")  # where a learning generation runs
 
 
 @dataclass
@@ -74,14 +81,27 @@ class LearningResult:
     initial_fitness: float | None = None
 
 
+def callback_due(callback: list, due: float) -> bool:
+    """Whether ``callback`` ([period, next time, kind]) fires at the step that ends at
+    ``due``, moving its next time on as `World.add_callback`'s schedule does."""
+    period, next_time = callback[0], callback[1]
+    if next_time > due:
+        return False
+    callback[1] = next_time + period * max(1, math.floor((due - next_time) / period) + 1)
+    return True
+
+
 class _Setup:
     """A robot with a CPG brain and its body's compiled world (the one `evaluate` forks),
     ready to evaluate weight sets."""
 
-    def __init__(self, robot_yaml: str, settings: SimulationSettings):
+    def __init__(self, robot_yaml: str, settings: SimulationSettings, device: str = "cpu"):
         from ..revolve_bot import RevolveBot
 
+        if device not in DEVICES:
+            raise ValueError(f"learning device {device!r}: one of {', '.join(DEVICES)}")
         self.settings = settings
+        self.device = device
         robot = RevolveBot()
         robot.load_yaml(robot_yaml)
         brain = robot.brain
@@ -158,6 +178,14 @@ class _Setup:
             RobotManager(self.settings, self.robot, self.start_position, self.start_time)
             for _ in range(n)
         ]
+        if self.device == "warp":  # one MuJoCo Warp batch of all candidates
+            from .warp_batch import run_group
+
+            diverged = run_group(self, brains, managers)
+            return [
+                None if diverged[i] else score(managers[i], self.robot, self.settings)
+                for i in range(n)
+            ]
         threads = max(1, min(n, nthread if nthread is not None else os.cpu_count() or 1))
         groups = [g.tolist() for g in np.array_split(np.arange(n), threads)]
         failed = np.zeros(n, dtype=bool)
@@ -238,12 +266,9 @@ class _Setup:
             t = float(sim_time[ids[0]])
             due = t + 0.5 * dt
             for callback in callbacks:
-                cb_period, next_time, kind = callback
-                if next_time > due:
+                if not callback_due(callback, due):
                     continue
-                callback[1] = next_time + cb_period * max(
-                    1, math.floor((due - next_time) / cb_period) + 1
-                )
+                kind = callback[2]
                 if kind == 0:  # brain tick: CPGBrain.update and RobotController.apply, n at once
                     state = np.matmul(steps, state[:, :, None])[:, :, 0]
                     a = state[:, 1::2]
@@ -270,6 +295,8 @@ class _Setup:
     def evaluate(
         self, weight_sets: Sequence[Sequence[float]], *, batch: bool, nthread: int | None
     ) -> list[float | None]:
+        if not batch and self.device != "cpu":
+            raise ValueError(f"batch=False runs World forks on the CPU, not on {self.device!r}")
         try:
             if batch:
                 return self.evaluate_batch(weight_sets, nthread)
@@ -285,14 +312,16 @@ def evaluate_weights_batch(
     *,
     batch: bool = True,
     nthread: int | None = None,
+    device: str = "cpu",
 ) -> list[float | None]:
     """Fitness of the robot with each CPG weight set (None: rejected or unstable).
 
     ``batch=True`` runs them as `mujoco.batch.Batch`es, one per thread; ``batch=False`` one
     `World` fork each.
-    Both give what `evaluate` gives for the robot with those weights.
+    Both give what `evaluate` gives for the robot with those weights. ``device="warp"``: one
+    MuJoCo Warp batch, which agrees with them within a tolerance.
     """
-    setup = _Setup(robot_yaml, settings)
+    setup = _Setup(robot_yaml, settings, device)
     return setup.evaluate([list(map(float, w)) for w in weight_sets], batch=batch, nthread=nthread)
 
 
@@ -306,18 +335,19 @@ def learn_cpg_weights(
     seed: int = 0,
     batch: bool = True,
     nthread: int | None = None,
+    device: str = "cpu",
 ) -> LearningResult:
     """CMA-ES on the robot's CPG weights (bounds [0, 1]), maximising ``settings.fitness``.
 
     ``budget`` is CMA's evaluation budget (whole generations: the last may pass it). The initial
     weights are evaluated too, in the first generation's batch, so the best never falls
     below them. With ``batch`` a generation runs as one Batch per thread; otherwise one World
-    fork per candidate.
+    fork per candidate; with ``device="warp"`` as one MuJoCo Warp batch.
     """
     import cma
 
     start = time.perf_counter()
-    setup = _Setup(robot_yaml, settings)
+    setup = _Setup(robot_yaml, settings, device)
     x0 = list(setup.initial_weights)
     initial: float | None
     if len(x0) < 2:  # Revolve skips learning for a single weight (CMA needs 2 dimensions)
@@ -378,6 +408,7 @@ def learn_cpg_weights_bo(
     seed: int = 0,
     batch: bool = True,
     nthread: int | None = None,
+    device: str = "cpu",
 ) -> LearningResult:
     """Bayesian optimisation of the robot's CPG weights (`BayesianOptimizer` with the kernel
     and UCB settings of Revolve's bo-cpg experiments), maximising ``settings.fitness``.
@@ -386,12 +417,13 @@ def learn_cpg_weights_bo(
     samples (``init_samples``, default a fifth of the budget) and the own weights run as one
     batch; the UCB steps then run one at a time, each depending on all before it. A failed
     simulation is told to the GP as the worst value seen, so it is not proposed again.
+    With ``device="warp"`` the batch, and each step (a batch of one), run on MuJoCo Warp.
     """
     from ..revolve_bot.brain.bo_cpg import BO_DEFAULTS
     from ..revolve_bot.controllers.bayes_opt import BayesianOptimizer
 
     start = time.perf_counter()
-    setup = _Setup(robot_yaml, settings)
+    setup = _Setup(robot_yaml, settings, device)
     x0 = list(setup.initial_weights)
     n_init = max(1, min(budget - 1, init_samples if init_samples else budget // 5))
     optimizer = BayesianOptimizer(
@@ -447,6 +479,7 @@ class LearningSettings:
     popsize: int | None = None  # cmaes
     init_samples: int | None = None  # bo: Latin-hypercube samples (default budget // 5)
     nthread: int | None = 1  # threads of one batch (the evaluator already runs one per core)
+    device: str = "cpu"  # cpu | warp: a generation as one MuJoCo Warp batch (the [warp] extra)
 
 
 def learn_and_evaluate(
@@ -454,7 +487,8 @@ def learn_and_evaluate(
 ) -> Evaluation:
     """CMA-ES or BO on the robot's CPG weights, then the evaluation of the best weights; the
     robot with the learned weights is returned in ``Evaluation.phenotype`` (the genotype is not
-    changed: what is inherited is the body and the original weights)."""
+    changed: what is inherited is the body and the original weights). The learned weights'
+    fitness is `evaluate`'s, on the CPU, whichever ``learning.device`` learned them."""
     from ..revolve_bot import RevolveBot
     from ..revolve_bot.brain import BrainCPG
 
@@ -475,6 +509,7 @@ def learn_and_evaluate(
             init_samples=learning.init_samples,
             seed=seed,
             nthread=learning.nthread,
+            device=learning.device,
         )
     else:
         result = learn_cpg_weights(
@@ -485,6 +520,7 @@ def learn_and_evaluate(
             popsize=learning.popsize,
             seed=seed,
             nthread=learning.nthread,
+            device=learning.device,
         )
     robot.brain.weights = list(result.best_weights)
     learned = robot.to_yaml()
