@@ -394,7 +394,8 @@ def test_view_without_display(
     assert main(["view", "default", "--insert", "model://cube@0,0,1"]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and err.startswith("error: no display")
-    assert "use 'revolve simulate default --insert model://cube@0,0,1 --video out.mp4'" in err
+    assert "use 'revolve view default --insert model://cube@0,0,1 --web'" in err
+    assert "'revolve simulate default --insert model://cube@0,0,1 --video out.mp4'" in err
 
 
 def test_view_loop_syncs_until_closed(

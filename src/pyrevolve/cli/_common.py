@@ -9,10 +9,13 @@ import sys
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TextIO
 
 if TYPE_CHECKING:
+    import mujoco
+
     from ..SDF.math import Pose
+    from ..simulation.viewer import LiveView
     from ..simulation.world import World
 
 EXIT_OK = 0
@@ -237,3 +240,88 @@ def fmt(value: float) -> str:
     """A number in its shortest readable form (no ``-0``)."""
     text = f"{value:.6g}"
     return "0" if text in ("-0", "0") else text
+
+
+# --- live viewers --------------------------------------------------------------------------
+
+WEB_HELP = (
+    "serve MuJoCo's web viewer instead of opening a window, and print its URL: for headless "
+    "machines (it binds 127.0.0.1; see --host)"
+)
+
+
+def port_number(text: str) -> int:
+    """argparse type: a TCP port, 0..65535 (0: the first free one)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a port number: {text!r}") from None
+    if not 0 <= value <= 65535:
+        raise argparse.ArgumentTypeError(f"must be in 0..65535, got {text}")
+    return value
+
+
+def add_viewer_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--web``, ``--host`` and ``--port`` for the commands that show a live simulation."""
+    parser.add_argument("--web", action="store_true", help=WEB_HELP)
+    parser.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="address the web viewer listens on (default 127.0.0.1: this machine only; "
+        "0.0.0.0 or :: for every interface; it has no authentication)",
+    )
+    parser.add_argument(
+        "--port",
+        type=port_number,
+        default=0,
+        help="web viewer port (default 0: the first free port from 8080)",
+    )
+
+
+def open_web_viewer(
+    model: mujoco.MjModel,
+    data: mujoco.MjData,
+    host: str,
+    port: int,
+    title: str,
+    out: TextIO | None = None,
+) -> LiveView:
+    """Start the web viewer on ``model``/``data`` and print ``web viewer: URL`` on ``out``
+    (stdout; the dashboard reads that line), how to reach it on stderr."""
+    from ..simulation.web_viewer import WebLiveViewer, is_loopback, tunnel_hint
+
+    viewer = WebLiveViewer(model, data, host=host, port=port, title=title)
+    print(f"web viewer: {viewer.url}", file=out or sys.stdout, flush=True)
+    if is_loopback(viewer.host):
+        print(f"  {tunnel_hint(viewer.port)}", file=sys.stderr, flush=True)
+    else:
+        warning(
+            f"the web viewer listens on {viewer.host} without authentication: anyone who "
+            "can reach that address can watch"
+        )
+    return viewer
+
+
+def open_viewer(
+    world: World, args: argparse.Namespace, title: str, out: TextIO | None = None
+) -> LiveView:
+    """The live viewer ``args`` ask for: the web viewer (``--web``) or a window."""
+    if args.web:
+        return open_web_viewer(world.model, world.data, args.host, args.port, title, out)
+    from ..simulation.viewer import LiveViewer
+
+    return LiveViewer(world.model, world.data)
+
+
+def show_live(world: World, viewer: LiveView, frame: float = 1.0 / 60.0) -> None:
+    """Simulate ``world`` in real time, showing each frame, until the viewer closes or Ctrl-C;
+    closes both."""
+    try:
+        while viewer.is_running():
+            world.run_for(frame, realtime=True)
+            viewer.sync(world.model, world.data)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        viewer.close()
+        world.close()

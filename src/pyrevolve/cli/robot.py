@@ -17,11 +17,14 @@ from ._common import (
     EXIT_OK,
     EXIT_UNSTABLE,
     add_model_path_argument,
+    add_viewer_arguments,
     build_world,
     error,
     fmt,
     non_negative_float,
+    open_viewer,
     positive_float,
+    show_live,
 )
 
 if TYPE_CHECKING:
@@ -39,6 +42,7 @@ Work with one robot file (Revolve's YAML: id, body, brain).
 
   check     load the robot, compile it and print what it is made of
   simulate  let it walk in a world and print its fitness and trajectory
+  view      watch it walk live, in a window or (--web) in the browser
   export    write it as SDF, URDF, MJCF, a PNG of its body (or brain), or normalised YAML"""
 
 CHECK_DESCRIPTION = """\
@@ -52,6 +56,20 @@ exists, otherwise a ground plane), let its brain run for --duration simulated se
 its core pose and ground contacts at 5 Hz into Revolve's RobotManager (evaluation_time =
 --duration, no warm-up) and print the requested fitness values, the contacts measure and a
 trajectory summary. Progress goes to stderr."""
+
+VIEW_DESCRIPTION = """\
+Put the robot --z metres above the ground of a world, as simulate does, and show it walking in
+real time until the window is closed or Ctrl-C. With --web (for headless machines) MuJoCo's
+web viewer serves the simulation to a browser instead and its URL is printed."""
+
+VIEW_EPILOG = """\
+examples:
+  revolve robot view spider.yaml
+  revolve robot view spider.yaml --web --port 8080
+
+exit status:
+  0  the window was closed, or Ctrl-C
+  2  bad input (robot file, world), no display for a window, or the web viewer cannot start"""
 
 EXPORT_DESCRIPTION = """\
 Write ROBOT.yaml in another format: sdf (Revolve's robot SDF with the controller plugin),
@@ -122,39 +140,13 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         default=30.0,
         help="simulated seconds to run, also the evaluation time (default: 30)",
     )
-    simulate.add_argument(
-        "--world",
-        metavar="WORLD",
-        help=f"an SDF world file or 'default' (default: {DEFAULT_WORLD} if it exists, "
-        "else 'default': a ground plane and a sun)",
-    )
-    add_model_path_argument(simulate)
-    simulate.add_argument(
-        "--z",
-        metavar="M",
-        type=non_negative_float,
-        default=0.25,
-        help="start height of the robot's core in metres (default: 0.25)",
-    )
+    _placement_arguments(simulate)
     simulate.add_argument(
         "--fitness",
         metavar="NAME",
         nargs="+",
         action="extend",
         help="fitness functions to report (default: displacement displacement_velocity)",
-    )
-    simulate.add_argument(
-        "--timestep",
-        metavar="S",
-        type=positive_float,
-        help="physics step in seconds (default: the world's max_step_size)",
-    )
-    simulate.add_argument(
-        "--update-rate",
-        metavar="HZ",
-        type=positive_float,
-        default=8.0,
-        help="brain updates per simulated second (default: 8, Revolve's)",
     )
     simulate.add_argument(
         "--realtime",
@@ -175,6 +167,18 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     simulate.add_argument("-q", "--quiet", action="store_true", help="no progress lines")
     simulate.set_defaults(run=run_simulate)
+
+    view = commands.add_parser(
+        "view",
+        help="watch a robot walk live, in a window or (--web) the browser",
+        description=VIEW_DESCRIPTION,
+        epilog=VIEW_EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    _robot_argument(view)
+    _placement_arguments(view)
+    add_viewer_arguments(view)
+    view.set_defaults(run=run_view)
 
     export = commands.add_parser(
         "export",
@@ -201,6 +205,38 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 def _robot_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("robot", metavar="ROBOT.yaml", help="a Revolve robot YAML file")
+
+
+def _placement_arguments(parser: argparse.ArgumentParser) -> None:
+    """Where the robot goes and how it is simulated: --world, --model-path, --z, --timestep,
+    --update-rate (shared by simulate and view)."""
+    parser.add_argument(
+        "--world",
+        metavar="WORLD",
+        help=f"an SDF world file or 'default' (default: {DEFAULT_WORLD} if it exists, "
+        "else 'default': a ground plane and a sun)",
+    )
+    add_model_path_argument(parser)
+    parser.add_argument(
+        "--z",
+        metavar="M",
+        type=non_negative_float,
+        default=0.25,
+        help="start height of the robot's core in metres (default: 0.25)",
+    )
+    parser.add_argument(
+        "--timestep",
+        metavar="S",
+        type=positive_float,
+        help="physics step in seconds (default: the world's max_step_size)",
+    )
+    parser.add_argument(
+        "--update-rate",
+        metavar="HZ",
+        type=positive_float,
+        default=8.0,
+        help="brain updates per simulated second (default: 8, Revolve's)",
+    )
 
 
 # --- shared -----------------------------------------------------------------------------------
@@ -367,7 +403,7 @@ def run_simulate(args: argparse.Namespace) -> int:
         require_rendering()
         if not args.video.parent.is_dir():
             raise FileNotFoundError(2, "no such folder for the video", str(args.video.parent))
-    world_name = args.world or (str(DEFAULT_WORLD) if DEFAULT_WORLD.is_file() else "default")
+    world_name = _world_name(args)
 
     robot = load_robot(args.robot)
     model = robot.to_sdf_model(Vector3(0.0, 0.0, args.z), update_rate=args.update_rate)
@@ -444,6 +480,34 @@ def _print_trajectory(samples: list[Vector3], end: Vector3, stable: bool, events
 
 
 # --- export -----------------------------------------------------------------------------------
+
+
+def run_view(args: argparse.Namespace) -> int:
+    from ..SDF.math import Vector3
+    from ..simulation.viewer import display_available
+
+    if not args.web and not display_available():
+        error(
+            "no display for the live viewer (DISPLAY and WAYLAND_DISPLAY are not set); add "
+            "--web to watch it in a browser, or use 'revolve robot simulate ... --video out.mp4'"
+        )
+        return EXIT_ERROR
+    robot = load_robot(args.robot)
+    model = robot.to_sdf_model(Vector3(0.0, 0.0, args.z), update_rate=args.update_rate)
+    world = build_world(_world_name(args), [], args.model_path, args.timestep)
+    try:
+        world.insert_model(model)
+        viewer = open_viewer(world, args, title=f"revolve robot view {args.robot}")
+    except BaseException:
+        world.close()
+        raise
+    show_live(world, viewer)
+    return EXIT_OK
+
+
+def _world_name(args: argparse.Namespace) -> str:
+    """--world, else worlds/plane.world where it exists, else the default ground plane."""
+    return args.world or (str(DEFAULT_WORLD) if DEFAULT_WORLD.is_file() else "default")
 
 
 def run_export(args: argparse.Namespace) -> int:

@@ -1,4 +1,5 @@
-"""``revolve view``: a live window on a world simulated in real time."""
+"""``revolve view``: a live window (or, with ``--web``, the browser) on a world simulated in
+real time."""
 
 from __future__ import annotations
 
@@ -6,19 +7,28 @@ import argparse
 import shlex
 from typing import Any
 
-from ._common import EXIT_ERROR, EXIT_OK, add_world_arguments, build_world, error
-
-FRAME = 1.0 / 60.0  # simulated seconds between window updates
+from ._common import (
+    EXIT_ERROR,
+    EXIT_OK,
+    add_viewer_arguments,
+    add_world_arguments,
+    build_world,
+    error,
+    open_viewer,
+    show_live,
+)
 
 DESCRIPTION = """\
 Open MuJoCo's viewer on WORLD and simulate it in real time (times the world's
-real_time_factor) until the window is closed or Ctrl-C. Needs a display (DISPLAY or
-WAYLAND_DISPLAY); without one, record a video with 'revolve simulate WORLD --video out.mp4'."""
+real_time_factor) until the window is closed or Ctrl-C. A window needs a display (DISPLAY or
+WAYLAND_DISPLAY); on a headless machine, --web serves MuJoCo's web viewer instead and prints
+its URL (on 127.0.0.1: tunnel it with ssh -L to watch from another machine), or record a video
+with 'revolve simulate WORLD --video out.mp4'."""
 
 EPILOG = """\
 exit status:
-  0  the window was closed
-  2  bad input, or no display for the viewer"""
+  0  the window was closed, or Ctrl-C
+  2  bad input, no display for the window, or the web viewer cannot start"""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
@@ -30,14 +40,15 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_world_arguments(parser)
+    add_viewer_arguments(parser)
     parser.set_defaults(run=run)
     return parser
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..simulation.viewer import LiveViewer, display_available
+    from ..simulation.viewer import display_available
 
-    if not display_available():
+    if not args.web and not display_available():
         words = [args.world]
         for item in args.insert:
             words += [
@@ -50,18 +61,15 @@ def run(args: argparse.Namespace) -> int:
             words += ["--model-path", folder]
         error(
             "no display for the live viewer (DISPLAY and WAYLAND_DISPLAY are not set); "
-            f"use 'revolve simulate {shlex.join(words)} --video out.mp4' to record a video"
+            f"use 'revolve view {shlex.join(words)} --web' to watch it in a browser, or "
+            f"'revolve simulate {shlex.join(words)} --video out.mp4' to record a video"
         )
         return EXIT_ERROR
     world = build_world(args.world, args.insert, args.model_path, args.timestep)
-    viewer = LiveViewer(world.model, world.data)
     try:
-        while viewer.is_running():
-            world.run_for(FRAME, realtime=True)
-            viewer.sync(world.model, world.data)
-    except KeyboardInterrupt:
-        pass
-    finally:
-        viewer.close()
+        viewer = open_viewer(world, args, title=f"revolve view {args.world}")
+    except BaseException:
         world.close()
+        raise
+    show_live(world, viewer)
     return EXIT_OK

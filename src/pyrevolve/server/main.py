@@ -13,10 +13,15 @@ import sys
 import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .. import __version__
 from ..errors import RevolveError
 from .limits import Limits
+
+if TYPE_CHECKING:
+    from ..simulation.viewer import LiveView
+    from ..simulation.world import World
 
 __all__ = ["add_arguments", "main", "run"]
 
@@ -34,7 +39,17 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--verbose", action="store_true", help="log every request")
     parser.add_argument("--realtime", action="store_true", help="run at real time (default: fast)")
     parser.add_argument(
-        "--gui", action="store_true", help="open the live viewer if there is a display"
+        "--gui",
+        action="store_true",
+        help="show the simulation live: in a window where there is a display, else in MuJoCo's "
+        "web viewer (its URL is printed; it listens on --host, on --viewer-port)",
+    )
+    parser.add_argument(
+        "--viewer-port",
+        type=int,
+        default=0,
+        help="port of the web viewer --gui starts without a display (default 0: the first "
+        "free port from 8080)",
     )
     parser.add_argument(
         "--model-path",
@@ -99,7 +114,6 @@ def _print(line: str) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from ..simulation.viewer import display_available
     from ..simulation.world import World
     from .simulator import SimulatorServer
 
@@ -118,17 +132,7 @@ def run(args: argparse.Namespace) -> int:
     except (RevolveError, OSError) as exc:
         print(f"error: {exc}", file=sys.stderr, flush=True)
         return 2
-    viewer = None
-    if args.gui:
-        if display_available():
-            from ..simulation.viewer import LiveViewer
-
-            try:
-                viewer = LiveViewer(world.model, world.data)
-            except RevolveError as exc:
-                _print(f"notice: {exc}; running headless")
-        else:
-            _print("notice: no display for the live viewer (DISPLAY is not set); running headless")
+    viewer = _open_gui(world, host, args.viewer_port) if args.gui else None
     _show_learning(_print)
     try:
         limits = Limits(
@@ -187,6 +191,24 @@ def run(args: argparse.Namespace) -> int:
         return server.exit_code
     _print("simulator stopped")
     return 0
+
+
+def _open_gui(world: World, host: str, port: int) -> LiveView | None:
+    """``--gui``: a window where there is a display, else the web viewer; None (and a notice)
+    when neither starts, so the simulator runs headless rather than not at all."""
+    from ..cli._common import open_web_viewer
+    from ..simulation.viewer import LiveViewer, display_available
+
+    if display_available():
+        try:
+            return LiveViewer(world.model, world.data)
+        except RevolveError as exc:
+            _print(f"notice: {exc}; trying the web viewer")
+    try:
+        return open_web_viewer(world.model, world.data, host, port, title="simulator")
+    except RevolveError as exc:
+        _print(f"notice: {exc}; running headless")
+        return None
 
 
 def _show_learning(sink: Callable[[str], None]) -> None:

@@ -12,19 +12,33 @@ from __future__ import annotations
 import os
 import sys
 import warnings
-from typing import Any
+from typing import Any, Protocol
 
 import mujoco
 
 from ..errors import RenderingUnavailable
 from .render import ClosesOnExit
 
-__all__ = ["LiveViewer", "display_available"]
+__all__ = ["LiveView", "LiveViewer", "display_available"]
 
 _NO_DISPLAY = (
     "no display: the live viewer needs DISPLAY (X11) or WAYLAND_DISPLAY to be set; "
     "use --video out.mp4 for headless recording"
 )
+
+
+class LiveView(Protocol):
+    """What shows a running simulation: a window (`LiveViewer`) or the browser
+    (`pyrevolve.simulation.web_viewer.WebLiveViewer`)."""
+
+    def sync(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Show the current state (new model/data objects after a recompile are followed)."""
+
+    def is_running(self) -> bool:
+        """Whether it still shows anything (a window can be closed by its user)."""
+
+    def close(self) -> None:
+        """Stop showing; calling it again does nothing."""
 
 
 def display_available() -> bool:
