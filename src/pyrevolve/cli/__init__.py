@@ -24,12 +24,23 @@ from ..errors import (
     RobotWarning,
     SDFWarning,
 )
-from . import check, evolve, export, robot, run, simulate, simulator, view
+from . import check, dashboard, evolve, export, replay, robot, run, simulate, simulator, view
 from ._common import EXIT_ERROR, EXIT_INTERRUPTED, error, mujoco_warnings_as_lines, warning
 
 __all__ = ["build_parser", "main"]
 
-_COMMANDS: tuple[ModuleType, ...] = (simulate, check, view, robot, simulator, run, evolve, export)
+_COMMANDS: tuple[ModuleType, ...] = (
+    simulate,
+    check,
+    view,
+    robot,
+    simulator,
+    run,
+    evolve,
+    export,
+    replay,
+    dashboard,
+)
 _SHORT_WARNINGS = (SDFWarning, RobotWarning, InstabilityWarning, ReproducibilityWarning)
 
 

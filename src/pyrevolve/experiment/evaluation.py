@@ -29,7 +29,14 @@ if TYPE_CHECKING:
     from ..revolve_bot.analyzer import BodyAnalysis
     from ..simulation.world import World
 
-__all__ = ["Evaluation", "SimulationSettings", "evaluate", "evaluate_robot", "score"]
+__all__ = [
+    "Evaluation",
+    "SimulationSettings",
+    "evaluate",
+    "evaluate_robot",
+    "evaluation_world",
+    "score",
+]
 
 
 @dataclass(frozen=True)
@@ -102,48 +109,62 @@ _body_worlds: OrderedDict[tuple[str, bool, SimulationSettings], _BodyWorld] = Or
 def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
     """The compiled world of ``robot``'s body, from this process's cache when the body (same
     modules, ids, orientations and colours) was seen with the same settings."""
-    from ..revolve_bot.analyzer import analyze
-    from ..revolve_bot.sdf_builder import BodyLayout
     from ..revolve_bot.yaml_format import body_to_yaml
-    from ..simulation.world import World
 
     key = (json.dumps(body_to_yaml(robot.body), sort_keys=True), robot.self_collide, settings)
     cached = _body_worlds.get(key)
     if cached is not None:
         _body_worlds.move_to_end(key)
         return cached
-    layout = BodyLayout(robot)  # laid out once, for the analyzer and the SDF model
-    analysis = analyze(robot, layout=layout)
-    if analysis.has_intersections:
-        entry = _BodyWorld(analysis)
-    else:
-        z = settings.z_start - float(analysis.bounding_box.min.z)
-        model = _without_visuals(
-            robot.to_sdf_model(
-                Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate, layout=layout
-            )
-        )
-        sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
-            world = World(
-                replace(sdf_world, models=(*sdf_world.models, model)),
-                model_path=settings.model_path,
-                timestep=settings.timestep,
-            )
-        entry = _BodyWorld(analysis, world, model.plugins[0])
+    entry = _BodyWorld(*evaluation_world(robot, settings))
     _body_worlds[key] = entry
     while len(_body_worlds) > _BODY_WORLDS_KEPT:
         _body_worlds.popitem(last=False)
     return entry
 
 
+def evaluation_world(
+    robot: RevolveBot, settings: SimulationSettings, *, visuals: bool = False
+) -> tuple[BodyAnalysis, World | None, E.Plugin | None]:
+    """``robot`` in the experiment's world as every evaluation places it: the model named
+    `ROBOT_MODEL` at the origin, its lowest point ``z_start`` above the ground, its controller
+    at ``controller_update_rate``. Returns the body's analysis, the world (never stepped) and
+    the model's controller plugin; no world when the body's parts intersect (such robots are
+    rejected, never simulated). Evaluations leave out the visuals (``visuals=False``), which
+    change nothing in the simulation; a replay shows them."""
+    from ..revolve_bot.analyzer import analyze
+    from ..revolve_bot.sdf_builder import BodyLayout
+    from ..simulation.world import World
+
+    layout = BodyLayout(robot)  # laid out once, for the analyzer and the SDF model
+    analysis = analyze(robot, layout=layout)
+    if analysis.has_intersections:
+        return analysis, None, None
+    z = settings.z_start - float(analysis.bounding_box.min.z)
+    model = replace(
+        robot.to_sdf_model(
+            Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate, layout=layout
+        ),
+        name=ROBOT_MODEL,
+    )
+    if not visuals:
+        model = _without_visuals(model)
+    sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
+        world = World(
+            replace(sdf_world, models=(*sdf_world.models, model)),
+            model_path=settings.model_path,
+            timestep=settings.timestep,
+        )
+    return analysis, world, model.plugins[0]
+
+
 def _without_visuals(model: E.Model) -> E.Model:
-    """The robot's model named `ROBOT_MODEL`, without visual geoms: nothing renders an
-    evaluation, and visuals neither collide nor weigh, so the simulation is bitwise the same
-    (tested) at 4 % less cost (half the geoms to place at every step)."""
-    links = tuple(replace(link, visuals=()) for link in model.links)
-    return replace(model, name=ROBOT_MODEL, links=links)
+    """The model without visual geoms: nothing renders an evaluation, and visuals neither
+    collide nor weigh, so the simulation is bitwise the same (tested) at 4 % less cost (half
+    the geoms to place at every step)."""
+    return replace(model, links=tuple(replace(link, visuals=()) for link in model.links))
 
 
 def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:

@@ -8,9 +8,7 @@ left (a file from an earlier report stays as it was)."""
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
-from typing import Any
 
 from sqlalchemy import create_engine, select
 from sqlalchemy.orm import Session
@@ -42,28 +40,11 @@ def open_store(output_dir: Path, database: str | None = None) -> ExperimentStore
 
 
 def _fitness_plot(store: ExperimentStore, path: Path) -> None:
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
+    from .plots import fitness_figure
 
-    generations = store.generations()
-    numbers = [g.number for g in generations]
-    best = [g.best if g.best is not None else math.nan for g in generations]
-    mean = [g.mean if g.mean is not None else math.nan for g in generations]
-    worst = [g.worst if g.worst is not None else math.nan for g in generations]
-    figure = Figure(figsize=(7, 4.2), dpi=120)
-    FigureCanvasAgg(figure)
-    ax = figure.add_subplot()
-    ax.fill_between(numbers, worst, best, color="tab:blue", alpha=0.15, label="population range")
-    ax.plot(numbers, best, "o-", color="tab:blue", label="best")
-    ax.plot(numbers, mean, "s--", color="tab:orange", label="mean")
-    ax.set_xlabel("generation")
-    ax.set_ylabel("fitness")
-    ax.set_title(f"{store.name}: fitness of the survivors")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    figure.tight_layout()
+    figure = fitness_figure(store.name, store.generations())
     with atomic_path(path) as partial:
-        figure.savefig(partial)
+        figure.savefig(partial, format="png")
 
 
 def _software_lines(sessions: list[SoftwareSession]) -> list[str]:
@@ -151,42 +132,13 @@ def _write_report(
     files["summary"] = folder / "summary.json"
     write_text_atomically(files["summary"], json.dumps(summary, indent=2))
     if video:
+        from .replay import record_walk, simulation_settings
+
         path = folder / "best_robot.mp4"
         try:
             with atomic_path(path) as partial:
-                _walk_video(robot, store.config, partial, video_seconds)
+                record_walk(robot, simulation_settings(store.config), partial, video_seconds)
             files["video"] = path
         except RenderingUnavailable as exc:
             write_text_atomically(folder / "video_unavailable.txt", f"{exc}\n")
     return files
-
-
-def _walk_video(robot: Any, config: dict[str, Any], path: Path, seconds: float) -> None:
-    import mujoco
-
-    from ..revolve_bot.analyzer import analyze
-    from ..SDF.math import Vector3
-    from ..simulation.render import require_rendering
-    from ..simulation.world import World
-
-    require_rendering()
-    simulation = config.get("simulation", {})
-    world = World(
-        simulation.get("world", "worlds/plane.world"),
-        model_path=simulation.get("model_path", ["models"]),
-        timestep=simulation.get("timestep"),
-    )
-    z = float(simulation.get("z_start", 0.03)) - float(analyze(robot).bounding_box.min.z)
-    name = world.insert_model(robot.to_sdf_model(Vector3(0, 0, z)))
-    camera = mujoco.MjvCamera()
-    extent = float(analyze(robot).bounding_box.size.norm())
-    camera.distance, camera.elevation, camera.azimuth = max(0.5, 2.2 * extent), -30.0, 135.0
-
-    def follow(w: World) -> None:
-        camera.lookat[:] = w.model_pose(name).position.to_array()
-
-    follow(world)
-    world.add_callback(follow, 1 / 30)
-    stop = world.record_video(path, fps=30, camera=camera)
-    world.run_for(seconds)
-    stop()

@@ -20,6 +20,7 @@ from sqlalchemy import (
     Float,
     ForeignKey,
     Integer,
+    Select,
     String,
     Text,
     UniqueConstraint,
@@ -122,6 +123,32 @@ def _stored(row: IndividualRow) -> StoredIndividual:
         dict(row.behaviour),
         dict(row.morphology),
         row.seconds,
+    )
+
+
+def _individuals_of(experiment_id: int) -> Select[tuple[IndividualRow]]:
+    """The individuals of an experiment, by id (the query the store and its reader share)."""
+    return (
+        select(IndividualRow)
+        .where(IndividualRow.experiment_id == experiment_id)
+        .order_by(IndividualRow.individual_id)
+    )
+
+
+def _individual_of(experiment_id: int, individual_id: int) -> Select[tuple[IndividualRow]]:
+    """Individual ``individual_id`` of an experiment (no row if it was not stored)."""
+    return select(IndividualRow).where(
+        IndividualRow.experiment_id == experiment_id,
+        IndividualRow.individual_id == individual_id,
+    )
+
+
+def _generations_of(experiment_id: int) -> Select[tuple[GenerationRow]]:
+    """The generations of an experiment, in order."""
+    return (
+        select(GenerationRow)
+        .where(GenerationRow.experiment_id == experiment_id)
+        .order_by(GenerationRow.number)
     )
 
 
@@ -251,22 +278,12 @@ class ExperimentStore:
 
     def individual(self, individual_id: int) -> StoredIndividual | None:
         with Session(self.engine) as session:
-            row = session.scalars(
-                select(IndividualRow).where(
-                    IndividualRow.experiment_id == self.experiment_id,
-                    IndividualRow.individual_id == individual_id,
-                )
-            ).first()
+            row = session.scalars(_individual_of(self.experiment_id, individual_id)).first()
             return None if row is None else _stored(row)
 
     def individuals(self) -> list[StoredIndividual]:
         with Session(self.engine) as session:
-            rows = session.scalars(
-                select(IndividualRow)
-                .where(IndividualRow.experiment_id == self.experiment_id)
-                .order_by(IndividualRow.individual_id)
-            )
-            return [_stored(r) for r in rows]
+            return [_stored(r) for r in session.scalars(_individuals_of(self.experiment_id))]
 
     def save_generation(
         self,
@@ -294,12 +311,7 @@ class ExperimentStore:
 
     def generations(self) -> list[GenerationRow]:
         with Session(self.engine) as session:
-            rows = session.scalars(
-                select(GenerationRow)
-                .where(GenerationRow.experiment_id == self.experiment_id)
-                .order_by(GenerationRow.number)
-            )
-            return list(rows)
+            return list(session.scalars(_generations_of(self.experiment_id)))
 
     def delete(self) -> None:
         """Remove this experiment and everything stored for it (one transaction), then close."""

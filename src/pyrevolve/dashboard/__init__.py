@@ -1,0 +1,71 @@
+"""``revolve dashboard OUTPUT_DIR``: a live experiment in the browser.
+
+The page shows fitness over generations, the distributions of the morphological measures, a
+sortable table of every individual with its body, each individual's ancestry, and replays any
+individual in MuJoCo's web viewer, updating while ``revolve evolve`` runs. The database is only
+read (`pyrevolve.experiment.reader`), so the experiment never waits on the dashboard.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import signal
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+__all__ = ["serve_dashboard"]
+
+
+def serve_dashboard(
+    output_dir: str | Path,
+    *,
+    database: str | None = None,
+    name: str | None = None,
+    host: str = "127.0.0.1",
+    port: int = 8000,
+    on_listening: Callable[[str, int], None] = lambda url, port: None,
+) -> None:
+    """Serve the dashboard of the experiment in ``output_dir`` (or at ``database``) until
+    Ctrl-C or SIGTERM. Raises RevolveError (no experiment) or OSError (port taken) first."""
+    import tornado.httpserver
+    import tornado.netutil
+
+    from ..errors import RevolveError
+    from ..experiment.reader import ExperimentReader
+    from ..simulation.web_viewer import is_loopback, url_for
+    from .data import DashboardData
+    from .replay import ReplayManager
+    from .server import make_app
+
+    reader = ExperimentReader(output_dir, database=database, name=name)
+    try:
+        sockets = tornado.netutil.bind_sockets(port, address=None if host in ("", "*") else host)
+    except OSError as exc:
+        reader.close()
+        raise RevolveError(f"cannot listen on {host}:{port}: {exc.strerror or exc}") from None
+    with tempfile.TemporaryDirectory(prefix="revolve-dashboard-") as scratch:
+        replays = ReplayManager(Path(output_dir), database, Path(scratch))
+        app = make_app(
+            DashboardData(reader, Path(scratch)), replays, loopback_only=is_loopback(host)
+        )
+
+        async def main() -> None:
+            server = tornado.httpserver.HTTPServer(app)
+            server.add_sockets(sockets)
+            bound = sockets[0].getsockname()[1]
+            stop = asyncio.Event()
+            loop = asyncio.get_running_loop()
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                loop.add_signal_handler(sig, stop.set)
+            on_listening(url_for(host, bound), bound)
+            try:
+                await stop.wait()
+            finally:
+                server.stop()
+
+        try:
+            asyncio.run(main())
+        finally:
+            replays.stop()
+            reader.close()

@@ -1,0 +1,216 @@
+"""What the dashboard shows, read from the experiment's database and cached until it changes.
+
+Everything comes through `pyrevolve.experiment.reader.ExperimentReader` (read-only, one short
+transaction per read), and is recomputed only when the reader's ``version()`` changes, so
+polling browsers cost the running experiment one tiny query each.
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from ..experiment.plots import MEASURE_LABELS, fitness_figure, measures_figure, svg_bytes
+from ..experiment.reader import ExperimentReader
+from ..experiment.storage import StoredIndividual
+
+__all__ = ["DEFAULT_MEASURES", "DashboardData"]
+
+DEFAULT_MEASURES = ("absolute_size", "limbs", "symmetry", "joints", "branching", "coverage")
+_PICTURES_KEPT = 512  # body/brain PNGs kept in memory (about 30 kB each)
+
+
+def _number(value: Any) -> float | None:
+    """JSON-safe number (NaN and infinities become null)."""
+    if value is None:
+        return None
+    value = float(value)
+    return value if math.isfinite(value) else None
+
+
+@dataclass(frozen=True)
+class _Snapshot:
+    version: str
+    summary: dict[str, Any]
+    rows: list[dict[str, Any]]
+    individuals: dict[int, StoredIndividual]
+    members: dict[int, list[int]]
+    generations: list[Any]  # the reader's GenerationStats, oldest first
+
+
+class DashboardData:
+    """The dashboard's view of one experiment (thread-safe: the server reads from a pool)."""
+
+    def __init__(self, reader: ExperimentReader, scratch: Path) -> None:
+        self.reader = reader
+        self._scratch = Path(scratch)  # where pictures are drawn before they are read back
+        self._lock = threading.Lock()
+        self._snapshot: _Snapshot | None = None
+        self._figures: dict[tuple[str, ...], bytes] = {}
+        self._pictures: OrderedDict[tuple[str, int], bytes] = OrderedDict()
+
+    # --- the cached state ------------------------------------------------------------------
+    def snapshot(self) -> _Snapshot:
+        """The state at the database's current version (read again only when it changed)."""
+        version = ":".join(map(str, self.reader.version()))
+        with self._lock:
+            if self._snapshot is not None and self._snapshot.version == version:
+                return self._snapshot
+        snapshot = self._read(version)
+        with self._lock:
+            if self._snapshot is None or self._snapshot.version != version:
+                self._snapshot = snapshot
+            return self._snapshot
+
+    def _read(self, version: str) -> _Snapshot:
+        reader = self.reader
+        generations = reader.generations()
+        individuals = {i.id: i for i in reader.individuals()}
+        population = reader.config.get("population", {})
+        counts: dict[str, int] = {}
+        for individual in individuals.values():
+            counts[individual.status] = counts.get(individual.status, 0) + 1
+        evaluated = [i for i in individuals.values() if i.fitness is not None]
+        best = max(evaluated, key=lambda i: (i.fitness, -i.id)) if evaluated else None
+        summary = {
+            "name": reader.name,
+            "status": reader.status(),
+            "database": reader.url,
+            "seed": reader.seed,
+            "version": version,
+            "planned_generations": population.get("generations"),
+            "population_size": population.get("size"),
+            "individuals": len(individuals),
+            "statuses": counts,
+            "best": None if best is None else {"id": best.id, "fitness": _number(best.fitness)},
+            "generations": [
+                {
+                    "number": g.number,
+                    "best": _number(g.best),
+                    "mean": _number(g.mean),
+                    "worst": _number(g.worst),
+                    "evaluations": g.evaluations,
+                    "seconds": _number(g.seconds),
+                    "members": list(g.members),
+                }
+                for g in generations
+            ],
+            "measures": {name: MEASURE_LABELS[name] for name in MEASURE_LABELS},
+            "default_measures": list(DEFAULT_MEASURES),
+        }
+        rows = [self._row(i) for i in individuals.values()]
+        members = {g.number: list(g.members) for g in generations}
+        return _Snapshot(version, summary, rows, individuals, members, generations)
+
+    @staticmethod
+    def _row(individual: StoredIndividual) -> dict[str, Any]:
+        morphology = individual.morphology
+        return {
+            "id": individual.id,
+            "generation": individual.generation,
+            "fitness": _number(individual.fitness),
+            "status": individual.status,
+            "size": morphology.get("absolute_size"),
+            "hinges": morphology.get("hinge_count"),
+            "parents": list(individual.parents),
+            "seconds": _number(individual.seconds),
+        }
+
+    # --- what the pages ask for ------------------------------------------------------------
+    def summary(self) -> dict[str, Any]:
+        return self.snapshot().summary
+
+    def rows(self) -> list[dict[str, Any]]:
+        return self.snapshot().rows
+
+    def individual(self, individual_id: int) -> dict[str, Any] | None:
+        """One individual with its measures, robot YAML and ancestry (back to generation 0)."""
+        snapshot = self.snapshot()
+        individual = snapshot.individuals.get(individual_id)
+        if individual is None:
+            return None
+        ancestry = self.reader.ancestry(individual_id)
+        survived = [n for n, ids in sorted(snapshot.members.items()) if individual_id in ids]
+        return {
+            **self._row(individual),
+            "message": individual.message,
+            "morphology": individual.morphology,
+            "behaviour": {
+                k: _number(v) if isinstance(v, int | float) else v
+                for k, v in individual.behaviour.items()
+            },
+            "phenotype": individual.phenotype,
+            "survived": survived,
+            "children": sorted(
+                i.id for i in snapshot.individuals.values() if individual_id in i.parents
+            ),
+            "ancestry": [
+                self._row(a) for a in sorted(ancestry.values(), key=lambda a: (-a.generation, a.id))
+            ],
+        }
+
+    def fitness_svg(self) -> bytes:
+        snapshot = self.snapshot()
+        return self._figure(
+            (snapshot.version, "fitness"),
+            lambda: fitness_figure(self.reader.name, snapshot.generations),
+        )
+
+    def measures_svg(self, measures: Sequence[str]) -> bytes:
+        """Box plots of ``measures`` (known names only) over each generation's survivors."""
+        chosen = [m for m in measures if m in MEASURE_LABELS] or list(DEFAULT_MEASURES)
+        snapshot = self.snapshot()
+
+        def draw() -> Any:
+            per_generation = {
+                number: [
+                    snapshot.individuals[i].morphology for i in ids if i in snapshot.individuals
+                ]
+                for number, ids in snapshot.members.items()
+            }
+            return measures_figure(per_generation, chosen)
+
+        return self._figure((snapshot.version, "measures", *chosen), draw)
+
+    def _figure(self, key: tuple[str, ...], draw: Any) -> bytes:
+        """A figure drawn once per database version (``key[0]``); older versions' are dropped."""
+        with self._lock:
+            cached = self._figures.get(key)
+        if cached is None:
+            cached = svg_bytes(draw())
+            with self._lock:
+                for old in [k for k in self._figures if k[0] != key[0]]:
+                    del self._figures[old]
+                self._figures[key] = cached
+        return cached
+
+    def picture(self, kind: str, individual_id: int) -> bytes | None:
+        """The PNG of an individual's ``body`` or ``brain`` (None: no such individual)."""
+        key = (kind, individual_id)
+        with self._lock:
+            if key in self._pictures:
+                self._pictures.move_to_end(key)
+                return self._pictures[key]
+        individual = self.snapshot().individuals.get(individual_id)
+        if individual is None:
+            individual = self.reader.individual(individual_id)
+        if individual is None:
+            return None
+        from ..revolve_bot import RevolveBot
+
+        robot = RevolveBot()
+        robot.load_yaml(individual.phenotype)
+        path = self._scratch / f"{kind}-{individual_id}-{threading.get_ident()}.png"
+        (robot.render_body if kind == "body" else robot.render_brain)(path)
+        picture = path.read_bytes()
+        path.unlink()
+        with self._lock:
+            self._pictures[key] = picture
+            while len(self._pictures) > _PICTURES_KEPT:
+                self._pictures.popitem(last=False)
+        return picture

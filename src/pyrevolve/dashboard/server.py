@@ -1,0 +1,298 @@
+"""The dashboard's web server (Tornado): pages, a JSON API, SVG plots, robot pictures, and a
+proxy to the current replay's web viewer, all on one port.
+
+Routes:
+
+* ``/`` and ``/individual/ID``: the two pages (static HTML + JavaScript, no build step);
+* ``/api/summary``, ``/api/individuals``, ``/api/individual/ID``: JSON;
+  ``POST /api/replay/ID`` starts a replay, ``GET /api/replay`` says how it is going;
+* ``/plot/fitness.svg``, ``/plot/measures.svg?m=NAME,...``, ``/body/ID.png``, ``/brain/ID.png``;
+* ``/viewer/...``, ``/model``, ``/ui``, ``/state``: MuJoCo's web viewer of the replay, proxied
+  (its page asks for ``/model``, ``/ui`` and ``/state`` at the root); ``/replay/ID.mp4`` where a
+  video replaces it. File drops into the viewer (``/drop``) are refused.
+
+Database reads and drawing run on a small thread pool, so a slow query or plot never stalls
+the server. Every response carries the cross-origin isolation headers the viewer's WASM needs
+(it is shown in an iframe of the individual's page). Requests naming another host than the one
+bound are refused when the server listens on loopback (DNS rebinding), and a replay is only
+started by a request carrying the ``X-Revolve`` header, which other sites cannot send.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from importlib import resources
+from typing import Any, TypeVar
+
+import tornado.httpclient
+import tornado.web
+import tornado.websocket
+
+from ..simulation.web_viewer import is_loopback
+from .data import DashboardData
+from .replay import ReplayManager
+
+__all__ = ["make_app"]
+
+_T = TypeVar("_T")
+_STATIC = resources.files("pyrevolve.dashboard") / "static"
+_ISOLATION = {
+    "Cross-Origin-Opener-Policy": "same-origin",
+    "Cross-Origin-Embedder-Policy": "require-corp",
+    "Cross-Origin-Resource-Policy": "same-origin",
+}
+
+
+class _Base(tornado.web.RequestHandler):
+    """Isolation headers, the host check and the thread pool for every handler."""
+
+    def initialize(self, app: _Context) -> None:
+        self.app = app
+
+    def set_default_headers(self) -> None:
+        for name, value in _ISOLATION.items():
+            self.set_header(name, value)
+        self.set_header("X-Content-Type-Options", "nosniff")
+
+    def prepare(self) -> None:
+        if self.app.loopback_only and not is_loopback(self.request.host_name.strip("[]")):
+            raise tornado.web.HTTPError(403, reason="unknown host")
+
+    async def off_loop(self, work: Callable[[], _T], *, drawing: bool = False) -> _T:
+        """Run ``work`` on a worker thread: drawing (plots, pictures) on a pool of its own, so
+        a page full of robot pictures never delays the JSON or a replay's start."""
+        pool = self.app.drawing if drawing else self.app.pool
+        return await asyncio.get_running_loop().run_in_executor(pool, work)
+
+    def write_json(self, value: Any) -> None:
+        self.set_header("Content-Type", "application/json")
+        self.set_header("Cache-Control", "no-store")
+        self.finish(json.dumps(value, allow_nan=False))
+
+    def write_error(self, status_code: int, **kwargs: Any) -> None:
+        self.set_header("Content-Type", "application/json")
+        self.finish(json.dumps({"error": self._reason}))
+
+
+class _Context:
+    """What the handlers share."""
+
+    def __init__(self, data: DashboardData, replays: ReplayManager, loopback_only: bool) -> None:
+        self.data = data
+        self.replays = replays
+        self.loopback_only = loopback_only
+        self.pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="dashboard-data")
+        self.drawing = ThreadPoolExecutor(max_workers=2, thread_name_prefix="dashboard-drawing")
+
+
+class _Page(_Base):
+    """One of the two HTML pages (the individual's page reads its id from the URL)."""
+
+    def initialize(self, app: _Context, page: str = "index.html") -> None:  # type: ignore[override]
+        super().initialize(app)
+        self.page = page
+
+    def get(self, *_: str) -> None:
+        self.set_header("Content-Type", _content_type(self.page))
+        self.set_header("Cache-Control", "no-cache")
+        self.finish((_STATIC / self.page).read_bytes())
+
+
+class _Static(_Base):
+    def get(self, name: str) -> None:
+        if name not in ("dashboard.js", "dashboard.css"):
+            raise tornado.web.HTTPError(404)
+        self.set_header("Content-Type", _content_type(name))
+        self.set_header("Cache-Control", "no-cache")
+        self.finish((_STATIC / name).read_bytes())
+
+
+def _content_type(name: str) -> str:
+    return {
+        ".html": "text/html; charset=utf-8",
+        ".js": "text/javascript; charset=utf-8",
+        ".css": "text/css; charset=utf-8",
+    }[name[name.rindex(".") :]]
+
+
+class _Summary(_Base):
+    async def get(self) -> None:
+        summary = await self.off_loop(self.app.data.summary)
+        self.write_json({**summary, "replay": self.app.replays.state.to_dict()})
+
+
+class _Individuals(_Base):
+    async def get(self) -> None:
+        self.write_json(await self.off_loop(self.app.data.rows))
+
+
+class _Individual(_Base):
+    async def get(self, individual_id: str) -> None:
+        found = await self.off_loop(lambda: self.app.data.individual(int(individual_id)))
+        if found is None:
+            raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
+        self.write_json(found)
+
+
+class _Plot(_Base):
+    async def get(self, name: str) -> None:
+        data = self.app.data
+        if name == "fitness":
+            svg = await self.off_loop(data.fitness_svg, drawing=True)
+        else:
+            chosen = [m for m in self.get_argument("m", "").split(",") if m]
+            svg = await self.off_loop(lambda: data.measures_svg(chosen), drawing=True)
+        self.set_header("Content-Type", "image/svg+xml")
+        self.set_header("Cache-Control", "no-cache")
+        self.finish(svg)
+
+
+class _Picture(_Base):
+    async def get(self, kind: str, individual_id: str) -> None:
+        png = await self.off_loop(
+            lambda: self.app.data.picture(kind, int(individual_id)), drawing=True
+        )
+        if png is None:
+            raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
+        self.set_header("Content-Type", "image/png")
+        self.set_header("Cache-Control", "max-age=3600")  # a stored robot never changes
+        self.finish(png)
+
+
+class _Replay(_Base):
+    def get(self) -> None:
+        self.write_json(self.app.replays.state.to_dict())
+
+    async def post(self, individual_id: str) -> None:
+        if self.request.headers.get("X-Revolve") != "1":
+            raise tornado.web.HTTPError(403, reason="replays are started from the dashboard")
+        number = int(individual_id)
+        found = await self.off_loop(lambda: self.app.data.reader.individual(number))
+        if found is None:
+            raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
+        if found.status == "rejected":
+            raise tornado.web.HTTPError(
+                409, reason=f"individual {number} was never simulated (its parts intersect)"
+            )
+        state = await self.off_loop(lambda: self.app.replays.start(number))
+        self.write_json(state.to_dict())
+
+
+class _Video(_Base):
+    def get(self, individual_id: str) -> None:
+        video = self.app.replays.video(int(individual_id))
+        if video is None:
+            raise tornado.web.HTTPError(404, reason="no video of that individual")
+        self.set_header("Content-Type", "video/mp4")
+        self.finish(video.read_bytes())
+
+
+class _ViewerHttp(_Base):
+    """The replay's web viewer page, its files and ``/model``, fetched from the replay."""
+
+    async def get(self, path: str = "model") -> None:
+        backend = self.app.replays.state.backend
+        if backend is None:
+            raise tornado.web.HTTPError(503, reason="no replay is running")
+        query = f"?{self.request.query}" if self.request.query else ""
+        response = await tornado.httpclient.AsyncHTTPClient().fetch(
+            f"{backend}/{path}{query}", raise_error=False, request_timeout=120
+        )
+        if response.code == 599:
+            raise tornado.web.HTTPError(502, reason="the replay does not answer")
+        self.set_status(response.code)
+        for name in ("Content-Type", "Cache-Control"):
+            if name in response.headers:
+                self.set_header(name, response.headers[name])
+        self.finish(response.body or b"")
+
+
+class _ViewerSocket(tornado.websocket.WebSocketHandler):
+    """``/ui`` and ``/state``: a websocket to the replay's, messages passed both ways."""
+
+    def initialize(self, app: _Context) -> None:
+        self.app = app
+        self.upstream: tornado.websocket.WebSocketClientConnection | None = None
+        self.pump: asyncio.Future[None] | None = None
+        self.closed = False
+
+    async def open(self, path: str) -> None:
+        backend = self.app.replays.state.backend
+        if backend is None:
+            self.close(1013, "no replay is running")
+            return
+        query = f"?{self.request.query}" if self.request.query else ""
+        url = f"ws{backend.removeprefix('http')}/{path}{query}"
+        try:
+            self.upstream = await tornado.websocket.websocket_connect(
+                url, max_message_size=256 * 1024 * 1024
+            )
+        except OSError:
+            self.close(1011, "the replay does not answer")
+            return
+        self.pump = asyncio.ensure_future(self._pump())
+
+    async def _pump(self) -> None:
+        assert self.upstream is not None
+        while not self.closed:
+            message = await self.upstream.read_message()
+            if message is None:
+                break
+            try:
+                await self.write_message(message, binary=isinstance(message, bytes))
+            except tornado.websocket.WebSocketClosedError:
+                break
+        if not self.closed:
+            self.close()
+
+    async def on_message(self, message: str | bytes) -> None:
+        if self.upstream is not None:
+            await self.upstream.write_message(message, binary=isinstance(message, bytes))
+
+    def on_close(self) -> None:
+        self.closed = True
+        if self.upstream is not None:
+            self.upstream.close()
+
+    def set_default_headers(self) -> None:
+        for name, value in _ISOLATION.items():
+            self.set_header(name, value)
+
+
+def make_app(
+    data: DashboardData, replays: ReplayManager, *, loopback_only: bool = True
+) -> tornado.web.Application:
+    """The dashboard application; ``loopback_only`` refuses requests for other host names."""
+    context = _Context(data, replays, loopback_only)
+    args = {"app": context}
+    app = tornado.web.Application(
+        [
+            (r"/", _Page, args),
+            (r"/individual/(\d+)", _Page, {**args, "page": "individual.html"}),
+            (r"/static/([\w.]+)", _Static, args),
+            (r"/api/summary", _Summary, args),
+            (r"/api/individuals", _Individuals, args),
+            (r"/api/individual/(\d+)", _Individual, args),
+            (r"/api/replay", _Replay, args),
+            (r"/api/replay/(\d+)", _Replay, args),
+            (r"/plot/(fitness|measures)\.svg", _Plot, args),
+            (r"/(body|brain)/(\d+)\.png", _Picture, args),
+            (r"/replay/(\d+)\.mp4", _Video, args),
+            (r"/viewer/(.*)", _ViewerHttp, args),
+            (r"/model", _ViewerHttp, args),
+            (r"/(ui|state)", _ViewerSocket, args),
+        ],
+        default_handler_class=_NotFound,
+        default_handler_args=args,
+        websocket_max_message_size=64 * 1024 * 1024,
+    )
+    app.settings["context"] = context
+    return app
+
+
+class _NotFound(_Base):
+    def prepare(self) -> None:
+        raise tornado.web.HTTPError(404, reason="not found")

@@ -1,0 +1,282 @@
+// The Revolve dashboard: plain JavaScript, no build step. Both pages poll /api/summary every
+// two seconds and redraw what changed (the database's version says whether anything did).
+"use strict";
+
+const POLL_MS = 2000;
+const state = { version: null, rows: [], sortKey: "fitness", sortDir: -1, measures: null };
+
+function el(tag, attrs = {}, ...children) {
+  const node = document.createElement(tag);
+  for (const [key, value] of Object.entries(attrs)) {
+    if (key === "class") node.className = value;
+    else if (key === "text") node.textContent = value;
+    else node.setAttribute(key, value);
+  }
+  for (const child of children) node.append(child);
+  return node;
+}
+
+async function getJSON(url) {
+  const response = await fetch(url, { cache: "no-store" });
+  if (!response.ok) throw new Error(`${url}: ${response.status} ${response.statusText}`);
+  return response.json();
+}
+
+function fmt(value, digits = 5) {
+  if (value === null || value === undefined) return "–";
+  if (typeof value === "number") {
+    if (Number.isInteger(value)) return String(value);
+    return Math.abs(value) >= 1e4 || (Math.abs(value) < 1e-3 && value !== 0)
+      ? value.toExponential(3) : value.toFixed(digits);
+  }
+  if (typeof value === "object") {  // e.g. a displacement vector
+    return JSON.stringify(value, (k, v) => (typeof v === "number" ? Number(v.toPrecision(4)) : v));
+  }
+  return String(value);
+}
+
+function showHeader(summary) {
+  document.getElementById("name").textContent = summary.name;
+  const badge = document.getElementById("status");
+  badge.textContent = summary.status;
+  badge.className = `badge ${summary.status}`;
+  const progress = document.getElementById("progress");
+  if (progress) {
+    const done = summary.generations.length;
+    const planned = summary.planned_generations;
+    progress.textContent = planned ? `generation ${Math.max(done - 1, 0)} of ${planned - 1}` : "";
+  }
+  const updated = document.getElementById("updated");
+  if (updated) updated.textContent = `updated ${new Date().toLocaleTimeString()}`;
+}
+
+// --- the experiment page ------------------------------------------------------------------
+function showCards(summary) {
+  const cards = document.getElementById("cards");
+  const best = summary.best;
+  const last = summary.generations[summary.generations.length - 1];
+  const statuses = Object.entries(summary.statuses).map(([k, v]) => `${v} ${k}`).join(", ");
+  cards.replaceChildren(
+    card("best fitness", best ? fmt(best.fitness) : "–", best ? `/individual/${best.id}` : null),
+    card("generations", String(summary.generations.length)),
+    card("individuals", String(summary.individuals), null, statuses),
+    card("last generation mean", last ? fmt(last.mean) : "–"),
+    card("database", summary.database),
+  );
+}
+
+function card(label, value, href = null, note = "") {
+  const body = el("b", { text: value });
+  const node = el("div", { class: "card" }, body, el("span", { text: note ? `${label} · ${note}` : label }));
+  if (href) {
+    const link = el("a", { href }, node);
+    return link;
+  }
+  return node;
+}
+
+function measureChoice(summary) {
+  const box = document.getElementById("measure-choice");
+  if (state.measures !== null) return;
+  state.measures = new Set(summary.default_measures);
+  for (const [key, label] of Object.entries(summary.measures)) {
+    const input = el("input", { type: "checkbox", value: key });
+    input.checked = state.measures.has(key);
+    input.addEventListener("change", () => {
+      if (input.checked) state.measures.add(key); else state.measures.delete(key);
+      refreshMeasures();
+    });
+    box.append(el("label", {}, input, ` ${label}`));
+  }
+}
+
+function refreshPlots() {
+  document.getElementById("fitness-plot").src = `/plot/fitness.svg?v=${encodeURIComponent(state.version)}`;
+  refreshMeasures();
+}
+
+function refreshMeasures() {
+  const chosen = [...state.measures].join(",");
+  document.getElementById("measures-plot").src =
+    `/plot/measures.svg?m=${encodeURIComponent(chosen)}&v=${encodeURIComponent(state.version)}`;
+}
+
+function sortedRows() {
+  let rows = state.rows;
+  if (document.getElementById("survivors-only").checked && state.lastMembers) {
+    rows = rows.filter((r) => state.lastMembers.has(r.id));
+  }
+  const key = state.sortKey;
+  const value = (row) => key === "parents" ? row.parents.join(",") : row[key];
+  return [...rows].sort((a, b) => {
+    const x = value(a), y = value(b);
+    if (x === y) return a.id - b.id;
+    if (x === null || x === undefined) return 1;   // missing values last, either way
+    if (y === null || y === undefined) return -1;
+    return (x < y ? -1 : 1) * state.sortDir;
+  });
+}
+
+function showTable() {
+  const body = document.querySelector("#individuals tbody");
+  const rows = sortedRows();
+  body.replaceChildren(...rows.map((row) => {
+    const tr = el("tr", { "data-id": String(row.id) },
+      el("td", {}, el("img", { class: "thumb", loading: "lazy", alt: `body of ${row.id}`, src: `/body/${row.id}.png` })),
+      el("td", { class: "num", text: String(row.id) }),
+      el("td", { class: "num", text: String(row.generation) }),
+      el("td", { class: "num", text: fmt(row.fitness) }),
+      el("td", { class: `status-${row.status}`, text: row.status }),
+      el("td", { class: "num", text: fmt(row.size) }),
+      el("td", { class: "num", text: fmt(row.hinges) }),
+      el("td", { text: row.parents.join(", ") || "–" }),
+    );
+    tr.addEventListener("click", () => { window.location.href = `/individual/${row.id}`; });
+    return tr;
+  }));
+  document.getElementById("count").textContent = `(${rows.length} of ${state.rows.length})`;
+  for (const th of document.querySelectorAll("#individuals th")) {
+    th.classList.toggle("asc", th.dataset.key === state.sortKey && state.sortDir > 0);
+    th.classList.toggle("desc", th.dataset.key === state.sortKey && state.sortDir < 0);
+  }
+}
+
+function setUpTable() {
+  for (const th of document.querySelectorAll("#individuals th:not(.nosort)")) {
+    th.addEventListener("click", () => {
+      const key = th.dataset.key;
+      state.sortDir = state.sortKey === key ? -state.sortDir : (key === "fitness" ? -1 : 1);
+      state.sortKey = key;
+      showTable();
+    });
+  }
+  document.getElementById("survivors-only").addEventListener("change", showTable);
+}
+
+async function pollExperiment() {
+  try {
+    const summary = await getJSON("/api/summary");
+    showHeader(summary);
+    measureChoice(summary);
+    if (summary.version !== state.version) {
+      state.version = summary.version;
+      showCards(summary);
+      const last = summary.generations[summary.generations.length - 1];
+      state.lastMembers = last ? new Set(last.members) : null;
+      state.rows = await getJSON("/api/individuals");
+      refreshPlots();
+      showTable();
+      document.body.dataset.version = summary.version;
+    }
+  } catch (error) {
+    document.getElementById("updated").textContent = `cannot reach the dashboard: ${error.message}`;
+  }
+  setTimeout(pollExperiment, POLL_MS);
+}
+
+// --- an individual's page -----------------------------------------------------------------
+function individualId() {
+  return Number(window.location.pathname.split("/").filter(Boolean).pop());
+}
+
+function keyValues(table, values) {
+  table.replaceChildren(...Object.entries(values).map(([k, v]) =>
+    el("tr", {}, el("td", { text: k }), el("td", { class: "num", text: fmt(v) }))));
+}
+
+function showAncestry(individual) {
+  const box = document.getElementById("ancestry");
+  const byGeneration = new Map();
+  for (const a of individual.ancestry) {
+    if (!byGeneration.has(a.generation)) byGeneration.set(a.generation, []);
+    byGeneration.get(a.generation).push(a);
+  }
+  const generations = [...byGeneration.keys()].sort((x, y) => y - x);
+  box.replaceChildren(...generations.map((g) => el("div", { class: "generation", "data-generation": String(g) },
+    el("span", { text: `generation ${g}` }),
+    ...byGeneration.get(g).map((a) => {
+      const chip = el("a", { class: a.id === individual.id ? "chip self" : "chip", href: `/individual/${a.id}`, "data-id": String(a.id) },
+        `#${a.id} `, el("small", { text: `${fmt(a.fitness, 4)}${a.parents.length ? " ← " + a.parents.join(", ") : ""}` }));
+      return chip;
+    }))));
+}
+
+async function showIndividual() {
+  const id = individualId();
+  document.getElementById("individual-id").textContent = String(id);
+  const [summary, individual] = await Promise.all([getJSON("/api/summary"), getJSON(`/api/individual/${id}`)]);
+  showHeader(summary);
+  document.title = `${summary.name} · individual ${id}`;
+  const first = individual.survived[0], last = individual.survived[individual.survived.length - 1];
+  const survived = first === undefined ? "none"
+    : first === last ? `generation ${first}` : `generations ${first}–${last}`;
+  document.getElementById("facts").replaceChildren(
+    card("fitness", fmt(individual.fitness)),
+    card("status", individual.status, null, individual.message),
+    card("born in generation", String(individual.generation)),
+    card("survived", survived),
+    card("parents", individual.parents.join(", ") || "–"),
+    card("children", individual.children.join(", ") || "–"),
+    card("evaluation", `${fmt(individual.seconds, 2)} s`),
+  );
+  document.getElementById("body").src = `/body/${id}.png`;
+  document.getElementById("brain").src = `/brain/${id}.png`;
+  keyValues(document.getElementById("morphology"), individual.morphology);
+  keyValues(document.getElementById("behaviour"), individual.behaviour);
+  document.getElementById("phenotype").textContent = individual.phenotype;
+  showAncestry(individual);
+  const button = document.getElementById("replay");
+  if (individual.status === "rejected") {
+    button.disabled = true;
+    document.getElementById("replay-state").textContent = "never simulated: its parts intersect";
+  }
+  button.addEventListener("click", () => startReplay(id));
+  const current = summary.replay;
+  if (current.individual === id && current.state !== "idle") followReplay(id);
+}
+
+async function startReplay(id) {
+  document.getElementById("replay").disabled = true;
+  const response = await fetch(`/api/replay/${id}`, { method: "POST", headers: { "X-Revolve": "1" } });
+  if (!response.ok) {
+    const body = await response.json().catch(() => ({}));
+    document.getElementById("replay-state").textContent = body.error || response.statusText;
+    document.getElementById("replay").disabled = false;
+    return;
+  }
+  followReplay(id);
+}
+
+async function followReplay(id) {
+  const label = document.getElementById("replay-state");
+  const area = document.getElementById("replay-area");
+  const replay = await getJSON("/api/replay");
+  label.textContent = replay.message;
+  document.body.dataset.replay = replay.state;
+  if (replay.individual !== id) { document.getElementById("replay").disabled = false; return; }
+  if (replay.state === "viewer") {
+    if (!area.querySelector("iframe")) {
+      area.replaceChildren(el("iframe", { src: "/viewer/", title: `replay of ${id}`, allow: "cross-origin-isolated" }));
+      document.getElementById("replay-full").hidden = false;
+    }
+  } else if (replay.state === "video") {
+    if (!area.querySelector("video")) {
+      area.replaceChildren(el("video", { src: replay.video, controls: "", autoplay: "", muted: "", loop: "" }));
+    }
+  } else if (replay.state === "failed") {
+    area.replaceChildren();
+    document.getElementById("replay").disabled = false;
+    return;
+  }
+  document.getElementById("replay").disabled = replay.state === "starting" || replay.state === "rendering";
+  setTimeout(() => followReplay(id), POLL_MS);
+}
+
+if (document.body.dataset.page === "experiment") {
+  setUpTable();
+  pollExperiment();
+} else {
+  showIndividual().catch((error) => {
+    document.getElementById("facts").replaceChildren(el("p", { text: String(error.message) }));
+  });
+}

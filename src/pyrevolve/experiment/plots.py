@@ -1,0 +1,140 @@
+"""The experiment's figures, drawn once for the report (PNG) and the dashboard (SVG).
+
+Matplotlib's object API on an Agg canvas (no pyplot, no global state), so figures can be drawn
+from any thread of the dashboard's server.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import threading
+from collections.abc import Mapping, Sequence
+from typing import Protocol
+
+from matplotlib import rc_context
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+__all__ = [
+    "MEASURE_LABELS",
+    "fitness_figure",
+    "measures_figure",
+    "svg_bytes",
+]
+
+# the morphological measures the dashboard shows first (Revolve's names, as stored)
+MEASURE_LABELS: dict[str, str] = {
+    "absolute_size": "size (modules)",
+    "limbs": "limbs",
+    "symmetry": "symmetry",
+    "joints": "joints",
+    "branching": "branching",
+    "coverage": "coverage",
+    "hinge_count": "hinges",
+    "extremities": "extremities",
+    "length_of_limbs": "length of limbs",
+    "extensiveness": "extensiveness",
+    "proportion": "proportion",
+    "brick_count": "bricks",
+    "branching_modules_count": "branching modules",
+    "active_hinges_count": "active hinges",
+    "touch_sensor_count": "touch sensors",
+    "brick_sensor_count": "brick sensors",
+    "sensors": "sensors",
+    "width": "width",
+    "height": "height",
+}
+
+
+class GenerationLike(Protocol):
+    """A generation's survivors' fitness statistics (a storage row or the reader's record)."""
+
+    @property
+    def number(self) -> int: ...
+    @property
+    def best(self) -> float | None: ...
+    @property
+    def mean(self) -> float | None: ...
+    @property
+    def worst(self) -> float | None: ...
+
+
+def _nan(value: float | None) -> float:
+    return math.nan if value is None else float(value)
+
+
+def fitness_figure(name: str, generations: Sequence[GenerationLike]) -> Figure:
+    """Best, mean and worst fitness of each generation's survivors, the range shaded."""
+    numbers = [g.number for g in generations]
+    best = [_nan(g.best) for g in generations]
+    mean = [_nan(g.mean) for g in generations]
+    worst = [_nan(g.worst) for g in generations]
+    figure = Figure(figsize=(7, 4.2), dpi=120)
+    FigureCanvasAgg(figure)
+    ax = figure.add_subplot()
+    ax.fill_between(numbers, worst, best, color="tab:blue", alpha=0.15, label="population range")
+    ax.plot(numbers, best, "o-", color="tab:blue", label="best")
+    ax.plot(numbers, mean, "s--", color="tab:orange", label="mean")
+    ax.plot(numbers, worst, "v:", color="tab:gray", label="worst")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness")
+    ax.set_title(f"{name}: fitness of the survivors")
+    ax.grid(alpha=0.3)
+    if numbers:
+        ax.legend()
+        ax.set_xticks(_ticks(numbers))
+    figure.tight_layout()
+    return figure
+
+
+def _ticks(numbers: Sequence[int]) -> list[int]:
+    """At most ~12 integer generation ticks."""
+    step = max(1, math.ceil(len(numbers) / 12))
+    return list(numbers[::step])
+
+
+def measures_figure(
+    per_generation: Mapping[int, Sequence[Mapping[str, float | int | None]]],
+    measures: Sequence[str],
+) -> Figure:
+    """One box plot per measure: the distribution over each generation's survivors."""
+    columns = min(3, max(1, len(measures)))
+    rows = math.ceil(len(measures) / columns) or 1
+    figure = Figure(figsize=(3.6 * columns, 2.7 * rows), dpi=110)
+    FigureCanvasAgg(figure)
+    numbers = sorted(per_generation)
+    for index, measure in enumerate(measures):
+        ax = figure.add_subplot(rows, columns, index + 1)
+        values = [
+            [float(m[measure]) for m in per_generation[n] if m.get(measure) is not None]
+            for n in numbers
+        ]
+        shown = [(n, v) for n, v in zip(numbers, values, strict=True) if v]
+        if shown:
+            ax.boxplot(
+                [v for _, v in shown],
+                positions=[n for n, _ in shown],
+                widths=0.6,
+                manage_ticks=False,
+                medianprops={"color": "tab:orange"},
+                flierprops={"markersize": 3},
+            )
+            ax.set_xticks(_ticks([n for n, _ in shown]))
+        ax.set_title(MEASURE_LABELS.get(measure, measure), fontsize=10)
+        ax.set_xlabel("generation", fontsize=8)
+        ax.tick_params(labelsize=8)
+        ax.grid(alpha=0.3)
+    figure.tight_layout()
+    return figure
+
+
+_SVG_SAVE = threading.Lock()  # rc_context changes matplotlib's global settings while it saves
+
+
+def svg_bytes(figure: Figure) -> bytes:
+    """The figure as SVG, its labels kept as text (selectable and searchable in the page)."""
+    buffer = io.BytesIO()
+    with _SVG_SAVE, rc_context({"svg.fonttype": "none"}):
+        figure.savefig(buffer, format="svg")
+    return buffer.getvalue()
