@@ -20,6 +20,7 @@ from typing import Any
 import pytest
 import yaml
 
+from pyrevolve.errors import RevolveError
 from pyrevolve.experiment.config import parse_experiment
 from pyrevolve.experiment.reader import ExperimentReader
 from pyrevolve.experiment.runner import ExperimentRun
@@ -197,6 +198,15 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path: Path, finished: Path) -> Non
     assert "in use" in busy.stderr and busy.stderr.count("\n") == 1
 
 
+def stored(output: Path) -> bool:
+    """Whether the run in ``output`` has stored its experiment yet."""
+    try:
+        ExperimentReader(output).close()
+    except RevolveError:
+        return False
+    return True
+
+
 def test_follows_a_running_experiment(tmp_path: Path) -> None:
     """Started on the first generation, it shows each new one as the run stores it, and the
     run ends with the same result as one nobody watched."""
@@ -213,10 +223,12 @@ def test_follows_a_running_experiment(tmp_path: Path) -> None:
     )
     try:
         deadline = time.monotonic() + 120
-        while not (watched / "experiment.sqlite").exists() and time.monotonic() < deadline:
-            time.sleep(0.05)
+        while not stored(watched) and time.monotonic() < deadline:
+            time.sleep(0.01)
+        run.send_signal(signal.SIGSTOP)  # held while the dashboard starts (it yields to runs)
         served = Dashboard(watched)
-        seen: list[int] = []
+        seen = [len(served.json("/api/summary")["generations"])]
+        run.send_signal(signal.SIGCONT)
         while run.poll() is None and time.monotonic() < deadline:
             summary = served.json("/api/summary")
             seen.append(len(summary["generations"]))
@@ -224,8 +236,8 @@ def test_follows_a_running_experiment(tmp_path: Path) -> None:
         assert run.wait(timeout=120) == 0, run.stderr.read() if run.stderr else ""
         final = served.json("/api/summary")
         assert final["status"] == "finished" and len(final["generations"]) == 6
-        # it saw the run progress: generations appearing one after the other, before the end
-        assert seen == sorted(seen) and len(set(seen)) >= 2 and seen[0] < 6
+        # it saw the run progress: generations appearing one after the other
+        assert seen == sorted(seen) and seen[0] < 6 and len(set(seen)) >= 3
         assert served.stop()[0] == 0
     finally:
         if run.poll() is None:
@@ -299,3 +311,69 @@ def test_without_the_web_viewer_a_replay_is_a_video(finished: Path, tmp_path: Pa
         assert replays.video(4) is None
     finally:
         replays.stop()
+
+
+def evolve_with_dashboard(tmp_path: Path) -> tuple[subprocess.Popen[str], str]:
+    path = tmp_path / "run.yaml"
+    path.write_text(yaml.safe_dump(experiment(tmp_path / "out", generations=4, seconds=4.0)))
+    run = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "pyrevolve.cli",
+            "evolve",
+            str(path),
+            "-q",
+            "--no-report",
+            "--dashboard",
+            "0",
+        ],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert run.stdout is not None
+    for line in run.stdout:
+        if line.startswith("dashboard: "):
+            return run, line.removeprefix("dashboard: ").strip().rstrip("/")
+    raise AssertionError(run.stderr.read() if run.stderr else "no dashboard line")
+
+
+def summary_at(url: str) -> dict[str, Any]:
+    with urllib.request.urlopen(url + "/api/summary", timeout=30) as response:
+        return json.loads(response.read())
+
+
+def test_evolve_dashboard_serves_the_run_and_after_it_until_ctrl_c(tmp_path: Path) -> None:
+    run, url = evolve_with_dashboard(tmp_path)
+    try:
+        assert summary_at(url)["name"] == "watched"
+        assert run.stdout is not None
+        for line in run.stdout:
+            if line.startswith("the run is over"):
+                break
+        final = summary_at(url)  # still serving after the run
+        assert final["status"] == "finished" and len(final["generations"]) == 4
+        run.send_signal(signal.SIGINT)
+        assert run.wait(timeout=30) == 0
+    finally:
+        if run.poll() is None:
+            run.kill()
+    with pytest.raises(urllib.error.URLError):  # and gone with the run
+        summary_at(url)
+
+
+def test_evolve_dashboard_goes_when_the_run_is_killed(tmp_path: Path) -> None:
+    run, url = evolve_with_dashboard(tmp_path)
+    run.kill()
+    run.wait()
+    wait_for(lambda: not _answers(url), seconds=15)
+
+
+def _answers(url: str) -> bool:
+    try:
+        summary_at(url)
+    except (urllib.error.URLError, ConnectionError):
+        return False
+    return True

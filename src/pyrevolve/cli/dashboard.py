@@ -50,6 +50,9 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     parser.add_argument(
         "--port", type=port_number, default=8000, help="port (default 8000; 0: any free one)"
     )
+    parser.add_argument(
+        "--exit-with-parent", action="store_true", help=argparse.SUPPRESS
+    )  # revolve evolve --dashboard: stop when the run's process is gone
     parser.set_defaults(run=run)
     return parser
 
@@ -72,5 +75,6 @@ def run(args: argparse.Namespace) -> int:
         host=args.host,
         port=args.port,
         on_listening=listening,
+        exit_with_parent=args.exit_with_parent,
     )
     return EXIT_OK

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import shlex
 import sys
 from typing import Any
 
-from ._common import EXIT_INTERRUPTED
+from ._common import EXIT_INTERRUPTED, port_number
 
 __all__ = ["add_parser", "run"]
 
@@ -36,6 +37,15 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "--no-report", action="store_true", help="do not write the report at the end"
     )
     evolve.add_argument("--no-video", action="store_true", help="report without the MP4")
+    evolve.add_argument(
+        "--dashboard",
+        nargs="?",
+        const=8000,
+        type=port_number,
+        metavar="PORT",
+        help="also serve the dashboard ('revolve dashboard') on 127.0.0.1:PORT (default 8000) "
+        "while the run goes on, and after it until Ctrl-C",
+    )
     evolve.set_defaults(run=run)
     report = subparsers.add_parser(
         "report",
@@ -72,17 +82,44 @@ def run(args: argparse.Namespace) -> int:
         f"output {config.output_dir}",
         flush=True,
     )
+    dashboard = None
     try:
-        ran = run.run()
-    except RunInterrupted as exc:
-        exit_at_once_on_sigint()  # a second Ctrl-C while the process ends: no traceback
-        print(str(exc), file=sys.stderr, flush=True)
-        return EXIT_INTERRUPTED
+        if args.dashboard is not None:
+            dashboard = _start_dashboard(config, args.dashboard)
+        try:
+            ran = run.run()
+        except RunInterrupted as exc:
+            exit_at_once_on_sigint()  # a second Ctrl-C while the process ends: no traceback
+            print(str(exc), file=sys.stderr, flush=True)
+            return EXIT_INTERRUPTED
+        finally:
+            run.store.close()
+        if ran and not args.no_report:
+            _report(str(config.output_dir), None, not args.no_video)
+        if dashboard is not None:
+            _serve_until_ctrl_c(dashboard)
     finally:
-        run.store.close()
-    if ran and not args.no_report:
-        _report(str(config.output_dir), None, not args.no_video)
+        if dashboard is not None:
+            dashboard.stop()
     return 0
+
+
+def _start_dashboard(config: Any, port: int) -> Any:
+    """The run's dashboard process, its URL printed (its database exists by now)."""
+    from ..dashboard.process import DashboardProcess
+    from ..simulation.web_viewer import tunnel_hint
+
+    dashboard = DashboardProcess(config.output_dir, database=config.database, port=port)
+    print(f"dashboard: {dashboard.url}", flush=True)
+    print(f"  {tunnel_hint(int(dashboard.url.rstrip('/').rsplit(':', 1)[1]))}", flush=True)
+    return dashboard
+
+
+def _serve_until_ctrl_c(dashboard: Any) -> None:
+    """After the run: the dashboard keeps serving until Ctrl-C (or until it stops)."""
+    print(f"the run is over; the dashboard at {dashboard.url} serves until Ctrl-C", flush=True)
+    with contextlib.suppress(KeyboardInterrupt):
+        dashboard.wait()
 
 
 def run_report(args: argparse.Namespace) -> int:

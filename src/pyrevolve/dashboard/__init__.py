@@ -9,12 +9,24 @@ read (`pyrevolve.experiment.reader`), so the experiment never waits on the dashb
 from __future__ import annotations
 
 import asyncio
+import contextlib
+import os
 import signal
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
 __all__ = ["serve_dashboard"]
+
+_NICENESS = 10
+
+
+async def _watch_parent(stop: asyncio.Event) -> None:
+    """Set ``stop`` once this process's parent has gone (checked every second)."""
+    parent = os.getppid()
+    while os.getppid() == parent:
+        await asyncio.sleep(1.0)
+    stop.set()
 
 
 def serve_dashboard(
@@ -25,9 +37,11 @@ def serve_dashboard(
     host: str = "127.0.0.1",
     port: int = 8000,
     on_listening: Callable[[str, int], None] = lambda url, port: None,
+    exit_with_parent: bool = False,
 ) -> None:
     """Serve the dashboard of the experiment in ``output_dir`` (or at ``database``) until
-    Ctrl-C or SIGTERM. Raises RevolveError (no experiment) or OSError (port taken) first."""
+    Ctrl-C or SIGTERM (or, with ``exit_with_parent``, until the process that started this one
+    ends). Raises RevolveError (no experiment, or the port is taken) before serving."""
     import tornado.httpserver
     import tornado.netutil
 
@@ -38,6 +52,10 @@ def serve_dashboard(
     from .replay import ReplayManager
     from .server import make_app
 
+    # the experiment comes first: where they share cores, the dashboard (and the replays it
+    # starts) gets the CPU the run leaves (bench/dashboard_load.py)
+    with contextlib.suppress(OSError):
+        os.nice(_NICENESS)
     reader = ExperimentReader(output_dir, database=database, name=name)
     try:
         sockets = tornado.netutil.bind_sockets(port, address=None if host in ("", "*") else host)
@@ -59,10 +77,13 @@ def serve_dashboard(
             for sig in (signal.SIGINT, signal.SIGTERM):
                 loop.add_signal_handler(sig, stop.set)
             on_listening(url_for(host, bound), bound)
+            watch = asyncio.ensure_future(_watch_parent(stop)) if exit_with_parent else None
             try:
                 await stop.wait()
             finally:
                 server.stop()
+                if watch is not None:
+                    watch.cancel()
 
         try:
             asyncio.run(main())
