@@ -191,7 +191,10 @@ def test_an_individual_page_shows_its_ancestry_and_replays_it(
         youngest = max(reader.individuals(), key=lambda i: (i.generation, i.fitness or 0))
         ancestry = reader.ancestry(youngest.id)
     page = browser.new_page(viewport={"width": 1280, "height": 1000})
-    page.goto(f"{dashboard}/individual/{youngest.id}")
+    page.goto(dashboard + "/")
+    # one click on the individual's ▶ in the table: its page, and its replay starting
+    page.click(f"#individuals tr[data-id='{youngest.id}'] a.play")
+    page.wait_for_url(f"**/individual/{youngest.id}?replay")
     page.wait_for_selector("#ancestry .chip")
     chips = page.eval_on_selector_all("#ancestry .chip", "c => c.map(x => Number(x.dataset.id))")
     assert sorted(chips) == sorted(ancestry)
@@ -199,9 +202,11 @@ def test_an_individual_page_shows_its_ancestry_and_replays_it(
         "#ancestry .generation", "g => g.map(x => Number(x.dataset.generation))"
     )
     assert rows[-1] == 0 and rows == sorted(rows, reverse=True)
+    page.wait_for_function(
+        "['body', 'brain'].every(id => document.getElementById(id).naturalWidth > 0)"
+    )
     screenshot(page, "individual", full_page=True)
 
-    page.click("#replay")
     try:
         page.wait_for_selector("#replay-area iframe", timeout=60_000)
     except Exception:

@@ -42,7 +42,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "else OUTPUT_DIR/experiment.sqlite)",
     )
     parser.add_argument(
-        "--experiment", metavar="NAME", help="which experiment, if the database holds several"
+        "--name", metavar="NAME", help="which experiment, if the database holds several"
     )
     parser.add_argument(
         "--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)"
@@ -71,7 +71,7 @@ def run(args: argparse.Namespace) -> int:
     serve_dashboard(
         args.output,
         database=args.database,
-        name=args.experiment,
+        name=args.name,
         host=args.host,
         port=args.port,
         on_listening=listening,

@@ -63,7 +63,7 @@ def serve_dashboard(
         reader.close()
         raise RevolveError(f"cannot listen on {host}:{port}: {exc.strerror or exc}") from None
     with tempfile.TemporaryDirectory(prefix="revolve-dashboard-") as scratch:
-        replays = ReplayManager(Path(output_dir), database, Path(scratch))
+        replays = ReplayManager(Path(output_dir), database, Path(scratch), name=reader.name)
         app = make_app(
             DashboardData(reader, Path(scratch)), replays, loopback_only=is_loopback(host)
         )

@@ -62,9 +62,11 @@ class ReplayManager:
         database: str | None,
         scratch: Path,
         *,
+        name: str | None = None,
         web_viewer: bool | None = None,
     ) -> None:
         self._output = Path(output_dir)
+        self._name = name  # the experiment, where the database holds several
         self._database = database
         self._scratch = Path(scratch)
         self._web_viewer = web_viewer_available() if web_viewer is None else web_viewer
@@ -86,6 +88,7 @@ class ReplayManager:
             "replay",
             str(self._output),
             str(individual),
+            *(["--name", self._name] if self._name else []),
             *how,
         ]
 

@@ -130,8 +130,14 @@ function showTable() {
       el("td", { class: "num", text: fmt(row.size) }),
       el("td", { class: "num", text: fmt(row.hinges) }),
       el("td", { text: row.parents.join(", ") || "–" }),
+      el("td", {}, row.status === "rejected" ? "" : el("a", {
+        class: "play", href: `/individual/${row.id}?replay`, title: `replay ${row.id} in 3D`,
+        "aria-label": `replay ${row.id} in 3D`, text: "▶",
+      })),
     );
-    tr.addEventListener("click", () => { window.location.href = `/individual/${row.id}`; });
+    tr.addEventListener("click", (event) => {
+      if (!event.target.closest("a")) window.location.href = `/individual/${row.id}`;
+    });
     return tr;
   }));
   document.getElementById("count").textContent = `(${rows.length} of ${state.rows.length})`;
@@ -233,6 +239,9 @@ async function showIndividual() {
   button.addEventListener("click", () => startReplay(id));
   const current = summary.replay;
   if (current.individual === id && current.state !== "idle") followReplay(id);
+  else if (new URLSearchParams(window.location.search).has("replay") && !button.disabled) {
+    startReplay(id);  // the table's ▶: replay at once
+  }
 }
 
 async function startReplay(id) {
