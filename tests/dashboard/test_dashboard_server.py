@@ -377,3 +377,24 @@ def _answers(url: str) -> bool:
     except (urllib.error.URLError, ConnectionError):
         return False
     return True
+
+
+def test_a_database_gone_is_an_error_reply_and_the_server_carries_on(
+    finished: Path, tmp_path: Path
+) -> None:
+    import shutil
+
+    copy = tmp_path / "copy"
+    shutil.copytree(finished, copy)
+    served = Dashboard(copy)
+    try:
+        assert served.json("/api/summary")["name"] == "watched"
+        (copy / "experiment.sqlite").rename(tmp_path / "away.sqlite")
+        status, body = served.get("/api/summary")
+        assert status == 503 and "experiment.sqlite" in json.loads(body)["error"]
+        assert served.get("/")[0] == 200  # the page still loads, and says what is wrong
+        (tmp_path / "away.sqlite").rename(copy / "experiment.sqlite")
+        assert served.json("/api/summary")["name"] == "watched"  # and it recovers
+    finally:
+        code, err = served.stop()
+    assert code == 0 and "Traceback" not in err

@@ -31,6 +31,7 @@ import tornado.httpclient
 import tornado.web
 import tornado.websocket
 
+from ..errors import RevolveError
 from ..simulation.web_viewer import is_loopback
 from .data import DashboardData
 from .replay import ReplayManager
@@ -65,7 +66,10 @@ class _Base(tornado.web.RequestHandler):
         """Run ``work`` on a worker thread: drawing (plots, pictures) on a pool of its own, so
         a page full of robot pictures never delays the JSON or a replay's start."""
         pool = self.app.drawing if drawing else self.app.pool
-        return await asyncio.get_running_loop().run_in_executor(pool, work)
+        try:
+            return await asyncio.get_running_loop().run_in_executor(pool, work)
+        except RevolveError as exc:  # e.g. the database went away: say so, keep serving
+            raise tornado.web.HTTPError(503, reason=" ".join(str(exc).split())) from None
 
     def write_json(self, value: Any) -> None:
         self.set_header("Content-Type", "application/json")
