@@ -7,7 +7,6 @@ import shutil
 import subprocess
 import sys
 import warnings
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -441,20 +440,10 @@ def test_console_script_exit_codes(corpus: Path, tmp_path: Path) -> None:
         (["simulate", str(world), "--duration", "0.01", "-q"], 3),
         (["check", str(tmp_path / "missing.sdf")], 2),
     ]
-    with ThreadPoolExecutor(max_workers=len(cases)) as pool:  # the three at once
-        runs = [
-            pool.submit(
-                subprocess.run,
-                [exe, *argv],
-                capture_output=True,
-                text=True,
-                timeout=60,
-                cwd=tmp_path,
-            )
-            for argv, _ in cases
-        ]
-    for (argv, expected), run in zip(cases, runs, strict=True):
-        done = run.result()
+    for argv, expected in cases:
+        done = subprocess.run(
+            [exe, *argv], capture_output=True, text=True, timeout=60, cwd=tmp_path
+        )
         assert done.returncode == expected, (argv, done.stdout, done.stderr)
         assert "Traceback" not in done.stderr
         if expected == 0:

@@ -39,14 +39,14 @@ def test_crashing_and_hanging_jobs_are_retried_then_failed(tmp_path: Path) -> No
     jobs = ["a", "crash", "bbb", "hang", f"flaky:{tmp_path / 'mark'}", "raise", "cc"]
     seen = []
     start = time.monotonic()
-    with ProcessEvaluator(2, timeout=0.5, function=fake) as pool:  # the others take µs
+    with ProcessEvaluator(2, timeout=1.0, function=fake) as pool:
         results = pool.evaluate_many(jobs, SETTINGS, progress=lambda i, e: seen.append(i))
         assert pool.replaced >= 3 + 3 + 1  # crash ×3, hang ×3, flaky ×1
     assert time.monotonic() - start < 30
     assert [r.status for r in results] == ["ok", "failed", "ok", "failed", "ok", "failed", "ok"]
     assert results[0].fitness == 1.0 and results[2].fitness == 3.0 and results[6].fitness == 2.0
     assert "died" in results[1].message and "3 attempts" in results[1].message
-    assert "longer than 0.5 s" in results[3].message
+    assert "longer than 1 s" in results[3].message
     assert results[4].fitness == len(jobs[4])  # crashed once, then succeeded
     assert "broken robot" in results[5].message
     assert sorted(seen) == list(range(len(jobs)))
@@ -153,8 +153,8 @@ def test_a_workers_start_does_not_count_against_the_timeout(
     from slow_start import quick
 
     monkeypatch.setenv("SLOW_START_PARENT", str(os.getpid()))
-    monkeypatch.setenv("SLOW_START", "0.8")  # each worker takes 0.8 s to import its function
-    with ProcessEvaluator(2, timeout=0.5, function=quick, start_method=SPAWN) as pool:
+    monkeypatch.setenv("SLOW_START", "1.5")  # each worker takes 1.5 s to import its function
+    with ProcessEvaluator(2, timeout=1.0, function=quick, start_method=SPAWN) as pool:
         results = pool.evaluate_many(["a", "bb", "ccc"], SETTINGS)
         assert pool.replaced == 0
     assert [(r.status, r.fitness) for r in results] == [("ok", 1.0), ("ok", 2.0), ("ok", 3.0)]

@@ -14,7 +14,6 @@ from pathlib import Path
 
 import pytest
 
-from drawn_pictures import draw_once
 from pyrevolve.experiment.revolve_layout import RevolveLayout
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -23,7 +22,7 @@ TINY_MANAGER = f"""
 import sys
 sys.path.insert(0, {str(ROOT / "experiments" / "examples")!r})
 import manager_pop
-{{draw_once}}
+
 async def run():
     await manager_pop.run(
         num_generations={GENERATIONS}, population_size={POPULATION}, offspring_size={OFFSPRING}
@@ -81,7 +80,7 @@ def finish(process: subprocess.Popen[str], timeout: float = 240) -> str:
 @pytest.fixture(scope="module")
 def manager(tmp_path_factory: pytest.TempPathFactory) -> Path:
     path = tmp_path_factory.mktemp("manager") / "tiny_manager.py"
-    path.write_text(TINY_MANAGER.format(draw_once=draw_once(tmp_path_factory)))
+    path.write_text(TINY_MANAGER)
     return path
 
 

@@ -8,7 +8,6 @@ import signal
 import subprocess
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -101,12 +100,8 @@ def test_same_seed_same_experiment_serially_and_with_two_processes(tmp_path: Pat
 
 def test_dask_gives_the_same_experiment(tmp_path: Path) -> None:
     pytest.importorskip("dask.distributed")
-    with ThreadPoolExecutor(max_workers=1) as pool:  # both at once: their start-ups overlap
-        dask = pool.submit(
-            run, experiment(tmp_path / "dask", evaluator="dask", workers=2, generations=2)
-        )
-        run(experiment(tmp_path / "process", evaluator="process", workers=2, generations=2))
-        dask.result()
+    run(experiment(tmp_path / "process", evaluator="process", workers=2, generations=2))
+    run(experiment(tmp_path / "dask", evaluator="dask", workers=2, generations=2))
     assert contents(tmp_path / "process") == contents(tmp_path / "dask")
 
 
@@ -121,18 +116,17 @@ def test_a_finished_experiment_says_so(tmp_path: Path) -> None:
 def test_killed_runs_resume_to_the_uninterrupted_result(tmp_path: Path) -> None:
     reference, killed = tmp_path / "reference", tmp_path / "killed"
     data = experiment(reference, evaluator="process", workers=2, generations=4, evaluation_time=4.0)
+    run(data)
+    data["output"] = str(killed)
     path = tmp_path / "killed.yaml"
-    path.write_text(yaml.safe_dump({**data, "output": str(killed)}))
+    path.write_text(yaml.safe_dump(data))
     command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
-    with ThreadPoolExecutor(max_workers=1) as pool:  # the uninterrupted run meanwhile
-        uninterrupted = pool.submit(run, data)
-        for stop_after in (3, 9, 16):  # individuals stored: in generation 0, 1 and 2
-            kill_when_stored(command, killed, stop_after)
-            store = open_store(killed)
-            assert not store.finished and len(store.individuals()) < 24  # killed mid-run
-            store.close()
-        result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
-        uninterrupted.result()
+    for stop_after in (3, 9, 16):  # individuals stored: in generation 0, 1 and 2
+        kill_when_stored(command, killed, stop_after)
+        store = open_store(killed)
+        assert not store.finished and len(store.individuals()) < 24  # really killed mid-run
+        store.close()
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     assert contents(killed) == contents(reference)
 
@@ -171,12 +165,12 @@ def test_crashing_and_hanging_robots_are_recorded_as_failed_and_the_run_complete
     tmp_path: Path,
 ) -> None:
     data = experiment(tmp_path, evaluator="process", workers=2, generations=2, size=4)
-    data["evaluator"]["timeout"] = 1  # each of the 3 attempts of the hanging robot waits it
-    runner = run(data, evaluate_function=crash_or_hang)  # (the others take ~0.02 s)
+    data["evaluator"]["timeout"] = 3
+    runner = run(data, evaluate_function=crash_or_hang)
     store = open_store(tmp_path)
     status = {i.id: (i.status, i.message) for i in store.individuals()}
     assert status[2][0] == "failed" and "died" in status[2][1] and "3 attempts" in status[2][1]
-    assert status[3][0] == "failed" and "longer than 1 s" in status[3][1]
+    assert status[3][0] == "failed" and "longer than 3 s" in status[3][1]
     assert all(s == "ok" for i, (s, _) in status.items() if i not in (2, 3))
     assert store.finished and len(store.generations()) == 2
     assert runner.store.finished
@@ -352,39 +346,25 @@ def test_cppnwin_with_bo_learning_is_the_same_under_every_evaluator_and_resumes(
 ) -> None:
     pytest.importorskip("dask.distributed")
     reference = tmp_path / "serial"
-    killed = tmp_path / "killed"
-    path = tmp_path / "killed.yaml"
-    path.write_text(yaml.safe_dump(cppnwin_bo(killed, "process", workers=2)))
-    command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
-
-    def killed_then_resumed() -> tuple[bool, int, subprocess.CompletedProcess[str]]:
-        """SIGKILL mid-run, then the same command again."""
-        kill_when_stored(command, killed, 4)  # into generation 1
-        store = open_store(killed)
-        finished, stored = store.finished, len(store.individuals())
-        store.close()
-        resumed = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
-        return finished, stored, resumed
-
-    # the four runs at once, each with its own store and workers (a run outside the main
-    # thread leaves SIGINT alone): their start-ups and BO's acquisition searches overlap
-    with ThreadPoolExecutor(max_workers=3) as pool:
-        others = [
-            pool.submit(run, cppnwin_bo(tmp_path / "process", "process", workers=2)),
-            pool.submit(run, cppnwin_bo(tmp_path / "dask", "dask", workers=2)),
-        ]
-        interrupted = pool.submit(killed_then_resumed)
-        run(cppnwin_bo(reference, "serial"))
-        for other in others:
-            other.result()
-        finished, stored, result = interrupted.result()
+    run(cppnwin_bo(reference, "serial"))
     rows = contents(reference)
     store = open_store(reference)
     learned = [i for i in store.individuals() if "learned over 5 evaluations" in i.message]
     store.close()
     assert len(learned) == 4, rows  # bodies with at least two CPG weights learn
+    run(cppnwin_bo(tmp_path / "process", "process", workers=2))
     assert contents(tmp_path / "process") == rows
+    run(cppnwin_bo(tmp_path / "dask", "dask", workers=2))
     assert contents(tmp_path / "dask") == rows
-    assert not finished and stored < 6  # really killed mid-run
+    # SIGKILL mid-run, then resume
+    killed = tmp_path / "killed"
+    path = tmp_path / "killed.yaml"
+    path.write_text(yaml.safe_dump(cppnwin_bo(killed, "process", workers=2)))
+    command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
+    kill_when_stored(command, killed, 4)  # into generation 1
+    store = open_store(killed)
+    assert not store.finished and len(store.individuals()) < 6
+    store.close()
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stderr
     assert contents(killed) == rows

@@ -31,10 +31,8 @@ from __future__ import annotations
 
 import importlib.util
 import itertools
-import os
 import subprocess
 import sys
-from collections.abc import Iterator
 from dataclasses import replace
 from pathlib import Path
 
@@ -127,82 +125,10 @@ def test_nothing_imports_warp_unless_a_warp_batch_runs() -> None:
 
 
 # --- with the extra (pytest -m warp) -------------------------------------------------------------
-# On Warp's CPU device: LLVM's own inlining limits rather than Warp's raised ones (its default
-# flags less the -mllvm options). A third less compile time, the same IEEE arithmetic (neither
-# allows fast-math): the 8 candidates' 30 s runs below are bitwise the same either way (poses,
-# contact counts, fitness; measured), and about as fast. CUDA builds are not affected.
-CPU_COMPILER_FLAGS = "-march=native"
-
-
 @pytest.fixture(scope="module")
-def setup() -> Iterator[_Setup]:
+def setup() -> _Setup:
     pytest.importorskip("mujoco_warp", reason="needs the [warp] extra")
-    import warp as wp
-
-    flags = wp.config.cpu_compiler_flags
-    wp.config.cpu_compiler_flags = CPU_COMPILER_FLAGS
-    try:
-        setup = _Setup(SPIDER, SETTINGS)
-        _compile_kernels_in_parallel(setup)
-        yield setup
-    finally:
-        wp.config.cpu_compiler_flags = flags
-
-
-def _compile_kernels_in_parallel(setup: _Setup) -> None:
-    """Compile the Warp modules a batch of ``setup``'s body launches, on all cores at once.
-
-    Warp compiles a module when a kernel of it is first launched, one after the other: about
-    90 s on one of CI's two cores for the spider, the bulk of the warp tests' time. Here a dry
-    run of what `warp_batch` launches (`put_model`, `put_data`, the captured `step` and
-    `fwd_position`, `set_state`, its own kernels) on a throwaway copy, with `Module.load`
-    only noting each module and block size (a launch without its module returns at once, its
-    arguments unread), lists them; then they are loaded in parallel threads (Warp's compiler
-    releases the GIL, as `warp.force_load(max_workers=...)` relies on). The tests then find
-    the very modules they launch already loaded: the same source, hashes and binaries as when
-    compiled lazily, so nothing they check changes; a module the dry run missed is just
-    compiled at its first launch as before."""
-    from concurrent.futures import ThreadPoolExecutor
-
-    import mujoco
-    import warp as wp
-    from warp._src.context import Module
-
-    from pyrevolve.experiment import warp_batch
-
-    _wp, mjw = warp_batch._modules()
-    device = wp.get_device(warp_batch.warp_device())
-    wanted: dict[tuple, None] = {}  # (module, device, block size), in launch order
-    load = Module.load
-
-    def note(module: Module, device: object, block_dim: int | None = None, *a, **k) -> None:
-        wanted[(module, str(wp.get_device(device)), block_dim)] = None  # launch: no exec
-
-    world, signature = setup.world, int(mujoco.mjtState.mjSTATE_INTEGRATION)
-    Module.load = note  # type: ignore[method-assign]
-    try:
-        with wp.ScopedDevice(device):
-            mjm = warp_batch._copy_model(world.model)  # as warp_batch._compile
-            mjm.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
-            model = mjw.put_model(mjm)
-            model.opt.deterministic = int(mjw.DeterminismType.ALL)
-            model.opt.warn_overflow = 0
-            robot = np.asarray(world._geom_model) == world._model_index[setup.name]
-            nconmax, njmax = warp_batch.contact_sizes(mjm, robot)
-            data = mjw.put_data(mjm, world.data, nworld=2, nconmax=nconmax, njmax=njmax)
-            with wp.ScopedCapture():  # as warp_batch._batch
-                mjw.step(model, data)
-            with wp.ScopedCapture():
-                mjw.fwd_position(model, data, factorize=False)
-            state = wp.zeros((2, mujoco.mj_stateSize(mjm, signature)), dtype=wp.float32)
-            mjw.set_state(model, data, state, signature)
-        for kernel in warp_batch._get_kernels().values():  # its own: brain ticks, contacts
-            wp.launch(kernel, dim=1, inputs=[None] * len(kernel.adj.args), device=device)
-    finally:
-        Module.load = load  # type: ignore[method-assign]
-    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        for done in [pool.submit(module.load, dev, dim) for module, dev, dim in wanted]:
-            done.result()
+    return _Setup(SPIDER, SETTINGS)
 
 
 def _managers(setup: _Setup, runner, weight_sets: list[list[float]]) -> list[RobotManager]:
@@ -291,24 +217,10 @@ def test_cmaes_and_bo_learn_on_warp(setup: _Setup) -> None:
 
 @pytest.mark.warp
 @pytest.mark.filterwarnings("ignore::pyrevolve.experiment.warp_batch.WarpDeviceWarning")
-def test_an_experiment_learns_on_warp_end_to_end(
-    setup: _Setup, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
-) -> None:
-    from pyrevolve.experiment import warp_batch
+def test_an_experiment_learns_on_warp_end_to_end(setup: _Setup, tmp_path: Path) -> None:
     from pyrevolve.experiment.report import open_store
     from pyrevolve.experiment.runner import ExperimentRun
 
-    # the run's bodies need kernels of their own sizes: compiled in parallel too, before a
-    # body's first batch
-    run_group, bodies = warp_batch.run_group, set()
-
-    def compiling_first(body: _Setup, brains: list, managers: list) -> np.ndarray:
-        if id(body.world) not in bodies:
-            bodies.add(id(body.world))
-            _compile_kernels_in_parallel(body)
-        return run_group(body, brains, managers)
-
-    monkeypatch.setattr(warp_batch, "run_group", compiling_first)
     config = parse_experiment(_experiment(tmp_path))
     assert config.learning.device == "warp"
     ExperimentRun(config, report=lambda line: None, progress=False).run()

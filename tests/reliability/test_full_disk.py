@@ -90,54 +90,24 @@ def finished(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, dict[str, 
     return output, {p.name: p.read_bytes() for p in files.values()}
 
 
-Report = tuple[subprocess.CompletedProcess[str], Path, dict[str, bytes]]  # run, folder, files
-
-
-@pytest.fixture(scope="module")
-def reports(
-    request: pytest.FixtureRequest,
-    tmp_path_factory: pytest.TempPathFactory,
-    finished: tuple[Path, dict[str, bytes]],
-) -> dict[str, Report]:
-    """`revolve report` of ``finished`` into a full tmpfs of each selected size, all at once
-    (each its own disk and process): its exit, its report folder, the files left there."""
-    source, _ = finished
-    database = f"sqlite:///{source / 'experiment.sqlite'}"
-    sizes = [
-        item.callspec.params["size"]
-        for item in request.session.items
-        if item.originalname == "test_a_report_into_a_full_folder_leaves_only_whole_files"
-    ]
-    done: dict[str, Report] = {}
-    with contextlib.ExitStack() as stack:
-        running = {}
-        for size in sizes:
-            disk = stack.enter_context(small_disk(tmp_path_factory.mktemp("full") / "disk", size))
-            command = [sys.executable, "-m", "pyrevolve.cli", "report", str(disk), "--no-video"]
-            process = subprocess.Popen(
-                [*command, "--database", database],
-                cwd=ROOT,
-                stdout=subprocess.PIPE,
-                stderr=subprocess.PIPE,
-                text=True,
-            )
-            stack.callback(process.kill)  # a no-op once it has ended
-            running[size] = (disk, process)
-        for size, (disk, process) in running.items():
-            stdout, stderr = process.communicate(timeout=300)
-            result = subprocess.CompletedProcess(process.args, process.returncode, stdout, stderr)
-            report = disk / "report"
-            left = sorted(p.name for p in report.iterdir()) if report.is_dir() else []
-            done[size] = result, report, {name: (report / name).read_bytes() for name in left}
-    return done
-
-
 @pytest.mark.parametrize("size", ["12k", "64k", "100k"])
 def test_a_report_into_a_full_folder_leaves_only_whole_files(
-    finished: tuple[Path, dict[str, bytes]], reports: dict[str, Report], size: str
+    tmp_path: Path, finished: tuple[Path, dict[str, bytes]], size: str
 ) -> None:
-    _, reference = finished
-    result, report, written = reports[size]
+    source, reference = finished
+    database = f"sqlite:///{source / 'experiment.sqlite'}"
+    with small_disk(tmp_path / "disk", size) as disk:
+        command = [sys.executable, "-m", "pyrevolve.cli", "report", str(disk), "--no-video"]
+        result = subprocess.run(
+            [*command, "--database", database],
+            cwd=ROOT,
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+        report = disk / "report"
+        left = sorted(p.name for p in report.iterdir()) if report.is_dir() else []
+        written = {name: (report / name).read_bytes() for name in left}
     assert result.returncode == 2, result.stdout + result.stderr
     assert TRACEBACK not in result.stderr
     lines = result.stderr.splitlines()

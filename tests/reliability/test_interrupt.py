@@ -13,8 +13,6 @@ import socket
 import subprocess
 import sys
 import time
-from collections.abc import Iterator
-from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -34,23 +32,15 @@ from evolve_helpers import (
     write_experiment,
 )
 
-from drawn_pictures import draw_once
-
 STOP_WITHIN = 5.0  # seconds from SIGINT to the process having exited
 
 
 @pytest.fixture(scope="module")
-def reference(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Future[list[tuple]]]:
-    """The uninterrupted experiment (serially: every evaluator gives the same one), run on a
-    thread while the first test starts its run (the tests compare with it at the end)."""
+def reference(tmp_path_factory: pytest.TempPathFactory) -> list[tuple]:
+    """The uninterrupted experiment (serially: every evaluator gives the same one)."""
     output = tmp_path_factory.mktemp("reference")
-
-    def uninterrupted() -> list[tuple]:
-        run_in_process(experiment(output))
-        return contents(output)
-
-    with ThreadPoolExecutor(max_workers=1) as pool:
-        yield pool.submit(uninterrupted)
+    run_in_process(experiment(output))
+    return contents(output)
 
 
 def resume(path: Path) -> subprocess.CompletedProcess[str]:
@@ -64,15 +54,13 @@ def resume(path: Path) -> subprocess.CompletedProcess[str]:
 
 @pytest.mark.parametrize("target", ["main process", "process group"])
 def test_ctrl_c_stops_the_run_at_once_and_the_same_command_resumes_it(
-    tmp_path: Path, reference: Future[list[tuple]], target: str
+    tmp_path: Path, reference: list[tuple], target: str
 ) -> None:
     output = tmp_path / "out"
     path = write_experiment(
         tmp_path / "exp.yaml", experiment(output, evaluator="process", workers=2)
     )
-    # each evaluation takes half a second or more: generation 1's second pair is still being
-    # evaluated when the signal comes
-    process = start(evolve_command(path, slow=0.5))
+    process = start(evolve_command(path, slow=1.0))  # each evaluation takes a second or more
     try:
         wait_until(lambda: stored(output) >= 5, process)  # generation 1 is being evaluated
         sent = time.monotonic()
@@ -99,12 +87,12 @@ def test_ctrl_c_stops_the_run_at_once_and_the_same_command_resumes_it(
     print(f"{target}: stopped {took:.2f} s after SIGINT")
     resumed = resume(path)
     assert "resuming experiment 'small' after generation 0" in resumed.stdout
-    assert contents(output) == reference.result()
+    assert contents(output) == reference
     assert status(output)[0] == "finished"
 
 
 def test_a_second_ctrl_c_exits_at_once_even_during_a_database_write(
-    tmp_path: Path, reference: Future[list[tuple]]
+    tmp_path: Path, reference: list[tuple]
 ) -> None:
     output = tmp_path / "out"
     path = write_experiment(
@@ -137,7 +125,7 @@ def test_a_second_ctrl_c_exits_at_once_even_during_a_database_write(
     assert count == 4  # the write cut short left nothing; the status was not updated
     assert state == "running"
     resume(path)
-    assert contents(output) == reference.result()
+    assert contents(output) == reference
 
 
 # --- manager scripts through the launcher -------------------------------------------------------
@@ -146,7 +134,7 @@ MANAGER = f"""
 import sys
 sys.path.insert(0, {str(ROOT / "experiments" / "examples")!r})
 import manager_pop
-{{draw_once}}
+
 async def run():
     await manager_pop.run(num_generations=3, population_size=4, offspring_size=2)
 """
@@ -185,12 +173,12 @@ def _launch(manager: Path, name: str) -> list[str]:
 
 
 def test_ctrl_c_stops_a_manager_script_and_marks_its_experiment_interrupted(
-    tmp_path: Path, tmp_path_factory: pytest.TempPathFactory
+    tmp_path: Path,
 ) -> None:
     from pyrevolve.experiment.revolve_layout import RevolveLayout
 
     manager = tmp_path / "tiny_manager.py"
-    manager.write_text(MANAGER.format(draw_once=draw_once(tmp_path_factory)))
+    manager.write_text(MANAGER)
     layout = RevolveLayout(tmp_path / "data" / "stopped" / "1")
     command = _launch(manager, "stopped")
     process = start(command, PYTHONUNBUFFERED="1")

@@ -14,7 +14,6 @@ import subprocess
 import sys
 import time
 import uuid
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -53,7 +52,7 @@ def test_a_second_run_on_a_live_runs_experiment_is_refused_naming_host_and_pid(
     output = tmp_path / "out"
     path = write_experiment(tmp_path / "exp.yaml", experiment(output, evaluator="serial"))
     lock_file = output / "experiment.sqlite.lock"
-    first = start(evolve_command(path, slow=1.0))  # 12 evaluations: 12 s or more
+    first = start(evolve_command(path, slow=2.0))  # 12 evaluations: 24 s or more
     try:
         wait_until(lambda: stored(output) >= 1, first)
         holder = _holder(lock_file)
@@ -83,15 +82,13 @@ def test_a_second_run_on_a_live_runs_experiment_is_refused_naming_host_and_pid(
 
 def test_a_lock_left_by_a_killed_run_is_taken_over_and_the_run_resumes(tmp_path: Path) -> None:
     reference_dir, output = tmp_path / "reference", tmp_path / "out"
+    run_in_process(experiment(reference_dir))
     path = write_experiment(tmp_path / "exp.yaml", experiment(output, evaluator="serial"))
     process = start(evolve_command(path, slow=0.3))
-    with ThreadPoolExecutor(max_workers=1) as pool:  # the uninterrupted run meanwhile
-        uninterrupted = pool.submit(run_in_process, experiment(reference_dir))
-        try:
-            wait_until(lambda: stored(output) >= 3, process)
-        finally:
-            kill_session(process)  # SIGKILL: nothing is released by the run itself
-        uninterrupted.result()
+    try:
+        wait_until(lambda: stored(output) >= 3, process)
+    finally:
+        kill_session(process)  # SIGKILL: nothing is released by the run itself
     holder = _holder(output / "experiment.sqlite.lock")
     assert holder is not None and holder["pid"] == process.pid  # the dead run is still named
     result = subprocess.run(

@@ -92,31 +92,6 @@ def record(population: Population) -> list[tuple[int, float | None]]:
     return sorted((i.id, i.fitness) for i in population.individuals)
 
 
-_DRAWN: dict[str, tuple[bytes, bytes]] = {}  # robot YAML -> its body and brain PNG
-
-
-@pytest.fixture
-def draw_each_robot_once(monkeypatch: pytest.MonkeyPatch) -> None:
-    """`export_snapshots` draws every robot's body and brain (matplotlib: about a second a
-    robot here). The same robots again (a killed run, its resume and the uninterrupted run, in
-    both recovery tests) get the PNGs drawn the first time, byte for byte what drawing them
-    again writes. The recovery tests compare ids and fitness, not pictures."""
-    from pyrevolve.experiment import revolve_layout
-
-    draw = revolve_layout.render_pictures
-
-    def render_pictures(robot: Any, body: Path, brain: Path) -> None:
-        key = robot.to_yaml()
-        if key not in _DRAWN:
-            draw(robot, body, brain)
-            _DRAWN[key] = (body.read_bytes(), brain.read_bytes())
-        else:
-            body.write_bytes(_DRAWN[key][0])
-            brain.write_bytes(_DRAWN[key][1])
-
-    monkeypatch.setattr(revolve_layout, "render_pictures", render_pictures)
-
-
 # --- names and module paths ---------------------------------------------------------------
 
 
@@ -233,9 +208,7 @@ async def uninterrupted(folder: Path) -> Population:
     return population
 
 
-def test_the_later_recovery_state_resumes_to_the_uninterrupted_run(
-    tmp_path: Path, draw_each_robot_once: None
-) -> None:
+def test_the_later_recovery_state_resumes_to_the_uninterrupted_run(tmp_path: Path) -> None:
     """``update_recovery_state`` after each generation, ``read_recovery_state()``, a
     ``Population(conf, queue, next_robot_id)`` and ``await population.load_pop(gen)``: the
     script form of Revolve's later manager_pop_lava.py."""
@@ -270,7 +243,7 @@ def test_the_later_recovery_state_resumes_to_the_uninterrupted_run(
     assert record(asyncio.run(resumed())) == record(asyncio.run(uninterrupted(tmp_path)))
 
 
-def test_the_master_recovery_awaits_its_loads(tmp_path: Path, draw_each_robot_once: None) -> None:
+def test_the_master_recovery_awaits_its_loads(tmp_path: Path) -> None:
     """Revolve master's manager_pop.py awaits load_snapshot and load_offspring (the ported
     tutorial-era script calls them plainly: both work)."""
 

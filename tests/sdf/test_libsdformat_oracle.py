@@ -31,7 +31,6 @@ import re
 import shutil
 import subprocess
 import warnings
-from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -109,14 +108,17 @@ def _unavailable() -> str | None:
     return None
 
 
-Build = tuple[Path, subprocess.CompletedProcess[str]]  # the binary, g++'s outcome
-_build: Future[Build] | None = None  # started by `start_build`
-
-
-def _compile(folder: Path) -> Build:
-    """g++ on the oracle's source, into ``folder`` (named after the source's hash)."""
+@pytest.fixture(scope="session")
+def oracle(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The oracle program, compiled once per session (named after the source's hash)."""
+    why = _unavailable()
+    if why is not None:
+        message = f"libsdformat oracle unavailable: {why}; install with `{INSTALL}`"
+        if os.environ.get(REQUIRE) == "1":
+            pytest.fail(f"{message} ({REQUIRE}=1 requires it)")
+        pytest.skip(message)
     digest = hashlib.sha256(ORACLE_SOURCE.read_bytes()).hexdigest()[:16]
-    binary = folder / f"sdformat_oracle-{digest}"
+    binary = tmp_path_factory.mktemp("sdformat_oracle") / f"sdformat_oracle-{digest}"
     flags = subprocess.run(
         ["pkg-config", "--cflags", "--libs", "sdformat12"],
         capture_output=True, text=True, check=True,
@@ -125,33 +127,6 @@ def _compile(folder: Path) -> Build:
         ["g++", "-O1", "-o", str(binary), str(ORACLE_SOURCE), *flags],
         capture_output=True, text=True, check=False,
     )  # fmt: skip
-    return binary, build
-
-
-def start_build(folder: Path) -> None:
-    """Start `_compile` into ``folder`` on a thread, if the oracle can be built here
-    (tests/sdf/conftest.py calls this once collection has selected a test that needs it)."""
-    global _build
-    if _build is None and _unavailable() is None:
-        pool = ThreadPoolExecutor(max_workers=1)
-        _build = pool.submit(_compile, folder)
-        pool.shutdown(wait=False)
-
-
-@pytest.fixture(scope="session")
-def oracle(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The oracle program, compiled once per session (in the background from the start of
-    the session when the conftest started it)."""
-    why = _unavailable()
-    if why is not None:
-        message = f"libsdformat oracle unavailable: {why}; install with `{INSTALL}`"
-        if os.environ.get(REQUIRE) == "1":
-            pytest.fail(f"{message} ({REQUIRE}=1 requires it)")
-        pytest.skip(message)
-    if _build is not None:
-        binary, build = _build.result()
-    else:
-        binary, build = _compile(tmp_path_factory.mktemp("sdformat_oracle"))
     if build.returncode != 0:
         pytest.fail(f"building {ORACLE_SOURCE.name} failed:\n{build.stdout}{build.stderr}")
     return binary
@@ -161,23 +136,6 @@ def oracle(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def empty_cwd(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """libsdformat also looks a relative URI up in the current directory: make that empty."""
     return tmp_path_factory.mktemp("oracle_cwd")
-
-
-@pytest.fixture(scope="session")
-def oracle_verdicts(
-    request: pytest.FixtureRequest, oracle: Path, empty_cwd: Path
-) -> dict[Path, Future[Verdict]]:
-    """`run_oracle` of every selected case, started at once on all cores (one oracle process
-    per file, as each test would run it; about 0.15 s each, 130 files): each test takes its
-    file's verdict, or the error its run raised."""
-    selected = [
-        item.callspec.params["path"]
-        for item in request.session.items
-        if item.originalname == "test_same_as_libsdformat" and hasattr(item, "callspec")
-    ]
-    pool = ThreadPoolExecutor(max_workers=os.cpu_count() or 1)  # subprocess.run frees the GIL
-    request.addfinalizer(lambda: pool.shutdown(cancel_futures=True))
-    return {path: pool.submit(run_oracle, oracle, empty_cwd, path) for path in selected}
 
 
 # --- both verdicts -------------------------------------------------------------------------------
@@ -304,12 +262,9 @@ def test_departures_name_corpus_files() -> None:
 
 
 @pytest.mark.parametrize("path", CASES, ids=_case_id)
-def test_same_as_libsdformat(
-    path: Path, oracle: Path, empty_cwd: Path, oracle_verdicts: dict[Path, Future[Verdict]]
-) -> None:
+def test_same_as_libsdformat(path: Path, oracle: Path, empty_cwd: Path) -> None:
     name = _case_id(path)
-    started = oracle_verdicts.get(path)
-    theirs = started.result() if started else run_oracle(oracle, empty_cwd, path)
+    theirs = run_oracle(oracle, empty_cwd, path)
     ours = run_ours(path)
     both = f"{_listing('libsdformat', theirs)}\n{_listing('ours', ours)}"
 

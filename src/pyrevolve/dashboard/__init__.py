@@ -21,9 +21,9 @@ __all__ = ["serve_dashboard"]
 _NICENESS = 10
 
 
-async def _watch_parent(stop: asyncio.Event) -> None:
-    """Set ``stop`` once this process's parent has gone (checked every second)."""
-    parent = os.getppid()
+async def _watch_parent(stop: asyncio.Event, parent: int) -> None:
+    """Set ``stop`` once this process's parent (``parent``, read at start: it may be gone by
+    the time this runs) has gone (checked every second)."""
     while os.getppid() == parent:
         await asyncio.sleep(1.0)
     stop.set()
@@ -52,6 +52,7 @@ def serve_dashboard(
     from .replay import ReplayManager
     from .server import make_app
 
+    parent = os.getppid()  # before the URL is printed: the parent waits for it
     # the experiment comes first: where they share cores, the dashboard (and the replays it
     # starts) gets the CPU the run leaves (bench/dashboard_load.py)
     with contextlib.suppress(OSError):
@@ -77,7 +78,7 @@ def serve_dashboard(
             for sig in (signal.SIGINT, signal.SIGTERM):
                 loop.add_signal_handler(sig, stop.set)
             on_listening(url_for(host, bound), bound)
-            watch = asyncio.ensure_future(_watch_parent(stop)) if exit_with_parent else None
+            watch = asyncio.ensure_future(_watch_parent(stop, parent)) if exit_with_parent else None
             try:
                 await stop.wait()
             finally:
