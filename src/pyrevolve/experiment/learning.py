@@ -31,9 +31,10 @@ import mujoco.batch
 import numpy as np
 
 from ..evolution.robot_manager import RobotManager
+from ..numerics import matvec
 from ..revolve_bot.brain.base import RV
 from ..revolve_bot.brain.cpg import BrainCPG
-from ..revolve_bot.controllers.brains import CPGBrain, stable_seed
+from ..revolve_bot.controllers.brains import CPGBrain, cpg_output, stable_seed
 from ..revolve_bot.controllers.robot_controller import MAX_SERVO_SPEED, RobotController
 from ..revolve_bot.modules import RobotError
 from ..simulation.world import model_frame_pose
@@ -270,9 +271,8 @@ class _Setup:
                     continue
                 kind = callback[2]
                 if kind == 0:  # brain tick: CPGBrain.update and RobotController.apply, n at once
-                    state = np.matmul(steps, state[:, :, None])[:, :, 0]
-                    a = state[:, 1::2]
-                    sorted_out = scale * (2.0 / (1.0 + 2.718 ** (-2.0 * a / bounds)) - 1.0)
+                    state = matvec(steps, state)
+                    sorted_out = cpg_output(state[:, 1::2], bounds, scale)
                     out = sorted_out[:, motor_to_cpg]
                     target = ctl._low + np.minimum(np.maximum(out, 1e-5), 0.99999) * ctl._span
                     command = ctl._gain * (target - qpos[:, ctl._qpos])

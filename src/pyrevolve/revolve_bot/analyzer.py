@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..numerics import dot, matmul, matvec
 from ..SDF.math import Vector3
 from .modules import SLOT_LETTERS, BrickModule, RevolveModule
 from .sdf_builder import BodyLayout, PartBox, collision_boxes
@@ -100,14 +101,14 @@ def penetration(
     ca, ra, ha = a
     cb, rb, hb = b
     d = cb - ca
-    if float(d @ d) >= (float(ha @ ha) ** 0.5 + float(hb @ hb) ** 0.5) ** 2:
+    if dot(d, d) >= (dot(ha, ha) ** 0.5 + dot(hb, hb) ** 0.5) ** 2:
         return -1.0  # the bounding spheres are apart (most pairs): no need for the axes
     edges = np.cross(ra.T[:, None, :], rb.T[None, :, :]).reshape(9, 3)
     norms = np.linalg.norm(edges, axis=1)
     edges = edges[norms > 1e-9] / norms[norms > 1e-9, None]  # parallel edges add no new axis
     axes = np.concatenate([ra.T, rb.T, edges])
-    reach = np.abs(axes @ ra) @ ha + np.abs(axes @ rb) @ hb
-    return float(np.min(reach - np.abs(axes @ d)))
+    reach = matvec(np.abs(matmul(axes, ra)), ha) + matvec(np.abs(matmul(axes, rb)), hb)
+    return float(np.min(reach - np.abs(matvec(axes, d))))
 
 
 def _mating_size(module: RevolveModule, box: PartBox) -> Vector3:
@@ -122,7 +123,7 @@ def _bounding_box(boxes: list[PartBox]) -> BoundingBox:
     corners = []
     for box in boxes:
         centre, rotation, half = _box_arrays(box, box.size)
-        corners.append(centre + (signs * half) @ rotation.T)
+        corners.append(centre + matmul(signs * half, rotation.T))
     points = np.concatenate(corners)
     return BoundingBox(Vector3.of(points.min(axis=0)), Vector3.of(points.max(axis=0)))
 
@@ -150,7 +151,7 @@ def analyze(
         module = np.array([index[c] for c in names])
         parent = np.array([index.get(chains[c][1], -1) for c in names])  # type: ignore[arg-type]
         centres = np.array([g[0] for g in geoms])
-        radii = np.sqrt(np.array([float(g[2] @ g[2]) for g in geoms]))
+        radii = np.sqrt(np.array([dot(g[2], g[2]) for g in geoms]))
         first, second = np.triu_indices(len(boxes), k=1)
         attached = (
             (module[first] == module[second])

@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from lxml import etree
 
+from ..numerics import dot, matmul, weighted_sum
 from ..SDF import elements as E
 from ..SDF.math import Pose, Quaternion, Vector3
 from ..SDF.parser import canonical_xml
@@ -282,11 +283,12 @@ def _inertial(parts: list[_Part]) -> E.Inertial:
     sizes = np.array([tuple(p.box.size) for p in solid]) ** 2
     rotations = np.array([p.pose.rotation.to_matrix() for p in solid])
     total = float(masses.sum())
-    com = masses @ centres / total
+    com = weighted_sum(masses, centres) / total
     moments = masses[:, None] / 12 * (sizes.sum(axis=1)[:, None] - sizes)  # (y²+z², x²+z², x²+y²)
-    rotated = np.einsum("nij,nj,nkj->ik", rotations, moments, rotations)
+    rotated = matmul(rotations * moments[:, None, :], np.swapaxes(rotations, 1, 2)).sum(axis=0)
     d = centres - com
-    shift = masses @ (d * d).sum(axis=1) * np.eye(3) - np.einsum("n,ni,nj->ij", masses, d, d)
+    outer = d[:, :, None] * d[:, None, :]
+    shift = dot(masses, (d * d).sum(axis=1)) * np.eye(3) - weighted_sum(masses, outer)
     tensor = rotated + shift
     return E.Inertial(
         mass=total,

@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..numerics import matmul
+
 __all__ = ["MARGIN", "BalancedInertia", "balanced_inertia"]
 
 MARGIN = 1e-9
@@ -96,7 +98,7 @@ def balanced_inertia(
         values[order] = fixed
         result = (float(values[0]), float(values[1]), float(values[2]), 0.0, 0.0, 0.0)
     else:
-        t = axes @ np.diag(fixed) @ axes.T
+        t = matmul(axes * fixed, axes.T)  # axes · diag(fixed) · axesᵀ
         t = (t + t.T) / 2
         result = (t[0, 0], t[1, 1], t[2, 2], t[0, 1], t[0, 2], t[1, 2])
         result = tuple(float(v) for v in result)  # type: ignore[assignment]

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import SDFError
+from ..numerics import matmul
 
 __all__ = [
     "MeshData",
@@ -200,7 +201,7 @@ def _cached_mesh(
     vertices, faces = _concatenate(pieces)
     vertices = vertices * mesh_file.unit
     if convert_up_axis:
-        vertices = vertices @ _UP_TO_Z[mesh_file.up_axis].T
+        vertices = matmul(vertices, _UP_TO_Z[mesh_file.up_axis].T)
     vertices, faces = _drop_degenerate(vertices, faces)
     if len(faces) == 0:
         what = f"submesh {submesh!r}" if submesh is not None else "it"
@@ -284,7 +285,7 @@ def _read_collada(path: Path) -> _MeshFile:
                 continue
             positions = np.asarray(primitive.vertex, dtype=np.float64).reshape(-1, 3)
             faces = np.asarray(primitive.vertex_index, dtype=np.int64).reshape(-1, 3)
-            world = positions @ matrix[:3, :3].T + matrix[:3, 3]
+            world = matmul(positions, matrix[:3, :3].T) + matrix[:3, 3]
             pieces.append(_Piece(name=name, aliases=aliases, vertices=world, faces=faces))
 
     def walk(node, parent: np.ndarray, name: str | None) -> None:
@@ -295,11 +296,11 @@ def _read_collada(path: Path) -> _MeshFile:
             bind = np.asarray(
                 getattr(controller, "bind_shape_matrix", np.eye(4)), dtype=np.float64
             ).reshape(4, 4)
-            add_geometry(getattr(controller, "geometry", None), parent @ bind, name)
+            add_geometry(getattr(controller, "geometry", None), matmul(parent, bind), name)
         elif isinstance(node, scene.Node):
             # <instance_node> (NodeNode) shares the referenced node's name and transforms
             target = node.node if isinstance(node, scene.NodeNode) else node
-            matrix = parent @ np.asarray(node.matrix, dtype=np.float64)
+            matrix = matmul(parent, np.asarray(node.matrix, dtype=np.float64))
             own = getattr(target, "name", None)
             for child in node.children or ():
                 walk(child, matrix, own or name)
@@ -339,7 +340,7 @@ def _read_with_trimesh(path: Path) -> _MeshFile:
         if not isinstance(geometry, trimesh.Trimesh) or len(geometry.faces) == 0:
             continue
         matrix = np.asarray(transform, dtype=np.float64)
-        world = np.asarray(geometry.vertices, dtype=np.float64) @ matrix[:3, :3].T
+        world = matmul(np.asarray(geometry.vertices, dtype=np.float64), matrix[:3, :3].T)
         world = world + matrix[:3, 3]
         name = None if single else str(node_name)
         aliases = () if single or geometry_name == node_name else (str(geometry_name),)

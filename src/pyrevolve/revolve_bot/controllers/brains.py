@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from lxml import etree
 
+from ...numerics import matmul, matvec, power
 from ..brain.base import RV, clean_value
 from ..cpg_topology import coupled_pairs, hinge_order
 from ..modules import RobotError
@@ -25,6 +26,7 @@ __all__ = [
     "FixedOutputBrain",
     "NeuralNetworkBrain",
     "RuntimeBrain",
+    "cpg_output",
     "cpg_parameters",
     "oscillator",
     "servomotor_coordinates",
@@ -172,17 +174,20 @@ class CPGBrain(RuntimeBrain):
             term = np.eye(len(hj))
             matrix = term.copy()
             for k in range(1, 5):
-                term = term @ hj / k
+                term = matmul(term, hj) / k
                 matrix += term
             self._step_matrix = (h, matrix)
         return self._step_matrix[1]
 
     def update(self, inputs: np.ndarray, time: float, step: float) -> np.ndarray:
-        self.state = self.rk4_matrix(step) @ self.state
-        a = self.state[1::2]
-        b = self.bound
-        sorted_out = self._scale * (2.0 / (1.0 + 2.718 ** (-2.0 * a / b)) - 1.0)
-        return sorted_out[self._motor_to_cpg]
+        self.state = matvec(self.rk4_matrix(step), self.state)
+        return cpg_output(self.state[1::2], self.bound, self._scale)[self._motor_to_cpg]
+
+
+def cpg_output(a: np.ndarray, bound: float | np.ndarray, scale: np.ndarray) -> np.ndarray:
+    """Revolve's CPG output (sorted CPG order): the A neurons' states through its sigmoid
+    (sf·b)·(2/(1 + 2.718^(−2a/b)) − 1); ``a`` may hold several CPGs' states, one per row."""
+    return scale * (2.0 / (1.0 + power(2.718, -2.0 * a / bound)) - 1.0)
 
 
 def oscillator(time: float, period: float, phase_offset: float, amplitude: float) -> float:
@@ -286,7 +291,7 @@ class NeuralNetworkBrain(RuntimeBrain):
         for value, slot in zip(inputs, self.input_slots, strict=False):
             if slot is not None:
                 previous[slot] = value
-        activation = self.weights @ previous
+        activation = matvec(self.weights, previous)
         state = previous.copy()
         for i, neuron in enumerate(self.neurons):
             kind = self.kind[i]

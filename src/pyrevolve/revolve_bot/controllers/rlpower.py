@@ -27,6 +27,7 @@ from collections.abc import Sequence
 import numpy as np
 from lxml import etree
 
+from ...numerics import solve
 from ..brain.rlpower_splines import RLPOWER_DEFAULTS, rlpower_settings
 from .learning import Evaluator, LearningBrain
 
@@ -50,7 +51,7 @@ def periodic_spline(points: np.ndarray, samples: int, period: float = CYCLE_LENG
         system[i, (i - 1) % k] += 1.0
         system[i, (i + 1) % k] += 1.0
     curvature = 6.0 / h**2 * (np.roll(y, -1, axis=1) - 2.0 * y + np.roll(y, 1, axis=1))
-    m = np.linalg.solve(system, curvature.T).T
+    m = solve(system, curvature.T).T
     x = np.arange(samples) * (period / samples)
     left = np.minimum((x / h).astype(int), k - 1)
     right = (left + 1) % k

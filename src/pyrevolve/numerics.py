@@ -1,0 +1,92 @@
+"""Linear algebra whose results do not depend on the BLAS library, its kernel or its threads.
+
+numpy sends ``@``, ``np.dot``, ``np.matmul`` and ``np.linalg`` to OpenBLAS, which picks a
+kernel for the processor at start (or the one ``OPENBLAS_CORETYPE`` names) and may split work
+across threads. Kernels sum products in different orders, with or without fused multiply-add,
+so the same product can differ in its last bits between two machines, or on one machine
+between two settings of ``OPENBLAS_CORETYPE``. On the evaluation path (the CPG's integration,
+the body's inertia and bounding box, the NN brain) such a bit changes a whole simulation, and
+so an experiment's stored results.
+
+These functions compute the same products with numpy's element-wise multiply and its own
+``sum`` reduction instead: every product is rounded on its own and the sums are taken in an
+order fixed by the array's shape (numpy's pairwise summation), the same on every processor
+and under any BLAS setting. For the small matrices of a robot (at most a few dozen rows) they
+cost a few microseconds, next to the milliseconds of a physics step batch.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+
+def matvec(matrix: ArrayLike, vector: ArrayLike) -> NDArray[np.float64]:
+    """``matrix @ vector`` over the last axis, for a matrix (…, m, n) and vectors (…, n)."""
+    m = np.asarray(matrix, dtype=np.float64)
+    v = np.asarray(vector, dtype=np.float64)
+    return np.multiply(m, v[..., None, :]).sum(axis=-1)
+
+
+def matmul(a: ArrayLike, b: ArrayLike) -> NDArray[np.float64]:
+    """``a @ b`` for matrices (…, m, k) and (…, k, n)."""
+    left = np.asarray(a, dtype=np.float64)
+    right = np.swapaxes(np.asarray(b, dtype=np.float64), -1, -2)  # (…, n, k): rows to sum
+    return np.multiply(left[..., :, None, :], right[..., None, :, :]).sum(axis=-1)
+
+
+def dot(a: ArrayLike, b: ArrayLike) -> float:
+    """The inner product of two vectors."""
+    return float(np.multiply(np.asarray(a, dtype=np.float64), b).sum())
+
+
+def weighted_sum(weights: ArrayLike, rows: ArrayLike) -> NDArray[np.float64]:
+    """``weights @ rows``: Σᵢ wᵢ·rowsᵢ, for weights (n,) and rows (n, …)."""
+    w = np.asarray(weights, dtype=np.float64)
+    r = np.asarray(rows, dtype=np.float64)
+    return np.multiply(w.reshape(w.shape + (1,) * (r.ndim - 1)), r).sum(axis=0)
+
+
+def power(base: float, exponents: ArrayLike) -> NDArray[np.float64]:
+    """``base ** exponents`` element-wise, by the C library's ``pow`` (as MuJoCo's own code).
+
+    numpy computes ``**``, ``exp`` and ``log`` with SIMD code of its own where the processor
+    has AVX-512, and with the C library's functions where it has not, and the two differ in
+    the last bit for some arguments: the same wheel gives other results on an AVX-512 machine
+    than on an AVX2 one. ``math.pow`` is the same on both.
+    """
+    values = np.asarray(exponents, dtype=np.float64)
+    flat = [math.pow(base, x) for x in values.ravel().tolist()]
+    return np.array(flat, dtype=np.float64).reshape(values.shape)
+
+
+def solve(matrix: ArrayLike, rhs: ArrayLike) -> NDArray[np.float64]:
+    """``np.linalg.solve(matrix, rhs)`` for a small square system (rhs (n,) or (n, k)), by
+    Gaussian elimination with partial pivoting in a fixed order (LAPACK's blocked LU calls
+    BLAS, whose kernels round differently)."""
+    a = np.array(matrix, dtype=np.float64)
+    b = np.array(rhs, dtype=np.float64)
+    n = a.shape[0]
+    if a.shape != (n, n) or b.shape[0] != n:
+        raise ValueError(f"solve needs a square matrix and {n} right-hand rows, got {b.shape}")
+    vector = b.ndim == 1
+    if vector:
+        b = b[:, None]
+    for col in range(n):
+        pivot = col + int(np.argmax(np.abs(a[col:, col])))
+        if a[pivot, col] == 0.0:
+            raise np.linalg.LinAlgError("singular matrix")
+        if pivot != col:
+            a[[col, pivot]] = a[[pivot, col]]
+            b[[col, pivot]] = b[[pivot, col]]
+        factors = a[col + 1 :, col] / a[col, col]
+        a[col + 1 :, col:] -= factors[:, None] * a[col, col:]
+        b[col + 1 :] -= factors[:, None] * b[col]
+    x = np.empty_like(b)
+    for row in range(n - 1, -1, -1):
+        x[row] = (b[row] - np.multiply(a[row, row + 1 :, None], x[row + 1 :]).sum(axis=0)) / a[
+            row, row
+        ]
+    return x[:, 0] if vector else x
