@@ -216,6 +216,18 @@ def assert_stopped_resumably(output: Path, code: int, stderr: str) -> None:
     store.close()
 
 
+def waiting_run(tmp_path: Path, clusters: list[Cluster]) -> tuple[Cluster, Path, dict]:
+    """A cluster of 2 workers, and an experiment on it that waits CLUSTER_WAIT s for a lost
+    cluster: (the cluster, the experiment's output folder, the experiment)."""
+    clusters.append(cluster := Cluster(tmp_path))
+    cluster.add_workers(2)
+    output = tmp_path / "run"
+    data = experiment(
+        output, {"type": "dask", "address": cluster.address, "cluster_wait": CLUSTER_WAIT}
+    )
+    return cluster, output, data
+
+
 def test_a_lost_worker_costs_nothing(
     tmp_path: Path, clusters: list[Cluster], reference: list[tuple]
 ) -> None:
@@ -233,12 +245,7 @@ def test_a_lost_worker_costs_nothing(
 def test_a_cluster_without_workers_stops_the_run_which_a_rerun_completes(
     tmp_path: Path, clusters: list[Cluster], reference: list[tuple]
 ) -> None:
-    clusters.append(cluster := Cluster(tmp_path))
-    cluster.add_workers(2)
-    output = tmp_path / "run"
-    data = experiment(
-        output, {"type": "dask", "address": cluster.address, "cluster_wait": CLUSTER_WAIT}
-    )
+    cluster, output, data = waiting_run(tmp_path, clusters)
     command = evolve_command(tmp_path, data)
     process = run_until_stored(command, output / "experiment.sqlite", 9)
     cluster.kill_workers()
@@ -253,15 +260,70 @@ def test_a_cluster_without_workers_stops_the_run_which_a_rerun_completes(
     assert contents(output) == reference
 
 
+# `revolve evolve` whose workers all die just after an evaluation finished and before its
+# result is fetched (so the result is lost with them): the DaskEvaluator's fetch is wrapped to
+# kill them first. The run must still stop after cluster_wait with its one error line.
+WORKERS_DIE_BEFORE_A_FETCH = """
+import os, signal, sys
+import pyrevolve.experiment.dask_evaluator as dask_evaluator
+from pyrevolve.cli import main
+
+fetch = dask_evaluator.DaskEvaluator._fetch
+groups = [int(pid) for pid in sys.argv[2].split(",")]
+
+def killing_fetch(self, future, wake):
+    for group in groups:
+        try:
+            os.killpg(group, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    return fetch(self, future, wake)
+
+dask_evaluator.DaskEvaluator._fetch = killing_fetch
+sys.exit(main(["evolve", sys.argv[1], "--no-report", "-q"]))
+"""
+
+
+@contextlib.contextmanager
+def busy_cores(n: int) -> Iterator[None]:
+    """``n`` processes spinning on the CPU meanwhile (the timing a loaded machine has)."""
+    spinners = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(n)]
+    try:
+        yield
+    finally:
+        for spinner in spinners:
+            spinner.kill()
+            spinner.wait()
+
+
+@pytest.mark.parametrize("load", [0, 2, 0], ids=["idle", "busy", "idle-again"])
+def test_a_result_lost_with_its_workers_still_stops_the_run_with_one_line(
+    tmp_path: Path, clusters: list[Cluster], load: int
+) -> None:
+    cluster, output, data = waiting_run(tmp_path, clusters)
+    path = tmp_path / "experiment.yaml"
+    path.write_text(yaml.safe_dump(data))
+    groups = ",".join(str(w.pid) for w in cluster.workers)
+    command = [sys.executable, "-c", WORKERS_DIE_BEFORE_A_FETCH, str(path), groups]
+    with busy_cores(load):
+        started = time.monotonic()
+        result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=120)
+        seconds = time.monotonic() - started
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: the Dask cluster"), result.stderr
+    assert f"has had no workers for {CLUSTER_WAIT:g} s" in lines[0]
+    assert "AllExit" not in result.stderr and "never retrieved" not in result.stderr
+    assert seconds < CLUSTER_WAIT + 25  # not held up fetching the lost result (30 s)
+    store = open_store(output)
+    assert store.individuals() == [] and not store.finished  # the lost result is not stored
+    store.close()
+
+
 def test_a_lost_scheduler_stops_the_run_which_a_rerun_on_a_new_cluster_completes(
     tmp_path: Path, clusters: list[Cluster], reference: list[tuple]
 ) -> None:
-    clusters.append(cluster := Cluster(tmp_path))
-    cluster.add_workers(2)
-    output = tmp_path / "run"
-    data = experiment(
-        output, {"type": "dask", "address": cluster.address, "cluster_wait": CLUSTER_WAIT}
-    )
+    cluster, output, data = waiting_run(tmp_path, clusters)
     process = run_until_stored(evolve_command(tmp_path, data), output / "experiment.sqlite", 9)
     cluster.kill(cluster.scheduler)
     code, stderr, seconds = finish(process)

@@ -25,6 +25,7 @@ two kinds of failure apart:
 
 from __future__ import annotations
 
+import concurrent.futures
 import contextlib
 import logging
 import multiprocessing
@@ -33,6 +34,7 @@ import time
 import uuid
 from collections import OrderedDict
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 from .evaluation import Evaluation, SimulationSettings, evaluate
@@ -42,6 +44,8 @@ __all__ = ["DaskEvaluator"]
 
 _HEALTH_INTERVAL = 1.0  # seconds between asking the scheduler how many workers it has
 _RESULT_TIMEOUT = 30.0  # seconds to fetch a finished evaluation from its worker
+_FETCH_CANCEL_WAIT = 2.0  # seconds a stopping run waits for its cancelled fetches to end
+_PENDING = object()  # a fetch still under way
 
 _local = threading.local()  # on a worker: each task thread's evaluation processes, by run
 _POOLS_PER_THREAD = 2
@@ -72,6 +76,30 @@ def _evaluate_on_worker(
         )
     pools.move_to_end(run)
     return pool.evaluate_many([job], settings)[0]
+
+
+@dataclass
+class _Fetch:
+    """A finished future's evaluation on its way here: the gather, running on the client's
+    event loop, and when to stop waiting for it (the evaluation is then computed again)."""
+
+    future: Any
+    task: concurrent.futures.Future
+    deadline: float
+
+    def outcome(self) -> Any:
+        """The evaluation; None when it was lost or took too long; `_PENDING` meanwhile."""
+        if not self.task.done():
+            if time.monotonic() < self.deadline:
+                return _PENDING
+            with contextlib.suppress(Exception):
+                self.future.cancel()  # ends the gather with nothing (errors="skip")
+            return None
+        try:
+            gathered = self.task.result()
+        except BaseException:  # the connection was lost on the way
+            return None
+        return gathered[0] if len(gathered) == 1 else None
 
 
 class DaskEvaluator(Evaluator):
@@ -154,11 +182,12 @@ class DaskEvaluator(Evaluator):
     ) -> list[Evaluation]:
         results: list[Evaluation | None] = [None] * len(jobs)
         todo = list(range(len(jobs)))  # to submit (again)
-        futures: dict[int, Any] = {}
+        futures: dict[int, Any] = {}  # submitted, not done
+        fetches: dict[int, _Fetch] = {}  # done, their evaluation on its way from the worker
         killed = [0] * len(jobs)  # Dask's KilledWorker for this job
         self._lost_since = None
         next_check = 0.0
-        wake = threading.Event()  # set when a future is done
+        wake = threading.Event()  # set when a future is done or a fetch ends
 
         with _quiet_dask_client():
             try:
@@ -187,17 +216,78 @@ class DaskEvaluator(Evaluator):
                         if future.client is not self.client:  # Dask closed that client
                             del futures[i]
                             todo.append(i)
+                        elif future.status == "finished":
+                            del futures[i]
+                            fetches[i] = self._fetch(future, wake)
                         elif future.status not in ("pending", "lost"):  # lost: recomputed
                             del futures[i]
-                            evaluated = self._collect(i, future, killed, todo, results)
-                            if evaluated and progress is not None:
-                                progress(i, results[i])  # type: ignore[arg-type]
+                            self._failed(i, future, killed, todo)
+                    for i, fetch in list(fetches.items()):
+                        evaluation = fetch.outcome()
+                        if evaluation is _PENDING:
+                            continue
+                        del fetches[i]
+                        if evaluation is None:  # lost on the way: the cluster's problem
+                            todo.append(i)
+                            continue
+                        results[i] = evaluation  # type: ignore[assignment]
+                        if progress is not None:
+                            progress(i, evaluation)  # type: ignore[arg-type]
                     wake.wait(max(0.0, min(next_check - time.monotonic(), 0.25)))
             finally:
-                for future in futures.values():
+                for future in [*futures.values(), *(f.future for f in fetches.values())]:
                     with contextlib.suppress(Exception):
                         future.cancel()
+                # a cancelled future ends its fetch at once (see _Fetch); wait for those, so
+                # that none is left running in the client's event loop when it closes
+                deadline = time.monotonic() + _FETCH_CANCEL_WAIT
+                for fetch in fetches.values():
+                    with contextlib.suppress(Exception):
+                        fetch.task.result(timeout=max(0.0, deadline - time.monotonic()))
         return [r for r in results if r is not None]
+
+    def _fetch(self, future: Any, wake: threading.Event) -> _Fetch:
+        """Start bringing a finished future's evaluation here, without waiting for it."""
+        import asyncio
+
+        # Client.gather with asynchronous=True gives the coroutine, run here on the client's
+        # own event loop. errors="skip": a future that is cancelled or lost meanwhile ends the
+        # gather with nothing, and Dask's helper tasks end quietly. (Future.result(timeout)
+        # cancels the gather when its time is up, and leaves Dask's helper task to raise an
+        # AllExit that nobody retrieves: "Task exception was never retrieved" on stderr.)
+        coroutine = self.client.gather([future], errors="skip", asynchronous=True)
+        task = asyncio.run_coroutine_threadsafe(coroutine, self.client.loop.asyncio_loop)
+        task.add_done_callback(lambda _: wake.set())
+        return _Fetch(future, task, time.monotonic() + _RESULT_TIMEOUT)
+
+    def _failed(self, i: int, future: Any, killed: list[int], todo: list[int]) -> None:
+        """Take a future that did not finish: ``i`` is queued again (a lost scheduler, worker
+        or result, a worker killed under it a few times) or `ClusterUnavailable` is raised
+        (workers that cannot evaluate)."""
+        from dask.distributed import KilledWorker
+
+        if future.status != "error":  # cancelled: the scheduler or the connection was lost
+            todo.append(i)
+            return
+        try:
+            exc = future.exception(timeout=_RESULT_TIMEOUT)  # it is there: an erred future
+        except Exception:
+            todo.append(i)
+            return
+        if isinstance(exc, KilledWorker):
+            # Dask workers died while this evaluation was on them; the robot cannot have done
+            # it (it runs in a process of its own), so it is tried again, within limits
+            killed[i] += 1
+            if killed[i] < self.max_attempts:
+                todo.append(i)
+                return
+            raise ClusterUnavailable(
+                f"Dask workers at {self.address} keep dying while they evaluate job {i} "
+                f"({killed[i]} times {type(exc).__name__}: {exc})"
+            )
+        raise ClusterUnavailable(  # safe_evaluate catches everything an evaluation raises
+            f"the Dask workers at {self.address} cannot evaluate: {type(exc).__name__}: {exc}"
+        )
 
     def _check_cluster(self) -> None:
         """Note whether the cluster has a scheduler and workers; raise `ClusterUnavailable`
@@ -218,49 +308,6 @@ class DaskEvaluator(Evaluator):
             raise ClusterUnavailable(
                 f"the Dask {what} for {self.cluster_wait:g} s (evaluator.cluster_wait)"
             )
-
-    def _collect(
-        self,
-        i: int,
-        future: Any,
-        killed: list[int],
-        todo: list[int],
-        results: list[Evaluation | None],
-    ) -> bool:
-        """Take a done future's outcome: True when it is job ``i``'s evaluation; otherwise
-        ``i`` is queued again (a lost scheduler, worker or result) or `ClusterUnavailable`
-        is raised (workers that cannot evaluate)."""
-        from dask.distributed import KilledWorker
-
-        if future.status == "finished":
-            try:
-                results[i] = future.result(timeout=_RESULT_TIMEOUT)
-                return True
-            except Exception:  # lost on the way: the cluster's problem
-                todo.append(i)
-                return False
-        if future.status != "error":  # cancelled: the scheduler or the connection was lost
-            todo.append(i)
-            return False
-        try:
-            exc = future.exception(timeout=_RESULT_TIMEOUT)
-        except Exception:
-            todo.append(i)
-            return False
-        if isinstance(exc, KilledWorker):
-            # Dask workers died while this evaluation was on them; the robot cannot have done
-            # it (it runs in a process of its own), so it is tried again, within limits
-            killed[i] += 1
-            if killed[i] < self.max_attempts:
-                todo.append(i)
-                return False
-            raise ClusterUnavailable(
-                f"Dask workers at {self.address} keep dying while they evaluate job {i} "
-                f"({killed[i]} times {type(exc).__name__}: {exc})"
-            )
-        raise ClusterUnavailable(  # safe_evaluate catches everything an evaluation raises
-            f"the Dask workers at {self.address} cannot evaluate: {type(exc).__name__}: {exc}"
-        )
 
     def close(self) -> None:
         with _quiet_dask_client():
