@@ -211,7 +211,7 @@ with ExperimentReader(sys.argv[1]) as reader:
 
 @pytest.fixture
 def read_only_folder() -> Iterator[Path]:
-    """A folder outside pytest's private temporary folders (another user can enter it)."""
+    """A folder to make read-only; its modes are restored so that it can be removed."""
     folder = Path(tempfile.mkdtemp(prefix="revolve-reader-"))
     try:
         yield folder
@@ -221,28 +221,33 @@ def read_only_folder() -> Iterator[Path]:
         shutil.rmtree(folder)
 
 
+def without_privileges(command: list[str]) -> list[str]:
+    """``command`` run so that file modes bind it. Root may write anywhere through its
+    capabilities (CAP_DAC_OVERRIDE); setpriv drops them all, keeping the user, so the process
+    still reads everything root owns: the checkout and its venv, wherever they lie and however
+    private their folders are (another user could not enter a ``mktemp -d`` checkout)."""
+    if os.geteuid() != 0:
+        return command
+    setpriv = shutil.which("setpriv")
+    if setpriv is None:
+        pytest.skip("running as root without setpriv: no process that file modes bind")
+    return [setpriv, "--bounding-set=-all", "--inh-caps=-all", "--ambient-caps=-all", *command]
+
+
 def read_as_someone_else(folder: Path) -> subprocess.CompletedProcess[str]:
-    """Read the experiment in ``folder``, made read-only, in a process that cannot write it:
-    as user nobody (through setpriv) when the tests run as root, who may write anywhere."""
+    """Read the experiment in ``folder``, made read-only, in a process that cannot write it."""
     for path in folder.iterdir():
         path.chmod(0o444)
     folder.chmod(0o555)
-    command = [sys.executable, "-c", READ_IT, str(folder)]
-    if os.geteuid() == 0:
-        setpriv = shutil.which("setpriv")
-        if setpriv is None:
-            pytest.skip("running as root without setpriv: no user who cannot write the folder")
-        command = [setpriv, "--reuid=65534", "--regid=65534", "--clear-groups", *command]
+    command = without_privileges([sys.executable, "-c", READ_IT, str(folder)])
     env = {**os.environ, "HOME": str(folder)}
     return subprocess.run(command, capture_output=True, text=True, timeout=120, env=env, cwd="/")
 
 
 def cannot_write(folder: Path) -> None:
-    """The reading user really cannot write ``folder`` (else the test proves nothing)."""
+    """The reading process really cannot write ``folder`` (else the test proves nothing)."""
     probe = "open(__import__('sys').argv[1] + '/probe', 'w')"
-    command = [sys.executable, "-c", probe, str(folder)]
-    if os.geteuid() == 0:
-        command = ["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", *command]
+    command = without_privileges([sys.executable, "-c", probe, str(folder)])
     result = subprocess.run(command, capture_output=True, text=True, timeout=60)
     assert result.returncode != 0 and "Permission denied" in result.stderr
 
