@@ -17,7 +17,10 @@ cost a few microseconds, next to the milliseconds of a physics step batch.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import threading
+from collections.abc import Iterator
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -90,3 +93,21 @@ def solve(matrix: ArrayLike, rhs: ArrayLike) -> NDArray[np.float64]:
             row, row
         ]
     return x[:, 0] if vector else x
+
+
+_ONE_THREAD = threading.RLock()
+
+
+@contextlib.contextmanager
+def one_blas_thread() -> Iterator[None]:
+    """Run the block with BLAS on one thread, for the learners' numerics (CMA-ES, the GP).
+
+    They need BLAS and LAPACK (eigendecompositions, Cholesky factors), whose results then
+    depend on the kernel (see the module text) but, on one thread, not on how many cores the
+    machine has: a threaded sum splits its terms by thread count. BLAS's thread count is
+    global to the process, so blocks on several threads take turns.
+    """
+    from threadpoolctl import threadpool_limits
+
+    with _ONE_THREAD, threadpool_limits(limits=1, user_api="blas"):
+        yield

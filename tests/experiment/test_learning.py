@@ -84,8 +84,12 @@ def test_bo_learning_makes_a_still_spider_walk_and_is_deterministic() -> None:
     assert first.initial_fitness == evaluate(STILL, SETTINGS).fitness < 1e-9
     assert first.best_fitness is not None and first.best_fitness > 0.01
     assert first.history == sorted(first.history)  # best so far never drops
-    # the UCB steps improve on the hypercube's best: measured 0.0124 -> 0.0158 on this seed
-    assert first.history[-1] > first.history[0]
+    # The UCB steps' proposals come from the GP, whose numerics (LAPACK) depend on the BLAS
+    # kernel: whether 5 of them beat the hypercube's best depends on the machine (measured
+    # 0.0124 -> 0.0158 with OpenBLAS's SkylakeX kernel, no gain with Haswell's), so that BO
+    # beats its hypercube is shown on a smooth objective in tests/revolve_bot/test_bo_cpg.py.
+    # Here: the batch (own weights and hypercube) already walks, and the run is reproducible.
+    assert first.history[0] >= first.initial_fitness
     (check,) = evaluate_weights_batch(STILL, SETTINGS, [first.best_weights])
     assert check == first.best_fitness
     again = learn_cpg_weights_bo(STILL, SETTINGS, budget=12, init_samples=6, seed=4, nthread=1)

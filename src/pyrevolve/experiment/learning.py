@@ -31,7 +31,7 @@ import mujoco.batch
 import numpy as np
 
 from ..evolution.robot_manager import RobotManager
-from ..numerics import matvec
+from ..numerics import matvec, one_blas_thread
 from ..revolve_bot.brain.base import RV
 from ..revolve_bot.brain.cpg import BrainCPG
 from ..revolve_bot.controllers.brains import CPGBrain, cpg_output, stable_seed
@@ -363,14 +363,16 @@ def learn_cpg_weights(
     }
     if popsize is not None:
         options["popsize"] = popsize
-    es = cma.CMAEvolutionStrategy(x0, sigma, options)
+    with one_blas_thread():
+        es = cma.CMAEvolutionStrategy(x0, sigma, options)
     best_weights, best_fitness = x0, None
     initial = None
     evaluations = 0
     history: list[float | None] = []
     first = True
     while not es.stop() and es.countevals < budget:
-        candidates = es.ask()
+        with one_blas_thread():
+            candidates = es.ask()
         weight_sets = [np.clip(np.asarray(c, dtype=float), 0.0, 1.0).tolist() for c in candidates]
         if first:
             weight_sets.append(x0)
@@ -387,7 +389,8 @@ def learn_cpg_weights(
                 best_weights, best_fitness = weights, value
         finite = [v for v in values if v is not None]
         worst = min(finite) - 1.0 if finite else 0.0  # failures rank below every success
-        es.tell(candidates, [-(v if v is not None else worst) for v in values])
+        with one_blas_thread():
+            es.tell(candidates, [-(v if v is not None else worst) for v in values])
         history.append(best_fitness)
     return LearningResult(
         [float(w) for w in best_weights],

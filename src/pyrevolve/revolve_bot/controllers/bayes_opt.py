@@ -19,6 +19,8 @@ from typing import Any
 
 import numpy as np
 
+from ...numerics import one_blas_thread
+
 __all__ = ["BayesianOptimizer", "latin_hypercube"]
 
 RANDOM_CANDIDATES = 1000  # points the acquisition is evaluated at before local refinement
@@ -85,7 +87,8 @@ class BayesianOptimizer:
         self._asked += 1
         if not self.y:
             return self.rng.random(self.dimensions)
-        return self._maximise_ucb()
+        with one_blas_thread():
+            return self._maximise_ucb()
 
     def ask_initial(self) -> np.ndarray:
         """Every initial sample not asked yet, at once (they do not depend on any value)."""
