@@ -49,7 +49,7 @@ def test_the_committed_lock_is_in_sync_with_hashes_for_every_pin(lock_tool: Modu
 
 
 def test_a_new_dependency_without_a_regenerated_lock_fails_the_check(tmp_path: Path) -> None:
-    pyproject = edited_pyproject(tmp_path, '"cma>=3.3",', '"cma>=3.3",\n    "scipy>=1.11",')
+    pyproject = edited_pyproject(tmp_path, '"cma>=3.3,<5",', '"cma>=3.3,<5",\n    "scipy>=1.11",')
     result = check(pyproject)
     assert result.returncode == 1
     assert "asks for scipy>=1.11, which requirements.lock does not lock" in result.stderr
@@ -60,11 +60,11 @@ def test_a_new_dependency_without_a_regenerated_lock_fails_the_check(tmp_path: P
 
 
 def test_a_raised_lower_bound_or_a_dropped_dependency_fails_the_check(tmp_path: Path) -> None:
-    raised = edited_pyproject(tmp_path, '"cma>=3.3",', '"cma>=99",')
+    raised = edited_pyproject(tmp_path, '"cma>=3.3,<5",', '"cma>=99",')
     result = check(raised)
     assert result.returncode == 1
     assert re.search(r"pins cma==[\d.]+ but pyproject.toml asks for cma>=99", result.stderr)
-    dropped = edited_pyproject(tmp_path, '    "cma>=3.3",\n', "")
+    dropped = edited_pyproject(tmp_path, '    "cma>=3.3,<5",\n', "")
     result = check(dropped)
     assert result.returncode == 1
     assert "locks cma for pyproject.toml, which no longer asks for it" in result.stderr
@@ -115,3 +115,26 @@ def test_the_optional_warp_extra_stays_out_of_the_lock(lock_tool: ModuleType) ->
     names = {r.name for r in lock_tool.project_requirements(PYPROJECT)}
     assert "mujoco-warp" not in names
     assert "mujoco-warp" not in {p.name for p in lock_tool.read_lock(LOCK.read_text())}
+
+
+def test_every_dependency_stops_below_its_first_unverified_release(lock_tool: ModuleType) -> None:
+    """README, "Versions and reproducibility": a release nobody has verified cannot reach a
+    fresh install. MuJoCo (whose minor releases change the physics' last bits) stops below
+    the next minor after the newest verified one, which the lock pins."""
+    requirements = lock_tool.project_requirements(PYPROJECT)
+    uncapped = [str(r) for r in requirements if not any(s.operator == "<" for s in r.specifier)]
+    assert uncapped == []
+    (mujoco,) = [r for r in requirements if r.name == "mujoco"]
+    pins = {p.name: p for p in lock_tool.read_lock(LOCK.read_text())}
+    locked = pins["mujoco"].version
+    (cap,) = [s.version for s in mujoco.specifier if s.operator == "<"]
+    assert cap == f"{locked.major}.{locked.minor + 1}"
+
+
+def test_a_pin_past_a_cap_fails_the_check(tmp_path: Path) -> None:
+    pins = re.search(r"^mujoco==(\d+)\.(\d+)", LOCK.read_text(), re.MULTILINE)
+    assert pins is not None
+    capped = f'"mujoco>=4.0.1,<{pins[1]}.{pins[2]}"'
+    result = check(edited_pyproject(tmp_path, '"mujoco>=4.0.1,<4.3"', capped))
+    assert result.returncode == 1
+    assert re.search(r"pins mujoco==[\d.]+ but pyproject.toml asks for mujoco", result.stderr)

@@ -1,6 +1,7 @@
 """The lock file (requirements.lock): regenerate it from pyproject.toml, or check it is in sync.
 
     python tools/lock.py regenerate   # uv pip compile, keeping the pins that still fit
+    python tools/lock.py regenerate --upgrade   # ... taking the newest versions in range
     python tools/lock.py check        # offline: exit 1, saying how to regenerate, if out of sync
     python tools/lock.py installed    # exit 1 if this interpreter's packages are not the locked
                                       # ones (CI then also tests the locked set)
@@ -175,11 +176,14 @@ def check(pyproject: Path, lock: Path) -> int:
     return 1
 
 
-def regenerate(pyproject: Path, lock: Path) -> int:
-    """Run uv (from PATH, or the ``uv`` Python package) to rewrite the lock."""
+def regenerate(pyproject: Path, lock: Path, *, upgrade: bool = False) -> int:
+    """Run uv (from PATH, or the ``uv`` Python package) to rewrite the lock; ``upgrade``
+    drops the current pins, taking the newest versions pyproject.toml's ranges allow."""
     uv = shutil.which("uv")
     prefix = [uv] if uv else [sys.executable, "-m", "uv"]
     command = [*prefix, *compile_command(pyproject.relative_to(ROOT), lock.relative_to(ROOT))]
+    if upgrade:
+        command.append("--upgrade")
     return subprocess.run(command, cwd=ROOT).returncode
 
 
@@ -188,6 +192,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("action", choices=["check", "regenerate", "installed"])
     parser.add_argument("--pyproject", type=Path, default=ROOT / "pyproject.toml")
     parser.add_argument("--lock", type=Path, default=ROOT / "requirements.lock")
+    parser.add_argument(
+        "--upgrade", action="store_true", help="regenerate: the newest versions in range"
+    )
     args = parser.parse_args(argv)
     pyproject, lock = args.pyproject.resolve(), args.lock.resolve()
     if args.action == "check":
@@ -200,7 +207,7 @@ def main(argv: list[str] | None = None) -> int:
             else f"the packages installed here are the ones {lock.name} pins"
         )
         return 1 if found else 0
-    return regenerate(pyproject, lock)
+    return regenerate(pyproject, lock, upgrade=args.upgrade)
 
 
 if __name__ == "__main__":

@@ -296,7 +296,7 @@ def busy_cores(n: int) -> Iterator[None]:
             spinner.wait()
 
 
-@pytest.mark.parametrize("load", [0, 2, 0], ids=["idle", "busy", "idle-again"])
+@pytest.mark.parametrize("load", [0, 2], ids=["idle", "busy"])
 def test_a_result_lost_with_its_workers_still_stops_the_run_with_one_line(
     tmp_path: Path, clusters: list[Cluster], load: int
 ) -> None:
