@@ -25,6 +25,9 @@ TIME_EPS = 1e-9
 
 _X_AXIS = Vector3(1.0, 0.0, 0.0)
 
+#: How the speed window is kept: see `RobotManager`.
+WINDOWS = ("exact", "revolve_2016")
+
 
 class _Robot(Protocol):
     id: Any
@@ -51,7 +54,17 @@ class RobotManager:
     each recorded sample's contact count (see `update`; Revolve's `update_contacts` appends
     to it too). ``_dist``/``_time`` are the running sums of ``_ds``/``_dt``.
 
-    Differences from Revolve, both deliberate:
+    ``window="exact"`` (the default) keeps the window as described here. ``window="revolve_2016"``
+    keeps it as the thesis-era Revolve did (``revolve/angle/manage/robot.py`` at ``70e65320``,
+    the window of its online-evolution experiment), quirks included: the first sample after
+    the warm-up steps from the last warm-up pose; the running sums subtract the newest step
+    once the window is full; the window's first position and time are the insertion's, until
+    ``speed_window`` samples push them out (so the straight-line speed is measured from the
+    drop point until then); the warm-up tests the previous update's age. Only ``_positions``
+    and ``_times`` get that insertion entry; the orientation, contact and seconds windows
+    start at the first recorded sample.
+
+    Differences from Revolve in the exact window, both deliberate:
 
     * When the window is full Revolve subtracts the *newest* step (``_ds[-1]``) from the running
       sums although the deque drops the *oldest* one, so ``_dist``/``_time`` drift away from the
@@ -75,14 +88,19 @@ class RobotManager:
         position: Vector3,
         time: float | None,
         battery_level: float = 0.0,
+        *,
+        window: str = "exact",
     ) -> None:
+        if window not in WINDOWS:
+            raise ValueError(f"window must be one of {', '.join(WINDOWS)}, got {window!r}")
+        self.window = window
         self.conf = conf
         self.evaluation_time: float = float(getattr(conf, "evaluation_time", 30.0))
         self.pose_update_frequency: float = float(getattr(conf, "pose_update_frequency", 5.0))
         self.warmup_time: float = float(getattr(conf, "warmup_time", 0.0))
         # tiny offset so that e.g. 2.3 s · 10 Hz = 22.999999999999996 still gives 23 samples
-        window = int(self.evaluation_time * self.pose_update_frequency + TIME_EPS)
-        self.speed_window: int = max(1, window)
+        samples = int(self.evaluation_time * self.pose_update_frequency + TIME_EPS)
+        self.speed_window: int = max(1, samples)
 
         self.robot = robot
         self.size: int = robot.size()
@@ -108,6 +126,9 @@ class RobotManager:
         self._times: deque[float] = deque(maxlen=n)
         self._dist: float = 0.0
         self._time: float = 0.0
+        if self.window == "revolve_2016" and self.starting_time is not None:
+            self._positions.append(position)
+            self._times.append(self.starting_time)
 
     @property
     def name(self) -> str:
@@ -164,6 +185,9 @@ class RobotManager:
             self.starting_time = time
             self.last_update = time
             self.last_position = position
+            if self.window == "revolve_2016":
+                self._positions.append(position)
+                self._times.append(time)
 
         if poses_file is not None:
             sec = math.floor(time)
@@ -173,23 +197,16 @@ class RobotManager:
             row = [self.robot.id, sec, nsec, position.x, position.y, position.z]
             poses_file.writerow([*row, self.get_battery_level()])
 
-        if time - self.starting_time < self.warmup_time - TIME_EPS:
+        step = (
+            self._step_revolve_2016(time, position)
+            if self.window == "revolve_2016"
+            else self._step(time, position)
+        )
+        if step is None:  # a warm-up sample
             self.last_position = position
             self.last_update = time
             return
-
-        assert self.last_update is not None
-        if self.last_update - self.starting_time < self.warmup_time - TIME_EPS:
-            ds = dt = 0.0  # first sample after the warm-up: the window's anchor
-        else:
-            ds = math.hypot(position.x - self.last_position.x, position.y - self.last_position.y)
-            dt = time - self.last_update
-
-        if len(self._ds) == self.speed_window:  # the oldest step is about to fall out
-            self._dist -= self._ds[0]
-            self._time -= self._dt[0]
-        self._dist += ds
-        self._time += dt
+        ds, dt = step
 
         self.last_position = position
         self.last_update = time
@@ -203,6 +220,38 @@ class RobotManager:
         self._seconds.append(math.floor(time + TIME_EPS))
         if contacts is not None:
             self._contacts.append(int(contacts))
+
+    def _step(self, time: float, position: Vector3) -> tuple[float, float] | None:
+        """The exact window's step to ``position`` (None during the warm-up); updates the sums."""
+        assert self.starting_time is not None and self.last_update is not None
+        if time - self.starting_time < self.warmup_time - TIME_EPS:
+            return None
+        if self.last_update - self.starting_time < self.warmup_time - TIME_EPS:
+            ds = dt = 0.0  # first sample after the warm-up: the window's anchor
+        else:
+            ds = math.hypot(position.x - self.last_position.x, position.y - self.last_position.y)
+            dt = time - self.last_update
+        if len(self._ds) == self.speed_window:  # the oldest step is about to fall out
+            self._dist -= self._ds[0]
+            self._time -= self._dt[0]
+        self._dist += ds
+        self._time += dt
+        return ds, dt
+
+    def _step_revolve_2016(self, time: float, position: Vector3) -> tuple[float, float] | None:
+        """The 2016 window's step, as Revolve computed it (see the class text)."""
+        assert self.last_update is not None
+        if self.age() < self.warmup_time:  # the age at the previous update
+            return None
+        last = self.last_position
+        ds = math.sqrt((position.x - last.x) ** 2 + (position.y - last.y) ** 2)
+        dt = time - self.last_update
+        self._dist += ds
+        self._time += dt
+        if len(self._dt) >= self.speed_window:
+            self._dist -= self._ds[-1]  # Revolve's: the newest step, not the one falling out
+            self._time -= self._dt[-1]
+        return ds, dt
 
     def update_contacts(self, world: Any, module_contacts: Any) -> None:
         """Append the number of ground contacts of one contact report (Revolve's API).
