@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Callable
+from typing import Any
 
 from pyrevolve.SDF import elements as E
 from pyrevolve.SDF.math import Vector3
@@ -85,3 +86,27 @@ class StealMeter:
 
     def __str__(self) -> str:
         return f"{100 * self.fraction:.1f} % of CPU time stolen by other guests"
+
+
+def replayable_controls(world: Any, seconds: float, rate: float) -> tuple[Any, Any]:
+    """Run ``world`` for ``seconds`` and return (its initial full-physics state, the control of
+    every step), recorded at each of its controllers' ticks (``rate`` Hz): what
+    ``mujoco.rollout`` needs to replay the same walking physics without our controllers."""
+    import mujoco
+    import numpy as np
+
+    model = world.model
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state = np.empty(mujoco.mj_stateSize(model, spec))
+    mujoco.mj_getState(model, world.data, state, spec)
+    ticks: list[tuple[int, Any]] = []
+
+    def record(w: Any) -> None:  # registered after the controllers: sees the new ctrl
+        ticks.append((round(w.time / w.timestep), w.data.ctrl.copy()))
+
+    world.add_callback(record, 1.0 / rate)
+    world.run_for(seconds)
+    control = np.zeros((round(seconds / model.opt.timestep), model.nu))
+    for step, ctrl in ticks:
+        control[step:] = ctrl
+    return state, control

@@ -33,7 +33,7 @@ from mujoco import rollout
 from sqlalchemy import delete
 from sqlalchemy.orm import Session
 
-from _common import StealMeter, machine_note
+from _common import StealMeter, machine_note, replayable_controls
 from pyrevolve.experiment import evaluation
 from pyrevolve.experiment.evaluation import ROBOT_MODEL, Evaluation, SimulationSettings, evaluate
 from pyrevolve.experiment.evaluators import ProcessEvaluator
@@ -87,26 +87,13 @@ class BareRollout:
     evaluation ended."""
 
     def __init__(self, jobs: list[str], threads: int = 2):
-        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS  # what rollout takes (no warm start yet here)
         self.models, states, controls, finals = [], [], [], []
         seconds = SETTINGS.grace_time + SETTINGS.evaluation_time
         for job in jobs:
             world = compiled(job)
             model = world.model
             self.nstep = round(seconds / model.opt.timestep)
-            state = np.empty(mujoco.mj_stateSize(model, spec))
-            mujoco.mj_getState(model, world.data, state, spec)
-            ticks: list[tuple[int, np.ndarray]] = []
-
-            def record(w: World, ticks: list[tuple[int, np.ndarray]] = ticks) -> None:
-                ticks.append((round(w.time / w.timestep), w.data.ctrl.copy()))
-
-            # registered after the controller's own tick, so it sees the new ctrl
-            world.add_callback(record, 1.0 / SETTINGS.controller_update_rate)
-            world.run_for(seconds)
-            control = np.zeros((self.nstep, model.nu))
-            for step, ctrl in ticks:
-                control[step:] = ctrl
+            state, control = replayable_controls(world, seconds, SETTINGS.controller_update_rate)
             self.models.append(model)
             states.append(state)
             controls.append(control)
