@@ -154,3 +154,16 @@ def test_a_seed_gives_one_run(tmp_path: Path, arena: dict) -> None:
 def test_impossible_settings_are_one_line_errors(change: dict, message: str) -> None:
     with pytest.raises(ValueError, match=message):
         ArenaSettings(**change)
+
+
+def test_an_arena_never_overwrites_records(tmp_path: Path) -> None:
+    (tmp_path / "fitness.csv").write_text("run,t_sim\n0,5.0\n")
+    operators = genotype_operators(
+        "direct_tree", GENOTYPE, seed=1, crossover_probability=0.5, mutation_probability=0.8
+    )
+    with pytest.raises(
+        FileExistsError, match=r"fitness\.csv: an arena's records are already there"
+    ):
+        Arena(SETTINGS, operators, tmp_path, seed=1)
+    assert (tmp_path / "fitness.csv").read_text() == "run,t_sim\n0,5.0\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fitness.csv"]

@@ -36,7 +36,7 @@ import csv
 import math
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from pathlib import Path
 from types import SimpleNamespace
 from typing import IO, Any
@@ -64,6 +64,7 @@ FITNESS_HEADER = [
 ]  # fmt: skip
 SUMMARY_HEADER = ["run", "world_age", "robot_count", "part_count", "births", "deaths"]
 DEATHS_HEADER = ["run", "world_age", "robot_id", "x", "y", "z"]
+RECORDS = ("robots.csv", "poses.csv", "fitness.csv", "summary.csv", "deaths.csv")
 
 
 @dataclass(frozen=True)
@@ -144,10 +145,6 @@ class ArenaSettings:
     def deaths_every(self) -> float:
         return self.death_interval or 2 * self.births_every
 
-    @classmethod
-    def names(cls) -> list[str]:
-        return [f.name for f in fields(cls)]
-
 
 @dataclass
 class _Resident:
@@ -202,6 +199,12 @@ class Arena:
         self.progress = progress
         self.output = Path(output)
         self.output.mkdir(parents=True, exist_ok=True)
+        for name in RECORDS:
+            if (self.output / name).exists():  # never overwrite a run's records
+                raise FileExistsError(
+                    f"{self.output / name}: an arena's records are already there; "
+                    "give the run another output folder"
+                )
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             self.world = World(world, model_path=model_path, timestep=settings.timestep)
