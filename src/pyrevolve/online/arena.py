@@ -33,7 +33,6 @@ Records, as Revolve wrote them (column for column): ``robots.csv`` at each birth
 from __future__ import annotations
 
 import csv
-import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -43,12 +42,13 @@ from typing import IO, Any
 
 from ..evolution import fitness as fitness_functions
 from ..evolution import measures
-from ..evolution.population.population import _as_child
+from ..evolution.population.population import as_child
 from ..evolution.robot_manager import WINDOWS, RobotManager
 from ..genotype.random_streams import accepts_keyword, call_with_rng, rng_for
 from ..revolve_bot.analyzer import analyze
 from ..revolve_bot.brain.cpg import BrainCPG
 from ..revolve_bot.brain.neural_network import BrainNN
+from ..revolve_bot.sdf_builder import BodyLayout
 from ..SDF.math import Vector3
 from .rules import Timer, birth_position, cull, select_parents
 
@@ -252,15 +252,16 @@ class Arena:
         return robot_id
 
     def _viable(self, genotype: Any) -> tuple[Any, Any] | None:
-        """(robot, body analysis) when the genotype develops into a robot with a motor and
-        no intersecting parts (Revolve's "no motors" and analyzer checks), else None."""
+        """(robot, (body analysis, body layout)) when the genotype develops into a robot with
+        a motor and no intersecting parts (Revolve's "no motors" and analyzer checks)."""
         robot = genotype.develop()
         if not robot.hinges():
             return None
-        analysis = analyze(robot)
+        layout = BodyLayout(robot)  # laid out once, for the analyzer and the model
+        analysis = analyze(robot, layout=layout)
         if analysis.has_intersections:
             return None
-        return robot, analysis
+        return robot, (analysis, layout)
 
     def _random_robot(self) -> tuple[Any, Any]:
         ops = self.operators
@@ -291,11 +292,11 @@ class Arena:
                 rng=rng_for(self.seed, "crossover", *key),
                 **extra,
             )
-            genotype = _as_child(genotype, child_id, parents)
+            genotype = as_child(genotype, child_id, parents)
             mutated = call_with_rng(
                 ops.mutation, genotype, ops.mutation_conf, rng=rng_for(self.seed, "mutation", *key)
             )
-            genotype = _as_child(mutated if mutated is not None else genotype, child_id, [])
+            genotype = as_child(mutated if mutated is not None else genotype, child_id, [])
             viable = self._viable(genotype)
             if viable is not None:
                 self._take_id()
@@ -303,7 +304,7 @@ class Arena:
         return None
 
     def _birth(self, genotype: Any, viable: tuple[Any, Any], parents: tuple[int, int] | None):
-        robot, analysis = viable
+        robot, (analysis, layout) = viable
         s = self.settings
         occupied = [
             (r.manager.last_position.x, r.manager.last_position.y) for r in self.residents.values()
@@ -320,7 +321,7 @@ class Arena:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # e.g. brains without a controller
             model = robot.to_sdf_model(
-                Vector3(spot.x, spot.y, z), update_rate=s.controller_update_rate
+                Vector3(spot.x, spot.y, z), update_rate=s.controller_update_rate, layout=layout
             )
             self.world.insert_model(model, name=name)
         position = self.world.model_pose(name).position
@@ -373,7 +374,7 @@ class Arena:
             shift, _ = measures.displacement(manager)
             self._fitness.writerow([
                 self.run_number, t, self.births, resident.id, manager.age(),
-                math.sqrt(shift.x**2 + shift.y**2 + shift.z**2), measures.velocity(manager),
+                shift.norm(), measures.velocity(manager),
                 measures.displacement_velocity(manager), resident.fitness(),
             ])  # fmt: skip
         parts = sum(r.manager.size for r in self.residents.values())

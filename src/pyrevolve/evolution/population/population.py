@@ -46,7 +46,7 @@ from ...revolve_bot.revolve_bot import RevolveBot
 from ..individual import Individual
 from .population_config import PopulationConfig
 
-__all__ = ["BatchEvaluator", "EvaluationResult", "Loaded", "Population"]
+__all__ = ["BatchEvaluator", "EvaluationResult", "Loaded", "Population", "as_child"]
 
 logger = logging.getLogger("revolve")
 
@@ -187,7 +187,7 @@ class Population:
             rng = rng_for(seed, "selection", child_id)
             parent = call_with_rng(conf.selection, pool, rng=rng)
             parents, genotype = [parent], parent.genotype
-        genotype = _as_child(genotype, child_id, [p.genotype for p in parents])
+        genotype = as_child(genotype, child_id, [p.genotype for p in parents])
         mutated = call_with_rng(
             conf.mutation_operator,
             genotype,
@@ -386,7 +386,7 @@ def _set_id(genotype: Any, new_id: Any) -> None:
         genotype.id = new_id
 
 
-def _as_child(genotype: Any, child_id: int, parent_genotypes: list[Any]) -> Any:
+def as_child(genotype: Any, child_id: int, parent_genotypes: list[Any]) -> Any:
     """``genotype`` with id ``child_id``, copied first when it is a parent's own object (Revolve
     renamed and mutated the parent's genotype in place)."""
     if any(genotype is g for g in parent_genotypes):
