@@ -25,20 +25,26 @@ latest sample, as Revolve's read the latest pose update. Revolve polled the simu
 0.1 s of *real* time, so its rules fired at times that depended on the machine; here they
 fire at the first sample past their period, and a seed gives one run.
 
-Records, as Revolve wrote them (column for column): ``robots.csv`` at each birth,
-``poses.csv`` at each sample, ``fitness.csv`` and ``summary.csv`` every ``log_interval`` s,
-``deaths.csv`` at each death.
+Records, as Revolve wrote them (column for column, `pyrevolve.online.records`): ``robots.csv``
+at each birth, ``poses.csv`` at each sample, ``fitness.csv`` and ``summary.csv`` every
+``log_interval`` s, ``deaths.csv`` at each death. A recorder (`ArenaRecorder`, e.g. the
+experiment database) is told the same events.
+
+Every ``snapshot_interval`` simulated seconds the arena writes a snapshot
+(`pyrevolve.online.snapshots`); an `Arena` opened on a folder holding one goes on from it,
+and the records of the finished run equal, byte for byte, those of a run never stopped.
+A robot whose physics diverges (NaN or exploding state) is removed with cause ``diverged``
+and the world goes on.
 """
 
 from __future__ import annotations
 
-import csv
 import warnings
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from types import SimpleNamespace
-from typing import IO, Any
+from typing import Any, Protocol
 
 from ..evolution import fitness as fitness_functions
 from ..evolution import measures
@@ -50,21 +56,18 @@ from ..revolve_bot.brain.cpg import BrainCPG
 from ..revolve_bot.brain.neural_network import BrainNN
 from ..revolve_bot.sdf_builder import BodyLayout
 from ..SDF.math import Vector3
+from ..simulation.snapshot import capture_state, restore_state
+from .records import HEADERS, CsvRecords
 from .rules import Timer, birth_position, cull, select_parents
+from .snapshots import load_snapshot, read_identity, save_snapshot, write_identity
 
-__all__ = ["Arena", "ArenaResult", "ArenaSettings"]
+__all__ = ["Arena", "ArenaRecorder", "ArenaResult", "ArenaSettings", "Resident"]
 
-ROBOTS_HEADER = [
-    "run", "id", "t_birth", "parent1", "parent2", "nparts", "x", "y", "z",
-    "extremity_count", "joint_count", "motor_count", "inputs", "outputs", "hidden", "conn",
-]  # fmt: skip
-POSES_HEADER = ["id", "sec", "nsec", "x", "y", "z", "battery_level"]
-FITNESS_HEADER = [
-    "run", "t_sim", "births", "robot_id", "age", "displacement", "vel", "dvel", "fitness",
-]  # fmt: skip
-SUMMARY_HEADER = ["run", "world_age", "robot_count", "part_count", "births", "deaths"]
-DEATHS_HEADER = ["run", "world_age", "robot_id", "x", "y", "z"]
-RECORDS = ("robots.csv", "poses.csv", "fitness.csv", "summary.csv", "deaths.csv")
+ROBOTS_HEADER = HEADERS["robots"]
+POSES_HEADER = HEADERS["poses"]
+FITNESS_HEADER = HEADERS["fitness"]
+SUMMARY_HEADER = HEADERS["summary"]
+DEATHS_HEADER = HEADERS["deaths"]
 
 
 @dataclass(frozen=True)
@@ -94,16 +97,18 @@ class ArenaSettings:
     window: str = "revolve_2016"
     cull_cap: str = "world_order"
     area_uniform_clinic: bool = False
+    snapshot_interval: float = 100.0
+    max_time: float | None = None  # simulated seconds; none: until the birth limit
 
     def __post_init__(self) -> None:
         positive = (
             "evaluation_time", "pose_update_frequency", "insert_interval", "log_interval",
-            "birth_clinic_diameter", "timestep", "controller_update_rate",
+            "birth_clinic_diameter", "timestep", "controller_update_rate", "snapshot_interval",
         )  # fmt: skip
         for name in positive:
             if not getattr(self, name) > 0:
                 raise ValueError(f"online.{name}: must be positive, got {getattr(self, name)}")
-        for name in ("birth_interval", "death_interval"):
+        for name in ("birth_interval", "death_interval", "max_time"):
             value = getattr(self, name)
             if value is not None and not value > 0:
                 raise ValueError(f"online.{name}: must be positive, got {value}")
@@ -147,7 +152,7 @@ class ArenaSettings:
 
 
 @dataclass
-class _Resident:
+class Resident:
     """A robot living in the arena."""
 
     id: int  # the genotype's id, Revolve's robot id
@@ -155,9 +160,26 @@ class _Resident:
     genotype: Any
     manager: RobotManager
     parents: tuple[int, int] | None
+    insert_at: Vector3  # where its model was inserted (to rebuild the world on resume)
+    birth: int = 0  # its birth's number (1 for the first robot)
+    best_fitness: float | None = None  # the best fitness logged so far
 
     def fitness(self) -> float:
         return fitness_functions.online_old_revolve(self.manager)
+
+
+class ArenaRecorder(Protocol):
+    """What else an arena tells its events to (the experiment database)."""
+
+    def rewind(self, arena: Arena) -> None:
+        """The arena starts (or resumes): forget what was recorded after its births and time."""
+
+    def born(self, arena: Arena, resident: Resident) -> None: ...
+
+    def died(self, arena: Arena, resident: Resident, cause: str) -> None: ...
+
+    def logged(self, arena: Arena, rows: list[tuple[Resident, float]]) -> None:
+        """A log interval: each living robot with its fitness now."""
 
 
 @dataclass(frozen=True)
@@ -175,7 +197,8 @@ class Arena:
 
     ``operators`` are an experiment's genotype operators (`GenotypeOperators`); every random
     choice draws from a stream named by ``seed`` and what it is for (a birth, a mating, ...),
-    so a seed gives one run.
+    so a seed gives one run. A folder holding this run's snapshot resumes it; one holding
+    another run's records is refused (`FileExistsError`, nothing touched).
     """
 
     def __init__(
@@ -189,6 +212,7 @@ class Arena:
         model_path: tuple[str, ...] = (),
         run: int = 0,
         progress: Callable[[str], None] | None = None,
+        recorder: ArenaRecorder | None = None,
     ):
         from ..simulation.world import World
 
@@ -197,14 +221,25 @@ class Arena:
         self.seed = seed
         self.run_number = run
         self.progress = progress
+        self.recorder = recorder
         self.output = Path(output)
         self.output.mkdir(parents=True, exist_ok=True)
-        for name in RECORDS:
-            if (self.output / name).exists():  # never overwrite a run's records
+        identity = {"seed": seed, "run": run, "settings": asdict(settings)}
+        stored = read_identity(self.output)
+        if stored is None:
+            present = CsvRecords.present(self.output)
+            if present:  # never overwrite records this run did not write
                 raise FileExistsError(
-                    f"{self.output / name}: an arena's records are already there; "
+                    f"{self.output / present[0]}: an arena's records are already there; "
                     "give the run another output folder"
                 )
+            write_identity(self.output, identity)
+        elif stored != identity:
+            raise FileExistsError(
+                f"{self.output}: holds an arena run with other settings or seed; give the run "
+                "another output folder"
+            )
+        snapshot = load_snapshot(self.output)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             self.world = World(world, model_path=model_path, timestep=settings.timestep)
@@ -213,30 +248,35 @@ class Arena:
             pose_update_frequency=settings.pose_update_frequency,
             warmup_time=settings.warmup_time,
         )
-        self.residents: dict[str, _Resident] = {}
+        self.residents: dict[str, Resident] = {}
         self.queue: list[tuple[Any, Any, tuple[int, int] | None]] = []
         self.births = 0
         self.deaths = 0
         self.matings = 0
         self.next_id = 1
-        self._files: list[IO[str]] = []
-        self._robots = self._writer("robots.csv", ROBOTS_HEADER)
-        self._poses = self._writer("poses.csv", POSES_HEADER)
-        self._fitness = self._writer("fitness.csv", FITNESS_HEADER)
-        self._summary = self._writer("summary.csv", SUMMARY_HEADER)
-        self._deaths = self._writer("deaths.csv", DEATHS_HEADER)
-
-    def _writer(self, name: str, header: list[str]) -> Any:
-        handle = open(self.output / name, "w", newline="")  # noqa: SIM115 - closed in close()
-        self._files.append(handle)
-        writer = csv.writer(handle)
-        writer.writerow(header)
-        return writer
+        self.result: ArenaResult | None = None  # set once the run has ended
+        self._insert_timer = Timer(settings.insert_interval)
+        self._timers = {
+            "log": Timer(settings.log_interval),
+            "death": Timer(settings.deaths_every),
+            "birth": Timer(settings.births_every),
+        }
+        self._next_snapshot = settings.snapshot_interval
+        self._instabilities_seen = 0
+        self.resumed_from: float | None = None  # the snapshot's time, when resumed
+        try:
+            if snapshot is None:
+                self.records = CsvRecords(self.output)
+            else:
+                self._restore(snapshot)
+        except BaseException:
+            self.world.close()
+            raise
+        if self.recorder is not None and self.result is None:
+            self.recorder.rewind(self)
 
     def close(self) -> None:
-        for handle in self._files:
-            handle.close()
-        self._files = []
+        self.records.close()
         self.world.close()
 
     def __enter__(self) -> Arena:
@@ -244,6 +284,57 @@ class Arena:
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+    # -- snapshots -------------------------------------------------------------------------
+
+    def snapshot(self, reason: str = "") -> None:
+        """Write the arena's snapshot (``reason``: how the run ended, for a final one)."""
+        sizes = self.records.sync()
+        residents = [
+            (name, r.id, r.genotype, r.parents, r.insert_at, r.manager, r.birth, r.best_fitness)
+            for name, r in self.residents.items()
+        ]
+        save_snapshot(
+            self.output,
+            {
+                "time": self.world.time,
+                "counters": (self.births, self.deaths, self.matings, self.next_id),
+                "queue": [(genotype, parents) for genotype, _viable, parents in self.queue],
+                "residents": residents,
+                "timers": {
+                    "insert": self._insert_timer.last,
+                    **{k: t.last for k, t in self._timers.items()},
+                },
+                "next_snapshot": self._next_snapshot,
+                "world": capture_state(self.world),
+                "records": sizes,
+                "reason": reason,
+            },
+        )
+
+    def _restore(self, snapshot: dict[str, Any]) -> None:
+        self.births, self.deaths, self.matings, self.next_id = snapshot["counters"]
+        for name, number, genotype, parents, at, manager, birth, best in snapshot["residents"]:
+            robot = manager.robot
+            self._insert(robot, BodyLayout(robot), at)
+            self.residents[name] = Resident(
+                number, robot, genotype, manager, parents, at, birth, best
+            )
+        restore_state(self.world, snapshot["world"])
+        for genotype, parents in snapshot["queue"]:
+            viable = self._viable(genotype)
+            if viable is None:  # it was viable when queued: the software changed
+                raise ValueError(f"{self.output}: a queued robot no longer develops the same")
+            self.queue.append((genotype, viable, parents))
+        timers = snapshot["timers"]
+        self._insert_timer.last = timers["insert"]
+        for key, timer in self._timers.items():
+            timer.last = timers[key]
+        self._next_snapshot = snapshot["next_snapshot"]
+        self.records = CsvRecords(self.output, snapshot["records"])
+        self.resumed_from = snapshot["time"]
+        if snapshot["reason"]:
+            self.result = ArenaResult(self.births, self.deaths, self.world.time, snapshot["reason"])
 
     # -- robots ----------------------------------------------------------------------------
 
@@ -274,7 +365,7 @@ class Arena:
                 return genotype, viable
         raise RuntimeError(f"no valid random robot in {self.settings.generation_attempts} attempts")
 
-    def _child(self, first: _Resident, second: _Resident) -> tuple[Any, Any] | None:
+    def _child(self, first: Resident, second: Resident) -> tuple[Any, Any] | None:
         """Revolve's attempt_mate, up to ``max_mating_attempts`` times: crossover, then
         mutation; the first viable child, or None (that birth slot is lost)."""
         ops = self.operators
@@ -316,19 +407,30 @@ class Arena:
             min_drop_distance=s.min_drop_distance,
             area_uniform=s.area_uniform_clinic,
         )
-        z = -float(analysis.bounding_box.min.z) + s.drop_height
+        insert_at = Vector3(spot.x, spot.y, -float(analysis.bounding_box.min.z) + s.drop_height)
+        name = self._insert(robot, layout, insert_at)
+        position = self.world.model_pose(name).position
+        manager = RobotManager(self.conf, robot, position, self.world.time, window=s.window)
+        self.births += 1
+        resident = Resident(
+            int(genotype.id), robot, genotype, manager, parents, insert_at, self.births
+        )
+        self.residents[name] = resident
+        self.records.writer("robots").writerow(
+            self._robot_row(resident.id, robot, parents, position)
+        )
+        if self.recorder is not None:
+            self.recorder.born(self, resident)
+
+    def _insert(self, robot: Any, layout: Any, at: Vector3) -> str:
         name = str(robot.id)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")  # e.g. brains without a controller
             model = robot.to_sdf_model(
-                Vector3(spot.x, spot.y, z), update_rate=s.controller_update_rate, layout=layout
+                at, update_rate=self.settings.controller_update_rate, layout=layout
             )
             self.world.insert_model(model, name=name)
-        position = self.world.model_pose(name).position
-        manager = RobotManager(self.conf, robot, position, self.world.time, window=s.window)
-        self.residents[name] = _Resident(int(genotype.id), robot, genotype, manager, parents)
-        self.births += 1
-        self._robots.writerow(self._robot_row(int(genotype.id), robot, parents, position))
+        return name
 
     def _robot_row(
         self, number: int, robot: Any, parents: tuple[int, int] | None, position: Vector3
@@ -350,102 +452,139 @@ class Arena:
             motors, sensors, motors, hidden, connections,
         ]  # fmt: skip
 
-    def _kill(self, resident: _Resident) -> None:
+    def _kill(self, resident: Resident, cause: str = "culled") -> None:
         name = str(resident.robot.id)
         last = resident.manager.last_position
         self.world.delete_model(name)
         del self.residents[name]
         self.deaths += 1
-        self._deaths.writerow(
+        self.records.writer("deaths").writerow(
             [self.run_number, self.world.time, resident.id, last.x, last.y, last.z]
         )
+        if self.recorder is not None:
+            self.recorder.died(self, resident, cause)
 
     # -- the loop --------------------------------------------------------------------------
 
     def _sample(self) -> None:
         now = self.world.time
+        poses = self.records.writer("poses")
         for name, resident in self.residents.items():
-            resident.manager.update(now, self.world.model_pose(name), self._poses)
+            resident.manager.update(now, self.world.model_pose(name), poses)
+
+    def _remove_diverged(self) -> None:
+        """Robots whose physics diverged (the world has put them back at rest) leave the
+        arena with cause ``diverged``; the others go on."""
+        events = self.world.instabilities[self._instabilities_seen :]
+        self._instabilities_seen = len(self.world.instabilities)
+        for event in events:
+            for name in event.models:
+                if name in self.residents:
+                    self._kill(self.residents[name], cause="diverged")
+                    if self.progress is not None:
+                        self.progress(f"t = {event.time:.1f} s: robot {name} removed ({event})")
 
     def _log(self) -> None:
         t = self.world.time
+        fitness = self.records.writer("fitness")
+        rows = []
         for resident in self.residents.values():
             manager = resident.manager
             shift, _ = measures.displacement(manager)
-            self._fitness.writerow([
+            value = resident.fitness()
+            if resident.best_fitness is None or value > resident.best_fitness:
+                resident.best_fitness = value
+            rows.append((resident, value))
+            fitness.writerow([
                 self.run_number, t, self.births, resident.id, manager.age(),
                 shift.norm(), measures.velocity(manager),
-                measures.displacement_velocity(manager), resident.fitness(),
+                measures.displacement_velocity(manager), value,
             ])  # fmt: skip
         parts = sum(r.manager.size for r in self.residents.values())
-        self._summary.writerow(
+        self.records.writer("summary").writerow(
             [self.run_number, t, len(self.residents), parts, self.births, self.deaths]
         )
+        if self.recorder is not None:
+            self.recorder.logged(self, rows)
 
-    def evaluated(self) -> list[_Resident]:
+    def evaluated(self) -> list[Resident]:
         return [r for r in self.residents.values() if r.manager.is_evaluated()]
 
-    def run(self, *, max_time: float | None = None) -> ArenaResult:
-        """Run until a birth is due after ``birth_limit`` births (``reason="birth limit"``), or
-        for ``max_time`` simulated seconds (``"time limit"``). The cull always leaves two
-        tournaments' worth of evaluated robots, so the population cannot die out."""
-        s = self.settings
-        for _ in range(s.population_size):
+    def _start(self) -> None:
+        for _ in range(self.settings.population_size):
             genotype, viable = self._random_robot()
             self.queue.append((genotype, viable, None))
-        insert_timer = Timer(s.insert_interval)
-        timers = {
-            "log": Timer(s.log_interval),
-            "death": Timer(s.deaths_every),
-            "birth": Timer(s.births_every),
-        }
-        period = 1.0 / s.pose_update_frequency
-        genotype, viable, parents = self.queue.pop()
-        self._birth(genotype, viable, parents)
-        reason = ""
-        while not reason:
-            self.world.run_for(period)
-            self._sample()
-            now = self.world.time
-            if max_time is not None and now >= max_time - 1e-9:
-                reason = "time limit"
-                break
+        self._birth(*self.queue.pop())
+
+    def _rules(self, now: float) -> str:
+        """One pass of scheme C's rules at simulated time ``now``; a reason to stop, or ""."""
+        s = self.settings
+        if self.queue:
+            if self._insert_timer.due(now):
+                self._birth(*self.queue.pop())
             if self.queue:
-                if insert_timer.due(now):
-                    self._birth(*self.queue.pop())
-                if self.queue:
-                    continue
-            if timers["log"].due(now):
-                self._log()
-            if timers["death"].due(now):
-                for resident in cull(
-                    self.evaluated(),
-                    _Resident.fitness,
-                    kill_fraction=s.kill_fraction,
-                    population_limit=s.population_limit,
-                    tournament_size=s.tournament_size,
-                    cap=s.cull_cap,
-                ):
-                    self._kill(resident)
-            if timers["birth"].due(now) and len(self.residents) < s.population_limit:
-                if self.births >= s.birth_limit:
-                    reason = "birth limit"
-                    break
-                pair = select_parents(
-                    self.evaluated(),
-                    s.tournament_size,
-                    _Resident.fitness,
-                    rng_for(self.seed, "parents", self.matings),
-                )
-                if pair is not None:
-                    child = self._child(*pair)
-                    if child is not None:
-                        self.queue.append((*child, (pair[0].id, pair[1].id)))
-            if self.progress is not None and timers["log"].last == now:
+                return ""
+        timers = self._timers
+        if timers["log"].due(now):
+            self._log()
+            if self.progress is not None:
                 self.progress(
                     f"t = {now:.1f} s: {len(self.residents)} robots, {self.births} births, "
                     f"{self.deaths} deaths"
                 )
-        for handle in self._files:
-            handle.flush()
-        return ArenaResult(self.births, self.deaths, self.world.time, reason)
+        if timers["death"].due(now):
+            for resident in cull(
+                self.evaluated(),
+                Resident.fitness,
+                kill_fraction=s.kill_fraction,
+                population_limit=s.population_limit,
+                tournament_size=s.tournament_size,
+                cap=s.cull_cap,
+            ):
+                self._kill(resident)
+        if timers["birth"].due(now) and len(self.residents) < s.population_limit:
+            if self.births >= s.birth_limit:
+                return "birth limit"
+            pair = select_parents(
+                self.evaluated(),
+                s.tournament_size,
+                Resident.fitness,
+                rng_for(self.seed, "parents", self.matings),
+            )
+            if pair is not None:
+                child = self._child(*pair)
+                if child is not None:
+                    self.queue.append((*child, (pair[0].id, pair[1].id)))
+        if not self.residents:
+            return "extinction"
+        return ""
+
+    def run(self, *, max_time: float | None = None) -> ArenaResult:
+        """Run until a birth is due after ``birth_limit`` births (``reason="birth limit"``), or
+        for ``max_time`` simulated seconds (default: the settings'; ``"time limit"``), or until
+        no robot is left (``"extinction"``). Resumes a run that was stopped; a run that ended
+        returns how it ended. The cull always leaves two tournaments' worth of evaluated
+        robots, so scheme C's population does not die out."""
+        if self.result is not None:
+            return self.result
+        s = self.settings
+        limit = max_time if max_time is not None else s.max_time
+        if self.resumed_from is None and not self.residents:
+            self._start()
+        period = 1.0 / s.pose_update_frequency
+        reason = ""
+        while not reason:
+            self.world.run_for(period)
+            self._remove_diverged()
+            self._sample()
+            now = self.world.time
+            if limit is not None and now >= limit - 1e-9:
+                reason = "time limit"
+                break
+            reason = self._rules(now)
+            if not reason and now >= self._next_snapshot - 1e-9:
+                self.snapshot()
+                self._next_snapshot += s.snapshot_interval
+        self.result = ArenaResult(self.births, self.deaths, self.world.time, reason)
+        self.snapshot(reason)
+        return self.result

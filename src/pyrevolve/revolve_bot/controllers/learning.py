@@ -157,6 +157,12 @@ class LearningBrain(RuntimeBrain):
     def attach(self, robot: RobotBody) -> None:
         self.robot = robot
 
+    def __getstate__(self) -> dict[str, object]:
+        """Copies and pickles hold the learning state, not the robot it is attached to."""
+        state = self.__dict__.copy()
+        state.pop("robot", None)
+        return state
+
     @property
     def finished(self) -> bool:
         return len(self.history) >= self.budget

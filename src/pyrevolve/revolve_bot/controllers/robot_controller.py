@@ -15,9 +15,10 @@ each contact sensor gives 1 value (1.0 while its collision touches anything).
 
 from __future__ import annotations
 
+import copy
 import warnings
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
@@ -337,6 +338,23 @@ class RobotController:
 
     def detach(self) -> None:
         self._remove()
+
+    def state(self) -> dict[str, Any]:
+        """What a world snapshot keeps of this controller (`pyrevolve.simulation.snapshot`):
+        its brain, a copy that pickles without the world."""
+        return {
+            "brain": copy.deepcopy(self.brain),
+            "start_time": self.start_time,
+            "last_outputs": self.last_outputs.copy(),
+        }
+
+    def set_state(self, state: dict[str, Any]) -> None:
+        """Go on from a snapshot's `state` (of the same robot)."""
+        self.brain = copy.deepcopy(state["brain"])
+        if isinstance(self.brain, LearningBrain):
+            self.brain.attach(self)
+        self.start_time = state["start_time"]
+        self.last_outputs = np.array(state["last_outputs"], dtype=float)
 
     # --- what a learning brain sees of the robot (`learning.RobotBody`) -----------------------
     def pose(self) -> Pose:

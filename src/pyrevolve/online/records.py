@@ -1,0 +1,81 @@
+"""An arena's CSV records, with Revolve's columns, that a resumed run cuts back and goes on.
+
+``robots.csv`` gets a row at each birth, ``poses.csv`` at each pose sample, ``fitness.csv`` and
+``summary.csv`` every log interval, ``deaths.csv`` at each death (the columns of
+``ElteHupkes/tol-revolve`` at ``3ee67aba``). A snapshot notes each file's length after a
+flush to the disk; resuming from it truncates every file to that length, so the rows a killed
+run wrote after its last snapshot are written again, once, by the resumed run.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+from pathlib import Path
+from typing import IO, Any
+
+__all__ = ["HEADERS", "RECORDS", "CsvRecords"]
+
+HEADERS: dict[str, list[str]] = {
+    "robots": [
+        "run", "id", "t_birth", "parent1", "parent2", "nparts", "x", "y", "z",
+        "extremity_count", "joint_count", "motor_count", "inputs", "outputs", "hidden", "conn",
+    ],
+    "poses": ["id", "sec", "nsec", "x", "y", "z", "battery_level"],
+    "fitness": [
+        "run", "t_sim", "births", "robot_id", "age", "displacement", "vel", "dvel", "fitness",
+    ],
+    "summary": ["run", "world_age", "robot_count", "part_count", "births", "deaths"],
+    "deaths": ["run", "world_age", "robot_id", "x", "y", "z"],
+}  # fmt: skip
+RECORDS = tuple(f"{name}.csv" for name in HEADERS)
+
+
+class CsvRecords:
+    """The five record files of one arena in ``folder``; ``writer(name).writerow(...)``."""
+
+    def __init__(self, folder: Path, sizes: dict[str, int] | None = None):
+        """New files with their headers, or (``sizes`` from a snapshot) the existing files cut
+        back to those lengths and appended to."""
+        self.folder = folder
+        self._files: dict[str, IO[str]] = {}
+        self._writers: dict[str, Any] = {}
+        for name, header in HEADERS.items():
+            path = folder / f"{name}.csv"
+            if sizes is None:
+                handle = open(path, "w", newline="")  # noqa: SIM115 - closed in close()
+                csv.writer(handle).writerow(header)
+            else:
+                if path.stat().st_size < sizes[name]:
+                    raise OSError(f"{path}: shorter than at the last snapshot; it was changed")
+                handle = open(path, "r+", newline="")  # noqa: SIM115 - closed in close()
+                handle.truncate(sizes[name])
+                handle.seek(0, os.SEEK_END)
+            self._files[name] = handle
+            self._writers[name] = csv.writer(handle)
+
+    def writer(self, name: str) -> Any:
+        return self._writers[name]
+
+    def sync(self) -> dict[str, int]:
+        """Flush every file to the disk; returns their lengths (what a snapshot keeps)."""
+        sizes = {}
+        for name, handle in self._files.items():
+            handle.flush()
+            os.fsync(handle.fileno())
+            sizes[name] = handle.tell()
+        return sizes
+
+    def flush(self) -> None:
+        for handle in self._files.values():
+            handle.flush()
+
+    def close(self) -> None:
+        for handle in self._files.values():
+            handle.close()
+        self._files = {}
+
+    @staticmethod
+    def present(folder: Path) -> list[str]:
+        """The record files already in ``folder``."""
+        return [name for name in RECORDS if (folder / name).exists()]

@@ -1,0 +1,183 @@
+"""Exact resume: an arena killed (SIGKILL) at random moments and started again ends with
+records identical, byte for byte, to those of a run never stopped."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import random
+import signal
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+from arena_support import GENOTYPE, ROOT, SETTINGS, run_arena
+
+from pyrevolve.errors import InstabilityWarning
+from pyrevolve.online.arena import Arena, ArenaSettings
+from pyrevolve.online.records import RECORDS
+
+SNAPSHOTTING = dataclasses.replace(SETTINGS, snapshot_interval=7.0, birth_limit=24)
+
+CHILD = textwrap.dedent(
+    """
+    import json, sys
+    from pyrevolve.experiment.genotypes import genotype_operators
+    from pyrevolve.errors import InstabilityWarning
+from pyrevolve.online.arena import Arena, ArenaSettings
+
+    settings = ArenaSettings(**json.loads(sys.argv[2]))
+    operators = genotype_operators(
+        "direct_tree", json.loads(sys.argv[3]), seed=3, crossover_probability=0.5,
+        mutation_probability=0.8,
+    )
+    with Arena(
+        settings, operators, sys.argv[1], seed=3, world=sys.argv[4], model_path=(sys.argv[5],),
+        progress=lambda line: print(line, flush=True),
+    ) as arena:
+        print("result", arena.run(), flush=True)
+    """
+)
+
+
+def _start(output: Path) -> subprocess.Popen[str]:
+    args = [
+        sys.executable, "-c", CHILD, str(output), json.dumps(dataclasses.asdict(SNAPSHOTTING)),
+        json.dumps(GENOTYPE), str(ROOT / "worlds" / "plane.world"), str(ROOT / "models"),
+    ]  # fmt: skip
+    return subprocess.Popen(args, stdout=subprocess.PIPE, text=True)
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    output = tmp_path_factory.mktemp("uninterrupted")
+    run_arena(output, settings=SNAPSHOTTING)
+    return output
+
+
+def test_killed_at_random_moments_the_run_ends_with_the_same_records(
+    tmp_path: Path, uninterrupted: Path
+) -> None:
+    rng = random.Random(21)
+    kills = resumed = 0
+    for _ in range(12):
+        child = _start(tmp_path)
+        # a random number of progress lines (5 simulated seconds each), then a random delay:
+        # kills land anywhere in the run, however fast this machine is
+        wait_lines, delay = rng.randint(1, 3), rng.uniform(0.0, 0.3)
+        lines = []
+        for line in child.stdout:
+            lines.append(line)
+            if line.startswith("result") or len(lines) >= wait_lines:
+                break
+        if lines and lines[-1].startswith("result"):
+            child.wait(timeout=60)
+            break
+        resumed += (tmp_path / "snapshot.pickle").exists()
+        try:
+            child.wait(timeout=delay)
+        except subprocess.TimeoutExpired:
+            os.kill(child.pid, signal.SIGKILL)
+            child.wait(timeout=60)
+            kills += 1
+        child.stdout.close()
+    else:
+        child = _start(tmp_path)
+        assert child.wait(timeout=120) == 0
+        child.stdout.close()
+    assert kills >= 3 and resumed >= 2  # killed often, and resumed from snapshots
+    for name in RECORDS:
+        assert (tmp_path / name).read_bytes() == (uninterrupted / name).read_bytes(), name
+
+
+def _arena(output: Path, settings: ArenaSettings = SNAPSHOTTING, seed: int = 3) -> Arena:
+    from pyrevolve.experiment.genotypes import genotype_operators
+
+    operators = genotype_operators(
+        "direct_tree", GENOTYPE, seed=seed, crossover_probability=0.5, mutation_probability=0.8
+    )
+    return Arena(
+        settings,
+        operators,
+        output,
+        seed=seed,
+        world=ROOT / "worlds" / "plane.world",
+        model_path=(str(ROOT / "models"),),
+    )
+
+
+def test_a_stopped_run_resumes_from_its_snapshot_in_process(
+    tmp_path: Path, uninterrupted: Path
+) -> None:
+    with _arena(tmp_path) as arena:
+        real = arena.snapshot
+        taken = []
+
+        def snapshot_then_crash(reason: str = "") -> None:
+            real(reason)
+            taken.append(arena.world.time)
+            if len(taken) == 3:
+                raise KeyboardInterrupt
+
+        arena.snapshot = snapshot_then_crash  # type: ignore[method-assign]
+        with pytest.raises(KeyboardInterrupt):
+            arena.run()
+        arena.world.run_for(1.0)  # work after the snapshot, with rows written: lost
+        arena._sample()
+    with _arena(tmp_path) as arena:
+        assert arena.resumed_from == taken[-1] == pytest.approx(21.0)
+        result = arena.run()
+    assert result.reason == "birth limit"
+    for name in RECORDS:
+        assert (tmp_path / name).read_bytes() == (uninterrupted / name).read_bytes(), name
+    with _arena(tmp_path) as arena:  # a finished run says how it ended, and runs nothing
+        assert arena.run() == result
+    assert (tmp_path / "poses.csv").read_bytes() == (uninterrupted / "poses.csv").read_bytes()
+
+
+def test_a_folder_of_another_run_is_refused_untouched(uninterrupted: Path, tmp_path: Path) -> None:
+    before = {name: (uninterrupted / name).read_bytes() for name in RECORDS}
+    with pytest.raises(FileExistsError, match="holds an arena run with other settings or seed"):
+        _arena(uninterrupted, seed=4)
+    other = dataclasses.replace(SNAPSHOTTING, kill_fraction=0.5)
+    with pytest.raises(FileExistsError, match="holds an arena run with other settings or seed"):
+        _arena(uninterrupted, settings=other)
+    assert before == {name: (uninterrupted / name).read_bytes() for name in RECORDS}
+
+
+def test_a_diverging_robot_is_removed_with_its_cause_and_the_world_goes_on(
+    tmp_path: Path,
+) -> None:
+    causes = []
+
+    class Recorder:
+        def rewind(self, arena: Arena) -> None:
+            pass
+
+        def born(self, arena: Arena, resident: object) -> None:
+            pass
+
+        def logged(self, arena: Arena, rows: list) -> None:
+            pass
+
+        def died(self, arena: Arena, resident: object, cause: str) -> None:
+            causes.append((resident.id, cause))
+
+    with _arena(tmp_path) as arena:
+        arena.recorder = Recorder()
+        result = arena.run(max_time=3.0)
+        victim = next(iter(arena.residents))
+        victim_id = arena.residents[victim].id
+        arena.result = None  # go on past the time limit
+        dofs = arena.world._model_dofs[victim]
+        arena.world.data.qvel[dofs[2]] = 1e11  # shot upwards past MuJoCo's bound: it explodes
+        with pytest.warns(InstabilityWarning, match="physics diverged"):
+            arena.run(max_time=6.0)
+        assert victim not in arena.residents
+        assert causes == [(victim_id, "diverged")]
+        assert arena.world.time == pytest.approx(6.0)
+        assert arena.births > result.births and arena.deaths == 1  # births went on
+        assert len(arena.residents) == arena.births - 1
