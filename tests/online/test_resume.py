@@ -1,16 +1,10 @@
-"""Exact resume: an arena killed (SIGKILL) at random moments and started again ends with
-records identical, byte for byte, to those of a run never stopped."""
+"""Exact resume: an arena stopped after a snapshot and opened again ends with records
+identical, byte for byte, to those of a run never stopped (``test_online_experiment`` kills
+whole runs with SIGKILL at random moments); a diverging robot leaves the arena."""
 
 from __future__ import annotations
 
 import dataclasses
-import json
-import os
-import random
-import signal
-import subprocess
-import sys
-import textwrap
 from pathlib import Path
 
 import pytest
@@ -22,75 +16,12 @@ from pyrevolve.online.records import RECORDS
 
 SNAPSHOTTING = dataclasses.replace(SETTINGS, snapshot_interval=7.0, birth_limit=24)
 
-CHILD = textwrap.dedent(
-    """
-    import json, sys
-    from pyrevolve.experiment.genotypes import genotype_operators
-    from pyrevolve.errors import InstabilityWarning
-from pyrevolve.online.arena import Arena, ArenaSettings
-
-    settings = ArenaSettings(**json.loads(sys.argv[2]))
-    operators = genotype_operators(
-        "direct_tree", json.loads(sys.argv[3]), seed=3, crossover_probability=0.5,
-        mutation_probability=0.8,
-    )
-    with Arena(
-        settings, operators, sys.argv[1], seed=3, world=sys.argv[4], model_path=(sys.argv[5],),
-        progress=lambda line: print(line, flush=True),
-    ) as arena:
-        print("result", arena.run(), flush=True)
-    """
-)
-
-
-def _start(output: Path) -> subprocess.Popen[str]:
-    args = [
-        sys.executable, "-c", CHILD, str(output), json.dumps(dataclasses.asdict(SNAPSHOTTING)),
-        json.dumps(GENOTYPE), str(ROOT / "worlds" / "plane.world"), str(ROOT / "models"),
-    ]  # fmt: skip
-    return subprocess.Popen(args, stdout=subprocess.PIPE, text=True)
-
 
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory: pytest.TempPathFactory) -> Path:
     output = tmp_path_factory.mktemp("uninterrupted")
     run_arena(output, settings=SNAPSHOTTING)
     return output
-
-
-def test_killed_at_random_moments_the_run_ends_with_the_same_records(
-    tmp_path: Path, uninterrupted: Path
-) -> None:
-    rng = random.Random(21)
-    kills = resumed = 0
-    for _ in range(12):
-        child = _start(tmp_path)
-        # a random number of progress lines (5 simulated seconds each), then a random delay:
-        # kills land anywhere in the run, however fast this machine is
-        wait_lines, delay = rng.randint(1, 3), rng.uniform(0.0, 0.3)
-        lines = []
-        for line in child.stdout:
-            lines.append(line)
-            if line.startswith("result") or len(lines) >= wait_lines:
-                break
-        if lines and lines[-1].startswith("result"):
-            child.wait(timeout=60)
-            break
-        resumed += (tmp_path / "snapshot.pickle").exists()
-        try:
-            child.wait(timeout=delay)
-        except subprocess.TimeoutExpired:
-            os.kill(child.pid, signal.SIGKILL)
-            child.wait(timeout=60)
-            kills += 1
-        child.stdout.close()
-    else:
-        child = _start(tmp_path)
-        assert child.wait(timeout=120) == 0
-        child.stdout.close()
-    assert kills >= 3 and resumed >= 2  # killed often, and resumed from snapshots
-    for name in RECORDS:
-        assert (tmp_path / name).read_bytes() == (uninterrupted / name).read_bytes(), name
 
 
 def _arena(output: Path, settings: ArenaSettings = SNAPSHOTTING, seed: int = 3) -> Arena:

@@ -68,20 +68,19 @@ def run(args: argparse.Namespace) -> int:
     from ..experiment.runner import ExperimentRun, RunInterrupted
 
     config = load_experiment(args.experiment)
+    kind = ExperimentRun
+    if config.online is not None:
+        from ..online.experiment import OnlineExperimentRun
+
+        kind = OnlineExperimentRun
     # first the run lock and the database: a run refused prints only why
-    run = ExperimentRun(
+    run = kind(
         config,
         report=lambda line: print(line, flush=True),
         progress=not args.quiet and sys.stderr.isatty(),
         resume_hint=f"`revolve evolve {shlex.quote(str(args.experiment))}` resumes it",
     )
-    print(
-        f"experiment '{config.name}': population {config.population.size}, offspring "
-        f"{config.offspring_size}, {config.population.generations} generations, "
-        f"{config.simulation.evaluation_time:g} s evaluations, evaluator {config.evaluator.type}, "
-        f"output {config.output_dir}",
-        flush=True,
-    )
+    print(_headline(config), flush=True)
     dashboard = None
     try:
         if args.dashboard is not None:
@@ -102,6 +101,22 @@ def run(args: argparse.Namespace) -> int:
         if dashboard is not None:
             dashboard.stop()
     return 0
+
+
+def _headline(config: Any) -> str:
+    if config.online is not None:
+        o = config.online
+        return (
+            f"experiment '{config.name}': online evolution, {o.repetitions} run(s) of "
+            f"{o.population_size} robots (at most {o.population_limit}) until {o.birth_limit} "
+            f"births, {o.timestep:g} s steps, output {config.output_dir}"
+        )
+    return (
+        f"experiment '{config.name}': population {config.population.size}, offspring "
+        f"{config.offspring_size}, {config.population.generations} generations, "
+        f"{config.simulation.evaluation_time:g} s evaluations, evaluator {config.evaluator.type}, "
+        f"output {config.output_dir}"
+    )
 
 
 def _start_dashboard(config: Any, port: int) -> Any:

@@ -15,6 +15,7 @@ from typing import Any
 import yaml
 
 from ..errors import RevolveError
+from ..online.settings import OnlineSection
 from .evaluation import SimulationSettings
 from .learning import LearningSettings
 
@@ -62,6 +63,7 @@ class ExperimentConfig:
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
     evaluator: EvaluatorSection = field(default_factory=EvaluatorSection)
     learning: LearningSettings = field(default_factory=LearningSettings)
+    online: OnlineSection | None = None  # an online-evolution experiment (`pyrevolve.online`)
     source: str = ""  # the file it was read from
 
     @property
@@ -93,6 +95,8 @@ class ExperimentConfig:
             data.pop(key, None)
         if data["learning"].get("device") == "cpu":  # as runs stored before it existed
             del data["learning"]["device"]
+        if data["online"] is None:  # as offline runs stored before it existed
+            del data["online"]
         return data
 
 
@@ -124,6 +128,10 @@ def _typed(value: Any, annotation: Any, where: str) -> Any:
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise ExperimentError(f"{where}: expected a number, got {value!r}")
         return float(value)
+    if text.startswith("bool"):
+        if not isinstance(value, bool):
+            raise ExperimentError(f"{where}: expected true or false, got {value!r}")
+        return value
     if text.startswith("str"):
         if not isinstance(value, str):
             raise ExperimentError(f"{where}: expected text, got {value!r}")
@@ -242,6 +250,29 @@ def _validate(config: ExperimentConfig) -> None:
         raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
 
 
+# what an online experiment takes from the offline sections; online: has the rest
+_ONLINE_USES = {
+    "population": {"crossover_probability", "mutation_probability"},
+    "simulation": {"world", "model_path"},
+    "learning": set(),
+}
+
+
+def _only_what_online_uses(data: Mapping[str, Any]) -> None:
+    """Refuse offline settings an online experiment would silently ignore."""
+    for section, used in _ONLINE_USES.items():
+        given = data.get(section) or {}
+        if not isinstance(given, Mapping):
+            continue  # reported by the section's own check
+        for key in given:
+            if key not in used:
+                applies = f"; of {section}: only {', '.join(sorted(used))} apply" if used else ""
+                raise ExperimentError(
+                    f"{section}.{key}: not used by an online experiment (its online: section "
+                    f"holds the arena's settings{applies})"
+                )
+
+
 def _warp_installed() -> bool:
     """Whether MuJoCo Warp (the ``[warp]`` extra) can be imported, without importing it."""
     import importlib.util
@@ -288,6 +319,12 @@ def parse_experiment(data: Mapping[str, Any], source: str = "") -> ExperimentCon
     values["simulation"] = _section(SimulationSettings, data.get("simulation"), "simulation")
     values["evaluator"] = _section(EvaluatorSection, data.get("evaluator"), "evaluator")
     values["learning"] = _section(LearningSettings, data.get("learning"), "learning")
+    if "online" in data:
+        _only_what_online_uses(data)
+        try:
+            values["online"] = _section(OnlineSection, data["online"] or {}, "online")
+        except ValueError as exc:  # the section's own checks name the key (online.KEY: ...)
+            raise ExperimentError(str(exc)) from None
     config = ExperimentConfig(**values)
     _validate(config)
     return config

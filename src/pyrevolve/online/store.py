@@ -1,0 +1,224 @@
+"""An online run in the experiment database: every robot that lived, and the population over time.
+
+Each robot is an ``individual`` row, as offline (genotype, phenotype YAML, parents, morphology),
+with ``generation`` holding its birth's number (online evolution has no generations: its clock
+is the birth count), ``fitness`` the best fitness logged in its life, and ``status`` ``alive``
+or ``dead`` with the cause in ``message``. Its id is ``run · ID_STRIDE + its robot id``, so
+repetitions never collide. Beside it:
+
+* ``online_life``: run, birth number and time, death time and cause (``culled``,
+  ``diverged``; none while alive);
+* ``online_sample``: every log interval, each living robot's age, fitness and speeds (the
+  rows of ``fitness.csv``): its fitness over time;
+* ``online_summary``: every log interval, the population's size, parts, births and deaths.
+
+`ArenaRecorder.rewind` deletes what a killed run wrote after its last snapshot, so the
+database of a resumed run equals that of one never stopped.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+from sqlalchemy import JSON, Float, ForeignKey, Integer, String, delete, select, update
+from sqlalchemy.orm import Mapped, Session, mapped_column
+
+from ..evolution import measures
+from ..experiment.storage import ExperimentStore, IndividualRow, _Base
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+
+    from .arena import Arena, Resident
+
+__all__ = ["ID_STRIDE", "LifeRow", "OnlineRecorder", "SampleRow", "SummaryRow", "database_id"]
+
+ID_STRIDE = 1_000_000
+
+
+def database_id(run: int, robot_id: int) -> int:
+    return run * ID_STRIDE + robot_id
+
+
+class LifeRow(_Base):
+    __tablename__ = "online_life"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    run: Mapped[int] = mapped_column(Integer)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    robot_id: Mapped[int] = mapped_column(Integer)
+    birth: Mapped[int] = mapped_column(Integer)
+    birth_time: Mapped[float] = mapped_column(Float)
+    death_time: Mapped[float | None] = mapped_column(Float, nullable=True)
+    cause: Mapped[str | None] = mapped_column(String(20), nullable=True)
+    parents: Mapped[list[int]] = mapped_column(JSON)
+
+
+class SampleRow(_Base):
+    __tablename__ = "online_sample"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    run: Mapped[int] = mapped_column(Integer)
+    time: Mapped[float] = mapped_column(Float)
+    births: Mapped[int] = mapped_column(Integer)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    age: Mapped[float] = mapped_column(Float)
+    fitness: Mapped[float] = mapped_column(Float)
+    displacement: Mapped[float] = mapped_column(Float)
+    vel: Mapped[float] = mapped_column(Float)
+    dvel: Mapped[float] = mapped_column(Float)
+
+
+class SummaryRow(_Base):
+    __tablename__ = "online_summary"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    run: Mapped[int] = mapped_column(Integer)
+    time: Mapped[float] = mapped_column(Float)
+    robots: Mapped[int] = mapped_column(Integer)
+    parts: Mapped[int] = mapped_column(Integer)
+    births: Mapped[int] = mapped_column(Integer)
+    deaths: Mapped[int] = mapped_column(Integer)
+
+
+class OnlineRecorder:
+    """Writes one arena's events into the experiment database (each event one transaction).
+
+    ``guard`` wraps every write (the run's `Interrupts.deferred`: Ctrl-C never cuts one)."""
+
+    def __init__(self, store: ExperimentStore, run: int, guard: Callable[[], Any]):
+        _Base.metadata.create_all(store.engine)
+        self.store = store
+        self.run = run
+        self.guard = guard
+        self.experiment = store.experiment_id
+
+    def _id(self, robot_id: int) -> int:
+        return database_id(self.run, robot_id)
+
+    def _mine(self, table: Any) -> list[Any]:
+        return [table.experiment_id == self.experiment, table.run == self.run]
+
+    def _individuals(self) -> list[Any]:
+        low = database_id(self.run, 0)
+        return [
+            IndividualRow.experiment_id == self.experiment,
+            IndividualRow.individual_id >= low,
+            IndividualRow.individual_id < low + ID_STRIDE,
+        ]
+
+    def rewind(self, arena: Arena) -> None:
+        """Forget what was written after the arena's state (a snapshot's, or a fresh start's)."""
+        t = arena.world.time if arena.resumed_from is not None else -1.0
+        births = arena.births
+        with self.guard(), Session(self.store.engine) as session:
+            for table in (SampleRow, SummaryRow):
+                session.execute(delete(table).where(*self._mine(table), table.time > t))
+            session.execute(delete(LifeRow).where(*self._mine(LifeRow), LifeRow.birth > births))
+            session.execute(
+                delete(IndividualRow).where(*self._individuals(), IndividualRow.generation > births)
+            )
+            revived = session.scalars(
+                select(LifeRow.individual_id).where(*self._mine(LifeRow), LifeRow.death_time > t)
+            ).all()
+            session.execute(
+                update(LifeRow)
+                .where(*self._mine(LifeRow), LifeRow.death_time > t)
+                .values(death_time=None, cause=None)
+            )
+            if revived:
+                session.execute(
+                    update(IndividualRow)
+                    .where(*self._individuals(), IndividualRow.individual_id.in_(revived))
+                    .values(status="alive", message="")
+                )
+            for resident in arena.residents.values():
+                session.execute(
+                    update(IndividualRow)
+                    .where(
+                        *self._individuals(), IndividualRow.individual_id == self._id(resident.id)
+                    )
+                    .values(fitness=resident.best_fitness)
+                )
+            session.commit()
+
+    def born(self, arena: Arena, resident: Resident) -> None:
+        robot = resident.robot
+        morphology = robot.measure_body().to_dict()
+        parents = [self._id(p) for p in resident.parents or ()]
+        with self.guard(), Session(self.store.engine) as session:
+            session.add(
+                IndividualRow(
+                    experiment_id=self.experiment,
+                    individual_id=self._id(resident.id),
+                    generation=resident.birth,
+                    genotype=resident.genotype.to_text(),
+                    phenotype=robot.to_yaml(),
+                    parents=parents,
+                    fitness=None,
+                    status="alive",
+                    message="",
+                    behaviour={},
+                    morphology=morphology,
+                    seconds=0.0,
+                )
+            )
+            session.add(
+                LifeRow(
+                    experiment_id=self.experiment,
+                    run=self.run,
+                    individual_id=self._id(resident.id),
+                    robot_id=resident.id,
+                    birth=resident.birth,
+                    birth_time=arena.world.time,
+                    parents=parents,
+                )
+            )
+            session.commit()
+
+    def died(self, arena: Arena, resident: Resident, cause: str) -> None:
+        me = self._id(resident.id)
+        with self.guard(), Session(self.store.engine) as session:
+            session.execute(
+                update(LifeRow)
+                .where(*self._mine(LifeRow), LifeRow.individual_id == me)
+                .values(death_time=arena.world.time, cause=cause)
+            )
+            session.execute(
+                update(IndividualRow)
+                .where(*self._individuals(), IndividualRow.individual_id == me)
+                .values(status="dead", message=cause, fitness=resident.best_fitness)
+            )
+            session.commit()
+
+    def logged(self, arena: Arena, rows: list[tuple[Resident, float]]) -> None:
+        t = arena.world.time
+        with self.guard(), Session(self.store.engine) as session:
+            for resident, value in rows:
+                manager = resident.manager
+                shift, _ = measures.displacement(manager)
+                session.add(
+                    SampleRow(
+                        experiment_id=self.experiment, run=self.run, time=t,
+                        births=arena.births, individual_id=self._id(resident.id),
+                        age=manager.age(), fitness=value, displacement=shift.norm(),
+                        vel=measures.velocity(manager),
+                        dvel=measures.displacement_velocity(manager),
+                    )
+                )  # fmt: skip
+                session.execute(
+                    update(IndividualRow)
+                    .where(
+                        *self._individuals(), IndividualRow.individual_id == self._id(resident.id)
+                    )
+                    .values(fitness=resident.best_fitness)
+                )
+            session.add(
+                SummaryRow(
+                    experiment_id=self.experiment, run=self.run, time=t,
+                    robots=len(arena.residents),
+                    parts=sum(r.manager.size for r in arena.residents.values()),
+                    births=arena.births, deaths=arena.deaths,
+                )
+            )  # fmt: skip
+            session.commit()

@@ -1,0 +1,205 @@
+"""``revolve evolve`` with an ``online:`` section: repetitions, the experiment database, and
+a run stopped by Ctrl-C and SIGKILLs at random moments that ends as one never stopped."""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import random
+import signal
+import sqlite3
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+from arena_support import GENOTYPE, ROOT
+
+from pyrevolve.experiment.config import ExperimentError, parse_experiment
+from pyrevolve.experiment.run_lock import ExperimentLocked
+from pyrevolve.online.experiment import OnlineExperimentRun
+from pyrevolve.online.records import RECORDS
+from pyrevolve.online.store import ID_STRIDE
+
+
+def online_experiment(output: Path, **online: object) -> dict:
+    return {
+        "name": "online_test",
+        "seed": 3,
+        "output": str(output),
+        "genotype": "direct_tree",
+        "genotype_config": GENOTYPE,
+        "population": {"crossover_probability": 0.5},
+        "simulation": {
+            "world": str(ROOT / "worlds" / "plane.world"),
+            "model_path": [str(ROOT / "models")],
+        },
+        "online": {
+            "population_size": 6,
+            "population_limit": 10,
+            "birth_limit": 16,
+            "tournament_size": 2,
+            "evaluation_time": 4.0,
+            "warmup_time": 1.0,
+            "timestep": 0.005,
+            "snapshot_interval": 10.0,
+            "repetitions": 2,
+            **online,
+        },
+    }
+
+
+def run_in_process(data: dict) -> None:
+    run = OnlineExperimentRun(parse_experiment(data), report=lambda line: None, progress=False)
+    try:
+        assert run.run()
+    finally:
+        run.store.close()
+
+
+def database(output: Path) -> dict[str, list[tuple]]:
+    """What the database holds of the run, without row numbers and wall-clock times."""
+    queries = {
+        "individual": "select individual_id, generation, genotype, phenotype, parents, fitness,"
+        " status, message, morphology from individual order by individual_id",
+        "online_life": "select run, individual_id, robot_id, birth, birth_time, death_time, cause,"
+        " parents from online_life order by run, birth",
+        "online_sample": "select run, time, births, individual_id, age, fitness, displacement,"
+        " vel, dvel from online_sample order by run, time, id",
+        "online_summary": "select run, time, robots, parts, births, deaths from online_summary"
+        " order by run, time",
+        "status": "select status from experiment",
+    }
+    with sqlite3.connect(output / "experiment.sqlite") as connection:
+        return {name: connection.execute(sql).fetchall() for name, sql in queries.items()}
+
+
+def records(output: Path) -> dict[str, bytes]:
+    return {
+        f"run_{r}/{name}": (output / f"run_{r}" / name).read_bytes()
+        for r in (0, 1)
+        for name in RECORDS
+    }
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    output = tmp_path_factory.mktemp("reference")
+    run_in_process(online_experiment(output))
+    return output
+
+
+def test_the_database_holds_every_robot_as_the_records_tell_it(reference: Path) -> None:
+    stored = database(reference)
+    assert stored["status"] == [("finished",)]
+    for run in (0, 1):
+        folder = reference / f"run_{run}"
+        with open(folder / "robots.csv", newline="") as handle:
+            robots = list(csv.DictReader(handle))
+        with open(folder / "deaths.csv", newline="") as handle:
+            deaths = {int(r["robot_id"]): float(r["world_age"]) for r in csv.DictReader(handle)}
+        with open(folder / "fitness.csv", newline="") as handle:
+            samples = list(csv.DictReader(handle))
+        lives = [row for row in stored["online_life"] if row[0] == run]
+        assert len(robots) == len(lives) == 16
+        for robot, life in zip(robots, lives, strict=True):
+            robot_id = int(robot["id"])
+            assert life[1] == run * ID_STRIDE + robot_id and life[2] == robot_id
+            assert life[4] == float(robot["t_birth"])
+            assert life[5] == deaths.get(robot_id)
+            assert life[6] == ("culled" if robot_id in deaths else None)
+            parents = [int(robot[p]) + run * ID_STRIDE for p in ("parent1", "parent2") if robot[p]]
+            assert json.loads(life[7]) == parents
+        mine = [row for row in stored["online_sample"] if row[0] == run]
+        assert len(mine) == len(samples)
+        for row, sample in zip(mine, samples, strict=True):
+            assert row[3] == run * ID_STRIDE + int(sample["robot_id"])
+            assert row[5] == float(sample["fitness"])
+        best = {}
+        for row in mine:
+            best[row[3]] = max(best.get(row[3], row[5]), row[5])
+        individuals = {row[0]: row for row in stored["individual"]}
+        for individual_id, value in best.items():
+            assert individuals[individual_id][5] == value  # the best fitness of its life
+    assert records(reference)["run_0/robots.csv"] != records(reference)["run_1/robots.csv"]
+
+
+def test_stopped_by_ctrl_c_and_killed_at_random_moments_it_ends_as_an_unstopped_run(
+    tmp_path: Path, reference: Path
+) -> None:
+    data = online_experiment(tmp_path)
+    path = tmp_path / "online.yaml"
+    path.write_text(yaml.safe_dump(data))
+    command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
+    rng = random.Random(5)
+    # the first stop is a Ctrl-C; then SIGKILLs, each once a random number of robots is stored
+    for i, births in enumerate(sorted(rng.sample(range(3, 30), 4))):
+        process = subprocess.Popen(
+            command, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+            start_new_session=True,
+        )  # fmt: skip
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and process.poll() is None:
+            if _count(tmp_path / "experiment.sqlite") >= births:
+                break
+            time.sleep(0.01)
+        time.sleep(rng.uniform(0.0, 0.2))
+        assert process.poll() is None, process.stderr.read()
+        if i == 0:
+            process.send_signal(signal.SIGINT)
+            _, stderr = process.communicate(timeout=60)
+            assert process.returncode == 130
+            line = stderr.strip().splitlines()[-1]
+            assert line.startswith("interrupted: experiment 'online_test' stopped in run ")
+            assert "it goes on from the run's last snapshot" in line
+            assert database(tmp_path)["status"] == [("interrupted",)]
+        else:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+            process.stderr.close()
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert "resuming from its snapshot" in result.stdout or "run 1" in result.stdout
+    assert records(tmp_path) == records(reference)
+    assert database(tmp_path) == database(reference)
+
+
+def _count(db: Path) -> int:
+    try:
+        with sqlite3.connect(db, timeout=0.1) as connection:
+            return connection.execute("select count(*) from individual").fetchone()[0]
+    except sqlite3.Error:
+        return 0
+
+
+def test_a_second_run_on_the_same_experiment_is_refused(tmp_path: Path) -> None:
+    config = parse_experiment(online_experiment(tmp_path))
+    first = OnlineExperimentRun(config, report=lambda line: None, progress=False)
+    try:
+        with pytest.raises(ExperimentLocked, match="PID"):
+            OnlineExperimentRun(config, report=lambda line: None, progress=False)
+    finally:
+        first.lock.release()
+        first.store.close()
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        ({"population": {"size": 30}}, r"population.size: not used by an online experiment"),
+        ({"simulation": {"evaluation_time": 9}}, r"simulation.evaluation_time: not used by an"),
+        ({"online": {"kill_fraction": 0}}, r"online.kill_fraction: must be in \(0, 1\]"),
+        ({"online": {"repetitions": 0}}, "online.repetitions: must be at least 1"),
+        ({"online": {"area_uniform_clinic": "yes"}}, "online.area_uniform_clinic: expected true"),
+        ({"online": {"births": 3}}, "online.births: unknown key"),
+    ],
+)
+def test_bad_online_settings_are_one_line_errors(change: dict, message: str) -> None:
+    data = online_experiment(Path("unused"))
+    for section, values in change.items():
+        data[section] = {**data[section], **values}
+    with pytest.raises(ExperimentError, match=message):
+        parse_experiment(data)
