@@ -175,6 +175,50 @@ def _count(db: Path) -> int:
         return 0
 
 
+def test_the_report_of_an_online_run(reference: Path) -> None:
+    import imageio.v2 as iio2
+
+    from pyrevolve.experiment.report import write_report
+
+    files = write_report(reference, video=True, video_seconds=1.0)
+    expected = {"fitness", "population", "best_table", "best_yaml", "best_sdf", "summary"}
+    assert expected <= set(files)
+    assert files["fitness"].name == "fitness_births.png" and files["fitness"].stat().st_size
+    summary = json.loads(files["summary"].read_text())
+    stored = database(reference)
+    assert summary["births"] == len(stored["online_life"]) == 32 and summary["runs"] == [0, 1]
+    best = max(stored["individual"], key=lambda row: (row[5] is not None, row[5] or 0))
+    assert summary["best_id"] == best[0] and summary["best_fitness"] == best[5]
+    table = files["best_table"].read_text().splitlines()
+    assert table[-10].split()[:2] == ["1", str(best[0])] and len(table) >= 11
+    if "video" in files:  # headless rendering works here: one frame, then 30 a second
+        reader = iio2.get_reader(str(files["video"]), format="FFMPEG")  # type: ignore[arg-type]
+        try:
+            assert reader.count_frames() == 31
+        finally:
+            reader.close()
+    else:
+        assert (reference / "report" / "video_unavailable.txt").exists()
+
+
+def test_the_csv_export_of_an_online_run_has_each_robots_life(reference: Path) -> None:
+    from pyrevolve.experiment.export import export
+
+    path = export(reference, "csv", dest=reference / "export" / "individuals.csv")
+    with open(path, newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    lives = {row[1]: row for row in database(reference)["online_life"]}
+    assert len(rows) == len(lives) == 32
+    for row in rows:
+        life = lives[int(row["id"])]
+        assert (int(row["run"]), float(row["birth_time"]), row["cause"]) == (
+            life[0],
+            life[4],
+            life[6] or "",
+        )
+        assert row["status"] == ("dead" if life[5] is not None else "alive")
+
+
 def test_a_second_run_on_the_same_experiment_is_refused(tmp_path: Path) -> None:
     config = parse_experiment(online_experiment(tmp_path))
     first = OnlineExperimentRun(config, report=lambda line: None, progress=False)

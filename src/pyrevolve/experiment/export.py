@@ -35,6 +35,8 @@ __all__ = [
 
 FORMATS = ("revolve", "csv")
 BASE_COLUMNS = ("id", "generation", "parents", "fitness", "status", "message", "seconds")
+# an online run's robots (their generation is their birth's number; fitness the best of life)
+ONLINE_COLUMNS = ("run", "birth_time", "death_time", "cause")
 
 
 def open_experiment(
@@ -101,12 +103,17 @@ def csv_rows(store: ExperimentStore) -> tuple[list[str], list[dict[str, Any]]]:
     """The CSV table's header and rows (values as written: ``;``-joined lists, '' for None)."""
     survived = survivals(store)
     individuals = store.individuals()
+    lives = _lives(store)
+    online_columns = ONLINE_COLUMNS if lives else ()
     behaviour = [flatten(i.behaviour) for i in individuals]
     morphology = [flatten(i.morphology) for i in individuals]
     behaviour_columns = _columns(behaviour)
-    taken = {*BASE_COLUMNS, *behaviour_columns, "survived_generations"}
+    taken = {*BASE_COLUMNS, *online_columns, *behaviour_columns, "survived_generations"}
     renamed = {k: (f"morphology.{k}" if k in taken else k) for k in _columns(morphology)}
-    header = [*BASE_COLUMNS, *behaviour_columns, *renamed.values(), "survived_generations"]
+    header = [
+        *BASE_COLUMNS, *online_columns, *behaviour_columns, *renamed.values(),
+        "survived_generations",
+    ]  # fmt: skip
     rows = []
     for ind, b, m in zip(individuals, behaviour, morphology, strict=True):
         row: dict[str, Any] = {
@@ -117,12 +124,33 @@ def csv_rows(store: ExperimentStore) -> tuple[list[str], list[dict[str, Any]]]:
             "status": ind.status,
             "message": ind.message,
             "seconds": ind.seconds,
+            **_life_columns(lives.get(ind.id)),
             **b,
             **{renamed[k]: v for k, v in m.items()},
             "survived_generations": ";".join(map(str, survived.get(ind.id, []))),
         }
         rows.append({k: "" if v is None else text(v) for k, v in row.items()})
     return header, rows
+
+
+def _lives(store: ExperimentStore) -> dict[int, Any]:
+    """An online run's life of each robot, by individual id (none for an offline run)."""
+    if not store.config.get("online"):
+        return {}
+    from ..online.store import lives
+
+    return {life.individual_id: life for life in lives(store)}
+
+
+def _life_columns(life: Any) -> dict[str, Any]:
+    if life is None:
+        return {}
+    return {
+        "run": life.run,
+        "birth_time": life.birth_time,
+        "death_time": life.death_time,
+        "cause": life.cause,
+    }
 
 
 def export_csv(store: ExperimentStore, dest: str | Path) -> Path:

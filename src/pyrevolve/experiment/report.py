@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 from sqlalchemy import create_engine, select
 from sqlalchemy.orm import Session
@@ -18,7 +19,7 @@ from ..software import describe, differences
 from .safe_io import atomic_path, remove_partials, storage_errors, write_text_atomically
 from .storage import ExperimentRow, ExperimentStore, SoftwareSession
 
-__all__ = ["open_store", "write_report"]
+__all__ = ["open_store", "software_lines", "write_best_robot", "write_report"]
 
 
 def open_store(output_dir: Path, database: str | None = None) -> ExperimentStore:
@@ -47,7 +48,7 @@ def _fitness_plot(store: ExperimentStore, path: Path) -> None:
         figure.savefig(partial, format="png")
 
 
-def _software_lines(sessions: list[SoftwareSession]) -> list[str]:
+def software_lines(sessions: list[SoftwareSession]) -> list[str]:
     """``# software: ...`` for each session whose software differs from the one before."""
     if not sessions:
         return ["# software: not recorded (the experiment was started by an older pyrevolve)"]
@@ -77,14 +78,36 @@ def write_report(
         store.close()
 
 
+def write_best_robot(folder: Path, phenotype: str, files: dict[str, Path]) -> Any:
+    """The best robot as YAML, SDF and pictures of its body and brain; the robot."""
+    from ..revolve_bot import RevolveBot
+
+    robot = RevolveBot()
+    robot.load_yaml(phenotype)
+    files["best_yaml"] = folder / "best_robot.yaml"
+    write_text_atomically(files["best_yaml"], phenotype)
+    files["best_sdf"] = folder / "best_robot.sdf"
+    with atomic_path(files["best_sdf"]) as partial:
+        robot.save_file(partial, conf_type="sdf")
+    files["best_body"] = folder / "best_body.png"
+    with atomic_path(files["best_body"]) as partial:
+        robot.render_body(partial)
+    files["best_brain"] = folder / "best_brain.png"
+    with atomic_path(files["best_brain"]) as partial:
+        robot.render_brain(partial)
+    return robot
+
+
 def _write_report(
     store: ExperimentStore, output: Path, video: bool, video_seconds: float
 ) -> dict[str, Path]:
-    from ..revolve_bot import RevolveBot
-
     folder = output / "report"
     folder.mkdir(parents=True, exist_ok=True)
     remove_partials(folder)  # of a report killed mid-write
+    if store.config.get("online"):
+        from ..online.report import write_online_report
+
+        return write_online_report(store, output, folder, video, video_seconds)
     files: dict[str, Path] = {}
     individuals = [i for i in store.individuals() if i.fitness is not None]
     if not store.generations() or not individuals:
@@ -105,22 +128,10 @@ def _write_report(
     sessions = store.software_sessions()
     files["best_table"] = folder / "best_individuals.txt"
     write_text_atomically(
-        files["best_table"], "\n".join([*_software_lines(sessions), *lines]) + "\n"
+        files["best_table"], "\n".join([*software_lines(sessions), *lines]) + "\n"
     )
     best = ranked[0]
-    robot = RevolveBot()
-    robot.load_yaml(best.phenotype)
-    files["best_yaml"] = folder / "best_robot.yaml"
-    write_text_atomically(files["best_yaml"], best.phenotype)
-    files["best_sdf"] = folder / "best_robot.sdf"
-    with atomic_path(files["best_sdf"]) as partial:
-        robot.save_file(partial, conf_type="sdf")
-    files["best_body"] = folder / "best_body.png"
-    with atomic_path(files["best_body"]) as partial:
-        robot.render_body(partial)
-    files["best_brain"] = folder / "best_brain.png"
-    with atomic_path(files["best_brain"]) as partial:
-        robot.render_brain(partial)
+    robot = write_best_robot(folder, best.phenotype, files)
     summary = {
         "experiment": store.name,
         "best_id": best.id,

@@ -62,7 +62,15 @@ from .rules import Timer, birth_position, cull, select_parents
 from .settings import ArenaSettings
 from .snapshots import load_snapshot, read_identity, save_snapshot, write_identity
 
-__all__ = ["Arena", "ArenaRecorder", "ArenaResult", "ArenaSettings", "Resident"]
+__all__ = [
+    "Arena",
+    "ArenaRecorder",
+    "ArenaResult",
+    "ArenaSettings",
+    "Resident",
+    "insert_robot",
+    "rebuild_world",
+]
 
 ROBOTS_HEADER = HEADERS["robots"]
 POSES_HEADER = HEADERS["poses"]
@@ -110,6 +118,25 @@ class ArenaResult:
     deaths: int
     time: float
     reason: str
+
+
+def insert_robot(world: Any, robot: Any, layout: Any, at: Vector3, update_rate: float) -> str:
+    """Insert ``robot`` (laid out as ``layout``) into ``world`` at ``at``; its model's name."""
+    name = str(robot.id)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # e.g. brains without a controller
+        model = robot.to_sdf_model(at, update_rate=update_rate, layout=layout)
+        world.insert_model(model, name=name)
+    return name
+
+
+def rebuild_world(world: Any, snapshot: dict[str, Any], update_rate: float) -> None:
+    """Put a snapshot's living robots into ``world`` (fresh from the arena's world file) and
+    give it the snapshot's state: the arena's world as it was, ready to step on."""
+    for _name, _number, _genotype, _parents, at, manager, *_ in snapshot["residents"]:
+        robot = manager.robot
+        insert_robot(world, robot, BodyLayout(robot), at, update_rate)
+    restore_state(world, snapshot["world"])
 
 
 class Arena:
@@ -234,13 +261,11 @@ class Arena:
 
     def _restore(self, snapshot: dict[str, Any]) -> None:
         self.births, self.deaths, self.matings, self.next_id = snapshot["counters"]
+        rebuild_world(self.world, snapshot, self.settings.controller_update_rate)
         for name, number, genotype, parents, at, manager, birth, best in snapshot["residents"]:
-            robot = manager.robot
-            self._insert(robot, BodyLayout(robot), at)
             self.residents[name] = Resident(
-                number, robot, genotype, manager, parents, at, birth, best
+                number, manager.robot, genotype, manager, parents, at, birth, best
             )
-        restore_state(self.world, snapshot["world"])
         for genotype, parents in snapshot["queue"]:
             viable = self._viable(genotype)
             if viable is None:  # it was viable when queued: the software changed
@@ -343,14 +368,7 @@ class Arena:
             self.recorder.born(self, resident)
 
     def _insert(self, robot: Any, layout: Any, at: Vector3) -> str:
-        name = str(robot.id)
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # e.g. brains without a controller
-            model = robot.to_sdf_model(
-                at, update_rate=self.settings.controller_update_rate, layout=layout
-            )
-            self.world.insert_model(model, name=name)
-        return name
+        return insert_robot(self.world, robot, layout, at, self.settings.controller_update_rate)
 
     def _robot_row(
         self, number: int, robot: Any, parents: tuple[int, int] | None, position: Vector3

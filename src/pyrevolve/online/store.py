@@ -31,7 +31,17 @@ if TYPE_CHECKING:
 
     from .arena import Arena, Resident
 
-__all__ = ["ID_STRIDE", "LifeRow", "OnlineRecorder", "SampleRow", "SummaryRow", "database_id"]
+__all__ = [
+    "ID_STRIDE",
+    "LifeRow",
+    "OnlineRecorder",
+    "SampleRow",
+    "SummaryRow",
+    "database_id",
+    "fitness_by_log",
+    "lives",
+    "summaries",
+]
 
 ID_STRIDE = 1_000_000
 
@@ -222,3 +232,46 @@ class OnlineRecorder:
                 )
             )  # fmt: skip
             session.commit()
+
+
+def fitness_by_log(store: ExperimentStore) -> list[tuple[int, float, int, float, float, int]]:
+    """Per run and log time: (run, time, births, best, mean fitness of the living, robots)."""
+    from sqlalchemy import func
+
+    with Session(store.engine) as session:
+        rows = session.execute(
+            select(
+                SampleRow.run,
+                SampleRow.time,
+                func.max(SampleRow.births),
+                func.max(SampleRow.fitness),
+                func.avg(SampleRow.fitness),
+                func.count(),
+            )
+            .where(SampleRow.experiment_id == store.experiment_id)
+            .group_by(SampleRow.run, SampleRow.time)
+            .order_by(SampleRow.run, SampleRow.time)
+        ).all()
+    return [tuple(r) for r in rows]
+
+
+def summaries(store: ExperimentStore) -> list[SummaryRow]:
+    with Session(store.engine) as session:
+        return list(
+            session.scalars(
+                select(SummaryRow)
+                .where(SummaryRow.experiment_id == store.experiment_id)
+                .order_by(SummaryRow.run, SummaryRow.time)
+            )
+        )
+
+
+def lives(store: ExperimentStore) -> list[LifeRow]:
+    with Session(store.engine) as session:
+        return list(
+            session.scalars(
+                select(LifeRow)
+                .where(LifeRow.experiment_id == store.experiment_id)
+                .order_by(LifeRow.run, LifeRow.birth)
+            )
+        )

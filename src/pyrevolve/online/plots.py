@@ -1,0 +1,85 @@
+"""Figures of an online run, for the report (PNG) and the dashboard (SVG): fitness against
+births, the way Revolve's thesis plotted it ("# of born individuals" on the x-axis), and the
+population's size, births and deaths over simulated time. Matplotlib's object API on an Agg
+canvas, as `pyrevolve.experiment.plots`."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+__all__ = ["fitness_births_figure", "population_figure"]
+
+
+def _by_run(rows: Sequence[Any], run: Any) -> dict[int, list[Any]]:
+    grouped: dict[int, list[Any]] = {}
+    for row in rows:
+        grouped.setdefault(run(row), []).append(row)
+    return grouped
+
+
+def fitness_births_figure(
+    name: str,
+    logs: Sequence[tuple[int, float, int, float, float, int]],
+    lives: Sequence[Any],
+    best_of_life: dict[int, float | None],
+) -> Figure:
+    """Per run: the best and mean fitness of the living robots at each log against the births
+    so far, and every robot's best fitness at its birth number (dots)."""
+    figure = Figure(figsize=(7.5, 4.4), dpi=120)
+    FigureCanvasAgg(figure)
+    ax = figure.add_subplot()
+    colours = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
+    for run, rows in sorted(_by_run(logs, lambda r: r[0]).items()):
+        colour = colours[run % len(colours)]
+        births = [r[2] for r in rows]
+        ax.plot(births, [r[3] for r in rows], "-", color=colour, label=f"run {run}: best living")
+        ax.plot(births, [r[4] for r in rows], ":", color=colour, label=f"run {run}: mean living")
+    dots = [
+        (life.birth, best_of_life.get(life.individual_id))
+        for life in lives
+        if best_of_life.get(life.individual_id) is not None
+    ]
+    if dots:
+        ax.scatter(
+            [b for b, _ in dots], [f for _, f in dots], s=6, color="tab:gray", alpha=0.5,
+            label="each robot's best", zorder=0,
+        )  # fmt: skip
+    ax.set_xlabel("births")
+    ax.set_ylabel("fitness (online_old_revolve)")
+    ax.set_title(f"{name}: fitness against births")
+    ax.grid(alpha=0.3)
+    if logs or dots:
+        ax.legend(fontsize=8)
+    figure.tight_layout()
+    return figure
+
+
+def population_figure(name: str, summaries: Sequence[Any]) -> Figure:
+    """Per run, over simulated time: living robots (top), and births and deaths so far."""
+    figure = Figure(figsize=(7.5, 5.2), dpi=120)
+    FigureCanvasAgg(figure)
+    size, events = figure.subplots(2, 1, sharex=True)
+    for run, rows in sorted(_by_run(summaries, lambda r: r.run).items()):
+        times = [r.time for r in rows]
+        size.plot(times, [r.robots for r in rows], "-", drawstyle="steps-post", label=f"run {run}")
+        line = events.plot(
+            times, [r.births for r in rows], "-", drawstyle="steps-post", label=f"run {run}: births"
+        )[0]
+        events.plot(
+            times, [r.deaths for r in rows], "--", drawstyle="steps-post",
+            color=line.get_color(), label=f"run {run}: deaths",
+        )  # fmt: skip
+    size.set_ylabel("living robots")
+    size.set_title(f"{name}: population over time")
+    events.set_ylabel("so far")
+    events.set_xlabel("simulated time (s)")
+    for ax in (size, events):
+        ax.grid(alpha=0.3)
+        if summaries:
+            ax.legend(fontsize=8)
+    figure.tight_layout()
+    return figure
