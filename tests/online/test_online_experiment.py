@@ -247,3 +247,21 @@ def test_bad_online_settings_are_one_line_errors(change: dict, message: str) -> 
         data[section] = {**data[section], **values}
     with pytest.raises(ExperimentError, match=message):
         parse_experiment(data)
+
+
+def test_the_online_demo_runs_with_births_deaths_and_its_records(tmp_path: Path) -> None:
+    """experiments/online_demo.yaml as shipped (paths relative to the repository), cut to
+    its first 20 births."""
+    data = yaml.safe_load((ROOT / "experiments" / "online_demo.yaml").read_text())
+    for key in ("world",):
+        data["simulation"][key] = str(ROOT / data["simulation"][key])
+    data["simulation"]["model_path"] = [str(ROOT / p) for p in data["simulation"]["model_path"]]
+    data["online"]["birth_limit"] = 20
+    data["output"] = str(tmp_path)
+    config = parse_experiment(data)
+    assert config.online.population_size == 15 and config.online.timestep == 0.003
+    run_in_process(data)
+    stored = database(tmp_path)
+    assert len(stored["online_life"]) == 20
+    assert any(life[6] == "culled" for life in stored["online_life"])
+    assert all((tmp_path / "run_0" / name).stat().st_size > 100 for name in RECORDS)
