@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 from pathlib import Path
+from typing import Any
 
 from pyrevolve.experiment.genotypes import genotype_operators
 from pyrevolve.online.arena import Arena, ArenaSettings
@@ -42,3 +43,22 @@ def run_arena(output: Path, seed: int = 3, settings: ArenaSettings = SETTINGS) -
         with open(output / f"{name}.csv", newline="") as handle:
             tables[name] = list(csv.reader(handle))
     return {"result": result, **tables}
+
+
+class CauseRecorder:
+    """An arena recorder that keeps each death: (robot id, cause, age, drawn lifespan)."""
+
+    def __init__(self) -> None:
+        self.deaths: list[tuple[int, str, float, float | None]] = []
+
+    def rewind(self, arena: Arena) -> None:
+        pass
+
+    def born(self, arena: Arena, resident: object) -> None:
+        pass
+
+    def logged(self, arena: Arena, rows: list) -> None:
+        pass
+
+    def died(self, arena: Arena, resident: Any, cause: str) -> None:
+        self.deaths.append((resident.id, cause, resident.manager.age(), resident.lifespan))

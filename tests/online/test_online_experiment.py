@@ -153,8 +153,10 @@ def test_stopped_by_ctrl_c_and_killed_at_random_moments_it_ends_as_an_unstopped_
             _, stderr = process.communicate(timeout=60)
             assert process.returncode == 130
             line = stderr.strip().splitlines()[-1]
-            assert line.startswith("interrupted: experiment 'online_test' stopped in run ")
-            assert "it goes on from the run's last snapshot" in line
+            assert line.startswith(
+                "interrupted: experiment 'online_test' stopped with its runs on the workers; "
+                "each run goes on from its last snapshot: `revolve evolve "
+            )
             assert database(tmp_path)["status"] == [("interrupted",)]
         else:
             os.killpg(process.pid, signal.SIGKILL)
@@ -259,9 +261,62 @@ def test_the_online_demo_runs_with_births_deaths_and_its_records(tmp_path: Path)
     data["online"]["birth_limit"] = 20
     data["output"] = str(tmp_path)
     config = parse_experiment(data)
-    assert config.online.population_size == 15 and config.online.timestep == 0.003
+    settings = config.online.settings
+    assert settings.population_size == 15 and settings.timestep == 0.003
     run_in_process(data)
     stored = database(tmp_path)
     assert len(stored["online_life"]) == 20
     assert any(life[6] == "culled" for life in stored["online_life"])
     assert all((tmp_path / "run_0" / name).stat().st_size > 100 for name in RECORDS)
+
+
+def test_a_meet_experiment_stores_battery_deaths_and_reports(tmp_path: Path) -> None:
+    from pyrevolve.experiment.report import write_report
+
+    data = online_experiment(tmp_path)
+    data["online"] = {
+        "scheme": "meet", "population_size": 8, "evaluation_time": 4.0, "warmup_time": 1.0,
+        "timestep": 0.005, "initial_world_charge": 8000, "charge_rate": 80,
+        "initial_charge_mean": 500, "initial_charge_sigma": 150, "max_charge": 1500,
+        "discharge_fraction": 1.0, "gestation_period": 10, "part_limit": 70,
+        "stable_time": 60, "snapshot_interval": 20,
+    }  # fmt: skip
+    config = parse_experiment(data)
+    assert config.online.scheme == "meet" and config.to_dict()["online"]["part_limit"] == 70
+    run_in_process(data)
+    stored = database(tmp_path)
+    causes = {life[6] for life in stored["online_life"]}
+    assert causes == {"battery", None}  # died of an empty battery, or alive at the end
+    with open(tmp_path / "run_0" / "results.csv") as handle:
+        assert handle.read().splitlines() == ["run,result", "0,stable"]
+    files = write_report(tmp_path, video=False)
+    assert files["population"].stat().st_size > 0
+    with pytest.raises(ExperimentError, match=r"online\.scheme: unknown 'ecosystem'"):
+        parse_experiment({**data, "online": {"scheme": "ecosystem"}})
+    with pytest.raises(ExperimentError, match=r"online\.birth_limit: unknown key"):
+        parse_experiment({**data, "online": {"scheme": "meet", "birth_limit": 10}})
+
+
+def test_a_lost_worker_resumes_its_run_from_the_snapshot(tmp_path: Path, reference: Path) -> None:
+    """Each repetition's worker dies after its first snapshot; the retried task goes on from
+    it (not from the start), nothing is stored as failed, and the experiment ends as one
+    whose workers never died."""
+    from crashing import crash_after_first_snapshot
+
+    data = online_experiment(tmp_path)
+    data["evaluator"] = {"type": "process", "workers": 2, "max_attempts": 2}
+    config = parse_experiment(data)
+    run = OnlineExperimentRun(
+        config, report=lambda line: None, progress=False,
+        evaluate_function=crash_after_first_snapshot,
+    )  # fmt: skip
+    try:
+        assert run.run()
+    finally:
+        run.store.close()
+    for r in (0, 1):
+        crashed = float((tmp_path / f"crashed_{r}").read_text())
+        assert crashed == pytest.approx(10.0, abs=0.3)
+        assert float((tmp_path / f"resumed_{r}").read_text()) == crashed  # not from the start
+    assert records(tmp_path) == records(reference)
+    assert database(tmp_path) == database(reference)

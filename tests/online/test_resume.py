@@ -8,7 +8,7 @@ import dataclasses
 from pathlib import Path
 
 import pytest
-from arena_support import GENOTYPE, ROOT, SETTINGS, run_arena
+from arena_support import GENOTYPE, ROOT, SETTINGS, CauseRecorder, run_arena
 
 from pyrevolve.errors import InstabilityWarning
 from pyrevolve.online.arena import Arena, ArenaSettings
@@ -82,23 +82,9 @@ def test_a_folder_of_another_run_is_refused_untouched(uninterrupted: Path, tmp_p
 def test_a_diverging_robot_is_removed_with_its_cause_and_the_world_goes_on(
     tmp_path: Path,
 ) -> None:
-    causes = []
-
-    class Recorder:
-        def rewind(self, arena: Arena) -> None:
-            pass
-
-        def born(self, arena: Arena, resident: object) -> None:
-            pass
-
-        def logged(self, arena: Arena, rows: list) -> None:
-            pass
-
-        def died(self, arena: Arena, resident: object, cause: str) -> None:
-            causes.append((resident.id, cause))
-
+    recorder = CauseRecorder()
     with _arena(tmp_path) as arena:
-        arena.recorder = Recorder()
+        arena.recorder = recorder
         result = arena.run(max_time=3.0)
         victim = next(iter(arena.residents))
         victim_id = arena.residents[victim].id
@@ -108,7 +94,7 @@ def test_a_diverging_robot_is_removed_with_its_cause_and_the_world_goes_on(
         with pytest.warns(InstabilityWarning, match="physics diverged"):
             arena.run(max_time=6.0)
         assert victim not in arena.residents
-        assert causes == [(victim_id, "diverged")]
+        assert [death[:2] for death in recorder.deaths] == [(victim_id, "diverged")]
         assert arena.world.time == pytest.approx(6.0)
         assert arena.births > result.births and arena.deaths == 1  # births went on
         assert len(arena.residents) == arena.births - 1

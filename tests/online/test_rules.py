@@ -12,10 +12,14 @@ import pytest
 from pyrevolve.online.rules import (
     Mate,
     Timer,
+    WorldBattery,
     birth_position,
     choose_partner,
     cull,
+    initial_charge,
     mating_candidates,
+    near_point,
+    robot_charge,
     select_parents,
     tournament,
     will_mate_with,
@@ -201,3 +205,77 @@ def test_mate_choice_takes_pairs_first_robots_and_revolves_least_fit_partner() -
     assert choose_partner(robots[0], robots, accept, fit) is robots[1]  # the least fit
     assert choose_partner(robots[0], robots, accept, fit, best=True) is robots[2]
     assert choose_partner(robots[3], robots, accept, fit) is None
+
+
+def test_without_a_fitness_threshold_fitness_plays_no_part() -> None:
+    """Scheme D: mature, close, past the cooldown, not too many children: that is all."""
+    unfit = replace(OTHER, fitness=0.0)
+    assert not will_mate_with(ADULT, unfit)
+    assert will_mate_with(ADULT, unfit, mating_fitness_threshold=None)
+    assert not will_mate_with(ADULT, unfit, mating_fitness_threshold=None, warmup_time=101.0)
+
+
+def test_a_timer_that_starts_at_zero_fires_once_past_its_first_period() -> None:
+    """Scheme B's timers: ``last_time − 0 > period`` fires; no arming call."""
+    timer = Timer(3.0, start=0.0)
+    assert [timer.due(t) for t in (0.0, 2.9, 3.0, 3.1, 6.0, 6.2)] == [
+        False, False, False, True, False, True,
+    ]  # fmt: skip
+
+
+# --- batteries and births near the parents (schemes B and D) --------------------------------
+
+
+def test_a_robots_charge_runs_down_with_age_times_parts() -> None:
+    assert robot_charge(1000.0, 20.0, 10) == 800.0
+    assert robot_charge(1000.0, 100.0, 10) == 0.0
+    assert robot_charge(1000.0, 150.5, 10) == -505.0
+
+
+def test_the_world_battery_charges_with_time_and_gives_what_it_has() -> None:
+    battery = WorldBattery(100.0, 10.0)
+    assert battery.level(2.5) == 125.0
+    assert battery.level(2.5) == 125.0  # no time passed: nothing added
+    assert battery.take(25.0, 4.0) == 25.0 and battery.charge == 115.0
+    assert battery.take(500.0, 4.0) == 115.0 and battery.charge == 0.0
+    assert battery.level(5.0) == 10.0
+
+
+def test_a_first_robots_charge_is_drawn_and_capped_by_max_and_battery() -> None:
+    rng, replay = random.Random(4), random.Random(4)
+    battery = WorldBattery(100000.0, 0.0)
+    charge = initial_charge(battery, 0.0, rng, parents_fitness=None, total_fitness=0.0, robots=0)
+    assert charge == max(0.0, replay.gauss(45000.0, 22500.0))
+    assert battery.charge == 100000.0 - charge
+    first = {"parents_fitness": None, "total_fitness": 0.0, "robots": 0}
+    small = WorldBattery(300.0, 0.0)
+    assert initial_charge(small, 0.0, random.Random(4), **first) == 300.0  # all it has
+    huge = WorldBattery(1e9, 0.0)
+    assert initial_charge(huge, 0.0, random.Random(4), **first, max_charge=10.0) == 10.0
+    assert initial_charge(huge, 0.0, random.Random(4), **first, mean=-1e6, sigma=1.0) == 0.0
+
+
+def test_a_childs_charge_is_its_parents_share_of_the_populations_fitness() -> None:
+    """discharge_fraction × (mean parents' fitness / total fitness) × the battery."""
+    battery = WorldBattery(10000.0, 0.0)
+    charge = initial_charge(
+        battery, 0.0, random.Random(0), parents_fitness=(0.3, 0.1), total_fitness=0.8, robots=6
+    )
+    assert charge == pytest.approx(0.5 * (0.2 / 0.8) * 10000.0)
+    assert battery.charge == pytest.approx(10000.0 - charge)
+    nobody_fit = initial_charge(
+        WorldBattery(6000.0, 0.0), 0.0, random.Random(0), parents_fitness=(0.0, 0.0),
+        total_fitness=0.0, robots=6,
+    )  # fmt: skip
+    assert nobody_fit == pytest.approx(0.5 * (1 / 6) * 6000.0)
+
+
+def test_a_child_near_its_parents_keeps_its_clearance_or_is_not_born() -> None:
+    occupied = [(0.0, 0.0), (1.0, 0.0)]
+    for seed in range(50):
+        spot = near_point(0.5, 0.0, occupied, random.Random(seed), radius=2.0, clearance=0.7)
+        assert spot is not None and spot.clear
+        assert math.hypot(spot.x - 0.5, spot.y) <= 2.0
+        assert min(math.hypot(spot.x - x, spot.y - y) for x, y in occupied) >= 0.7
+    crowded = [(x * 0.3, y * 0.3) for x in range(-10, 11) for y in range(-10, 11)]
+    assert near_point(0.0, 0.0, crowded, random.Random(1), radius=2.0, clearance=0.7) is None

@@ -36,12 +36,12 @@ def world_with(names: list[str], skip: tuple[int, ...] = ()) -> World:
 
 def test_a_rebuilt_world_goes_on_bit_for_bit() -> None:
     robots = ["spider9", "gecko7", "snake"]
-    original = world_with(robots + ["spider9"])
+    original = world_with([*robots, "spider9"])
     original.run_for(1.0)
     original.delete_model("r1")  # a death: the world that resumes never had this robot
     original.run_for(1.0)
     state = pickle.loads(pickle.dumps(capture_state(original)))
-    rebuilt = world_with(robots + ["spider9"], skip=(1,))
+    rebuilt = world_with([*robots, "spider9"], skip=(1,))
     restore_state(rebuilt, state)
     assert rebuilt.time == original.time
     for _ in range(10):

@@ -105,11 +105,11 @@ def run(args: argparse.Namespace) -> int:
 
 def _headline(config: Any) -> str:
     if config.online is not None:
-        o = config.online
+        o = config.online.settings
         return (
-            f"experiment '{config.name}': online evolution, {o.repetitions} run(s) of "
-            f"{o.population_size} robots (at most {o.population_limit}) until {o.birth_limit} "
-            f"births, {o.timestep:g} s steps, output {config.output_dir}"
+            f"experiment '{config.name}': online evolution ({config.online.scheme}), "
+            f"{config.online.repetitions} run(s) starting with {o.population_size} robots, "
+            f"{o.timestep:g} s steps, output {config.output_dir}"
         )
     return (
         f"experiment '{config.name}': population {config.population.size}, offspring "

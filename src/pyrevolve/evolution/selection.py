@@ -16,7 +16,15 @@ from typing import Any, TypeVar
 
 from ..genotype.random_streams import call_with_rng, current_rng
 
-__all__ = ["fitness_key", "multiple_selection", "tournament_selection"]
+__all__ = [
+    "fitness_key",
+    "multiple_selection",
+    "random_parents",
+    "random_selection",
+    "tournament_parents_without_replacement",
+    "tournament_selection",
+    "tournament_without_replacement",
+]
 
 T = TypeVar("T")
 
@@ -54,6 +62,58 @@ def tournament_selection(
         if fitness_key(candidate) > fitness_key(best):
             best = candidate
     return best
+
+
+def tournament_without_replacement(
+    population: Sequence[T], k: int = 4, rng: random.Random | None = None
+) -> T:
+    """The best of ``k`` *distinct* individuals drawn uniformly (ties: the one drawn last), as
+    tol-revolve's offline evolution chose a parent (``offline_evolve.py`` ``select_parent``:
+    ``sorted(random.sample(parents, k), key=fitness)[-1]``); a fitness of None counts as −∞.
+    Needs at least ``k`` individuals, where `tournament_selection` draws with replacement."""
+    if k < 1:
+        raise ValueError(f"tournament_without_replacement: k must be at least 1, got {k}")
+    if len(population) < k:
+        raise ValueError(
+            f"tournament_without_replacement: a tournament of {k} needs {k} individuals, "
+            f"got {len(population)}"
+        )
+    drawn = default_rng(rng).sample(list(population), k)
+    return sorted(drawn, key=fitness_key)[-1]  # stable: of equal fitness, the last drawn
+
+
+def tournament_parents_without_replacement(
+    population: Sequence[T], k: int = 4, rng: random.Random | None = None
+) -> list[T]:
+    """Two parents as tol-revolve's offline and online evolution chose them (``select_parents``):
+    the first wins a `tournament_without_replacement` of ``k`` among all, the second one among
+    the others. So the second tournament is drawn from the population without the first
+    parent, where `multiple_selection` redraws a whole tournament that returned it again.
+    Needs at least ``k + 1`` individuals."""
+    if len(population) < k + 1:
+        raise ValueError(
+            f"tournament_parents_without_replacement: two tournaments of {k} (the second "
+            f"without the first winner) need {k + 1} individuals, got {len(population)}"
+        )
+    rng = default_rng(rng)
+    first = tournament_without_replacement(population, k, rng=rng)
+    second = tournament_without_replacement([i for i in population if i is not first], k, rng)
+    return [first, second]
+
+
+def random_selection(population: Sequence[T], rng: random.Random | None = None) -> T:
+    """One individual drawn uniformly, whatever its fitness (a no-selection baseline)."""
+    if not population:
+        raise ValueError("random_selection: the population is empty")
+    return population[default_rng(rng).randrange(len(population))]
+
+
+def random_parents(population: Sequence[T], rng: random.Random | None = None) -> list[T]:
+    """Two distinct individuals drawn uniformly, whatever their fitness: tol-revolve's offline
+    baseline (``--disable-selection``: ``random.sample(parents, 2)``)."""
+    if len(population) < 2:
+        raise ValueError(f"random_parents: needs 2 individuals, got {len(population)}")
+    return default_rng(rng).sample(list(population), 2)
 
 
 MAX_REDRAWS = 1_000_000

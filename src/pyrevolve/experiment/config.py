@@ -15,14 +15,15 @@ from typing import Any
 import yaml
 
 from ..errors import RevolveError
-from ..online.settings import OnlineSection
+from ..online.settings import SCHEMES, OnlineSection
 from .evaluation import SimulationSettings
 from .learning import LearningSettings
 
 __all__ = ["ExperimentConfig", "load_experiment"]
 
 GENOTYPES = ("direct_tree", "plasticoding", "cppnwin")
-MANAGEMENT = ("steady_state", "generational")
+MANAGEMENT = ("steady_state", "generational", "random")
+PARENT_SELECTION = ("tournament", "tournament_without_replacement", "random")
 EVALUATORS = ("serial", "process", "dask")
 
 
@@ -32,11 +33,30 @@ class ExperimentError(RevolveError):
 
 @dataclass(frozen=True)
 class PopulationSection:
+    """The ``population:`` section: μ (``size``), λ (``offspring``), generations (the first
+    is the random initial population, so a run makes ``size + (generations − 1)·offspring``
+    individuals), and how parents and survivors are chosen.
+
+    ``management`` (survivors): ``steady_state`` is μ+λ keeping the best μ (truncation, ties:
+    the lower id); ``generational`` is μ,λ (the children replace the parents; λ = μ);
+    ``random`` is μ+λ keeping μ drawn at random, fitness unused (tol-revolve's offline
+    baseline, ``--disable-fitness``).
+
+    ``parent_selection``: ``tournament`` (the best of ``tournament_size`` drawn with
+    replacement, the second parent drawn again until it differs from the first);
+    ``tournament_without_replacement`` (tol-revolve's offline and online rule: the best of
+    ``tournament_size`` distinct individuals, the second parent's tournament among the
+    others); ``random`` (parents drawn uniformly, fitness unused: tol-revolve's
+    ``--disable-selection``). With ``crossover_probability: 0`` each child has one parent,
+    chosen by the same rule's single tournament (or draw).
+    """
+
     size: int = 10
     offspring: int | None = None  # default: the population size
     generations: int = 10
     tournament_size: int = 2
     management: str = "steady_state"
+    parent_selection: str = "tournament"
     crossover_probability: float = 0.8
     mutation_probability: float = 0.8  # plasticoding (direct_tree has per-operator chances)
 
@@ -63,7 +83,7 @@ class ExperimentConfig:
     simulation: SimulationSettings = field(default_factory=SimulationSettings)
     evaluator: EvaluatorSection = field(default_factory=EvaluatorSection)
     learning: LearningSettings = field(default_factory=LearningSettings)
-    online: OnlineSection | None = None  # an online-evolution experiment (`pyrevolve.online`)
+    online: OnlineSection | None = None  # online evolution (`pyrevolve.online.settings`)
     source: str = ""  # the file it was read from
 
     @property
@@ -95,8 +115,12 @@ class ExperimentConfig:
             data.pop(key, None)
         if data["learning"].get("device") == "cpu":  # as runs stored before it existed
             del data["learning"]["device"]
-        if data["online"] is None:  # as offline runs stored before it existed
+        if self.online is None:  # as offline runs stored before it existed
             del data["online"]
+        else:
+            data["online"] = plain(self.online.to_dict())
+        if data["population"]["parent_selection"] == "tournament":  # as runs stored before it
+            del data["population"]["parent_selection"]
         return data
 
 
@@ -151,6 +175,9 @@ def _validate(config: ExperimentConfig) -> None:
 
     check_plain_name(config.name, "name", ExperimentError)  # output/NAME stays in output/
     p, s, e = config.population, config.simulation, config.evaluator
+    crossing = p.crossover_probability > 0  # two parents: the second's tournament omits the first
+    room = p.size - 1 if crossing else p.size
+    second = " (the second parent's tournament leaves out the first)" if crossing else ""
     checks = [
         (
             config.genotype in GENOTYPES,
@@ -169,6 +196,17 @@ def _validate(config: ExperimentConfig) -> None:
         (
             p.management in MANAGEMENT,
             f"population.management: unknown {p.management!r} (one of {', '.join(MANAGEMENT)})",
+        ),
+        (
+            p.parent_selection in PARENT_SELECTION,
+            f"population.parent_selection: unknown {p.parent_selection!r} "
+            f"(one of {', '.join(PARENT_SELECTION)})",
+        ),
+        (
+            p.parent_selection != "tournament_without_replacement" or p.tournament_size <= room,
+            f"population.tournament_size: tournament_without_replacement draws "
+            f"{p.tournament_size} distinct individuals, but only {room} of the population "
+            f"of {p.size} can enter a tournament" + second,
         ),
         (
             p.management != "generational" or config.offspring_size == p.size,
@@ -250,6 +288,24 @@ def _validate(config: ExperimentConfig) -> None:
         raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
 
 
+def _online_section(data: Any) -> OnlineSection:
+    """``online:``: its scheme (``managed`` or ``meet``), repetitions, and that scheme's
+    settings, each key typed and checked."""
+    if data is None:
+        data = {}
+    if not isinstance(data, Mapping):
+        raise ExperimentError(f"online: expected a mapping, got {type(data).__name__}")
+    scheme = _typed(data.get("scheme", "managed"), "str", "online.scheme")
+    if scheme not in SCHEMES:
+        raise ExperimentError(f"online.scheme: unknown {scheme!r} (one of {', '.join(SCHEMES)})")
+    repetitions = _typed(data.get("repetitions", 1), "int", "online.repetitions")
+    rest = {k: v for k, v in data.items() if k not in ("scheme", "repetitions")}
+    try:  # the settings' own checks name the key (online.KEY: ...)
+        return OnlineSection(scheme, repetitions, _section(SCHEMES[scheme], rest, "online"))
+    except ValueError as exc:
+        raise ExperimentError(str(exc)) from None
+
+
 # what an online experiment takes from the offline sections; online: has the rest
 _ONLINE_USES = {
     "population": {"crossover_probability", "mutation_probability"},
@@ -321,10 +377,7 @@ def parse_experiment(data: Mapping[str, Any], source: str = "") -> ExperimentCon
     values["learning"] = _section(LearningSettings, data.get("learning"), "learning")
     if "online" in data:
         _only_what_online_uses(data)
-        try:
-            values["online"] = _section(OnlineSection, data["online"] or {}, "online")
-        except ValueError as exc:  # the section's own checks name the key (online.KEY: ...)
-            raise ExperimentError(str(exc)) from None
+        values["online"] = _online_section(data["online"])
     config = ExperimentConfig(**values)
     _validate(config)
     return config

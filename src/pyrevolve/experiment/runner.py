@@ -213,26 +213,43 @@ class ExperimentRun:
 
     def population_config(self, evaluator: StoredEvaluator) -> Any:
         from ..evolution.pop_management.generational import generational_population_management
+        from ..evolution.pop_management.random_survivors import random_population_management
         from ..evolution.pop_management.truncation import truncation_population_management
         from ..evolution.population import PopulationConfig
-        from ..evolution.selection import multiple_selection, tournament_selection
+        from ..evolution.selection import (
+            multiple_selection,
+            random_parents,
+            random_selection,
+            tournament_parents_without_replacement,
+            tournament_selection,
+            tournament_without_replacement,
+        )
 
         c = self.config
         k = c.population.tournament_size
         ops = self.operators
+        rule = c.population.parent_selection
 
         def selection(individuals: list[Any], rng: Any = None) -> Any:
+            if rule == "random":
+                return random_selection(individuals, rng=rng)
+            if rule == "tournament_without_replacement":
+                return tournament_without_replacement(individuals, k, rng=rng)
             return tournament_selection(individuals, k, rng=rng)
 
         def parent_selection(individuals: list[Any], rng: Any = None) -> list[Any]:
+            if rule == "random":
+                return random_parents(individuals, rng=rng)
+            if rule == "tournament_without_replacement":
+                return tournament_parents_without_replacement(individuals, k, rng=rng)
             return multiple_selection(individuals, 2, selection, rng=rng)
 
-        # steady state: μ+λ keeping the best μ (truncation; ties by id)
-        management = (
-            generational_population_management
-            if c.population.management == "generational"
-            else truncation_population_management
-        )
+        # steady state: μ+λ keeping the best μ (truncation; ties by id); random: μ+λ keeping
+        # μ drawn at random; generational: μ,λ
+        management = {
+            "generational": generational_population_management,
+            "random": random_population_management,
+        }.get(c.population.management, truncation_population_management)
         return PopulationConfig(
             population_size=c.population.size,
             genotype_constructor=ops.constructor,

@@ -35,6 +35,10 @@ Every ``snapshot_interval`` simulated seconds the arena writes a snapshot
 and the records of the finished run equal, byte for byte, those of a run never stopped.
 A robot whose physics diverges (NaN or exploding state) is removed with cause ``diverged``
 and the world goes on.
+
+`Arena` is the machinery every scheme shares (births, deaths, samples, records, snapshots)
+with scheme C's rules; `pyrevolve.online.meet.MeetArena` replaces the rules with scheme B's.
+`arena_for` gives the class of a settings object.
 """
 
 from __future__ import annotations
@@ -68,6 +72,7 @@ __all__ = [
     "ArenaResult",
     "ArenaSettings",
     "Resident",
+    "arena_for",
     "insert_robot",
     "rebuild_world",
 ]
@@ -79,9 +84,10 @@ SUMMARY_HEADER = HEADERS["summary"]
 DEATHS_HEADER = HEADERS["deaths"]
 
 
-@dataclass
+@dataclass(eq=False)
 class Resident:
-    """A robot living in the arena."""
+    """A robot living in the arena (or queued to be born, or dead but a queued child's
+    parent)."""
 
     id: int  # the genotype's id, Revolve's robot id
     robot: Any  # RevolveBot; its own id names its model in the world
@@ -91,9 +97,14 @@ class Resident:
     insert_at: Vector3  # where its model was inserted (to rebuild the world on resume)
     birth: int = 0  # its birth's number (1 for the first robot)
     best_fitness: float | None = None  # the best fitness logged so far
+    lifespan: float | None = None  # scheme D: the age at which it dies
 
-    def fitness(self) -> float:
-        return fitness_functions.online_old_revolve(self.manager)
+    @property
+    def name(self) -> str:
+        return str(self.robot.id)
+
+
+Parents = tuple[Resident, Resident] | None
 
 
 class ArenaRecorder(Protocol):
@@ -120,6 +131,19 @@ class ArenaResult:
     reason: str
 
 
+class _NumberedRows:
+    """A CSV writer that puts a robot's number (Revolve's robot id) in the first column,
+    where `RobotManager` writes its model's name."""
+
+    __slots__ = ("number", "writer")
+
+    def __init__(self, writer: Any, number: int):
+        self.writer, self.number = writer, number
+
+    def writerow(self, row: list[Any]) -> Any:
+        return self.writer.writerow([self.number, *row[1:]])
+
+
 def insert_robot(world: Any, robot: Any, layout: Any, at: Vector3, update_rate: float) -> str:
     """Insert ``robot`` (laid out as ``layout``) into ``world`` at ``at``; its model's name."""
     name = str(robot.id)
@@ -133,9 +157,9 @@ def insert_robot(world: Any, robot: Any, layout: Any, at: Vector3, update_rate: 
 def rebuild_world(world: Any, snapshot: dict[str, Any], update_rate: float) -> None:
     """Put a snapshot's living robots into ``world`` (fresh from the arena's world file) and
     give it the snapshot's state: the arena's world as it was, ready to step on."""
-    for _name, _number, _genotype, _parents, at, manager, *_ in snapshot["residents"]:
-        robot = manager.robot
-        insert_robot(world, robot, BodyLayout(robot), at, update_rate)
+    for resident in snapshot["residents"]:
+        robot = resident.robot
+        insert_robot(world, robot, BodyLayout(robot), resident.insert_at, update_rate)
     restore_state(world, snapshot["world"])
 
 
@@ -148,9 +172,12 @@ class Arena:
     another run's records is refused (`FileExistsError`, nothing touched).
     """
 
+    headers: dict[str, list[str]] = HEADERS
+    settings: Any
+
     def __init__(
         self,
-        settings: ArenaSettings,
+        settings: Any,
         operators: Any,
         output: str | Path,
         *,
@@ -171,7 +198,12 @@ class Arena:
         self.recorder = recorder
         self.output = Path(output)
         self.output.mkdir(parents=True, exist_ok=True)
-        identity = {"seed": seed, "run": run, "settings": asdict(settings)}
+        identity = {
+            "scheme": type(self).__name__,
+            "seed": seed,
+            "run": run,
+            "settings": asdict(settings),
+        }
         stored = read_identity(self.output)
         if stored is None:
             present = CsvRecords.present(self.output)
@@ -196,24 +228,19 @@ class Arena:
             warmup_time=settings.warmup_time,
         )
         self.residents: dict[str, Resident] = {}
-        self.queue: list[tuple[Any, Any, tuple[int, int] | None]] = []
+        self.queue: list[tuple[Any, Any, Parents]] = []
         self.births = 0
         self.deaths = 0
         self.matings = 0
         self.next_id = 1
         self.result: ArenaResult | None = None  # set once the run has ended
-        self._insert_timer = Timer(settings.insert_interval)
-        self._timers = {
-            "log": Timer(settings.log_interval),
-            "death": Timer(settings.deaths_every),
-            "birth": Timer(settings.births_every),
-        }
+        self._timers = self._make_timers()
         self._next_snapshot = settings.snapshot_interval
         self._instabilities_seen = 0
         self.resumed_from: float | None = None  # the snapshot's time, when resumed
         try:
             if snapshot is None:
-                self.records = CsvRecords(self.output)
+                self.records = CsvRecords(self.output, headers=self.headers)
             else:
                 self._restore(snapshot)
         except BaseException:
@@ -232,27 +259,136 @@ class Arena:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
+    # -- scheme C's rules (a scheme overrides these) -----------------------------------------
+
+    def _make_timers(self) -> dict[str, Timer]:
+        s = self.settings
+        return {
+            "insert": Timer(s.insert_interval),
+            "log": Timer(s.log_interval),
+            "death": Timer(s.deaths_every),
+            "birth": Timer(s.births_every),
+        }
+
+    def fitness(self, resident: Resident) -> float:
+        """A robot's fitness now: ``online_old_revolve`` on its window."""
+        return fitness_functions.online_old_revolve(resident.manager)
+
+    def _rules(self, now: float) -> str:
+        """One pass of scheme C's rules at simulated time ``now``; a reason to stop, or ""."""
+        s = self.settings
+        if self._insert_due(now):
+            return ""
+        timers = self._timers
+        if timers["log"].due(now):
+            self._log()
+        if timers["death"].due(now):
+            for resident in cull(
+                self.evaluated(),
+                self.fitness,
+                kill_fraction=s.kill_fraction,
+                population_limit=s.population_limit,
+                tournament_size=s.tournament_size,
+                cap=s.cull_cap,
+            ):
+                self._kill(resident)
+        if timers["birth"].due(now) and len(self.residents) < s.population_limit:
+            if self.births >= s.birth_limit:
+                return "birth limit"
+            pair = select_parents(
+                self.evaluated(),
+                s.tournament_size,
+                self.fitness,
+                rng_for(self.seed, "parents", self.matings),
+            )
+            if pair is not None:
+                child = self._child(*pair)
+                if child is not None:
+                    self.queue.append((*child, pair))
+        if not self.residents:
+            return "extinction"
+        return ""
+
+    def _admit(self, robot: Any, parents: Parents) -> bool:
+        """Whether a robot may be born now (scheme C: always)."""
+        return True
+
+    def _spot(self, parents: Parents) -> tuple[float, float] | None:
+        """Where a robot is dropped: the birth clinic (`rules.birth_position`)."""
+        s = self.settings
+        spot = birth_position(
+            self._occupied(),
+            rng_for(self.seed, "clinic", self.births),
+            clinic_diameter=s.birth_clinic_diameter,
+            min_drop_distance=s.min_drop_distance,
+            area_uniform=s.area_uniform_clinic,
+        )
+        return spot.x, spot.y
+
+    def _welcome(self, resident: Resident, parents: Parents) -> None:
+        """What a scheme does as a robot is born, before it is recorded (scheme C: nothing)."""
+
+    def _robot_row(self, resident: Resident, position: Vector3) -> list:
+        robot = resident.robot
+        body = robot.measure_body()
+        brain = robot.brain
+        hidden = connections = 0
+        if isinstance(brain, BrainCPG):
+            connections = len(brain.weights)
+        elif isinstance(brain, BrainNN):
+            hidden = sum(1 for n in brain.neurons.values() if n.get("layer") == "hidden")
+            connections = len(brain.connections)
+        p1, p2 = resident.parents if resident.parents else ("", "")
+        motors = len(robot.hinges())
+        sensors = body.touch_sensor_count + body.brick_sensor_count
+        return [
+            self.run_number, resident.id, self.world.time, p1, p2, body.absolute_size,
+            position.x, position.y, position.z, body.extremities, body.hinge_count,
+            motors, sensors, motors, hidden, connections,
+        ]  # fmt: skip
+
+    def _fitness_row(self, resident: Resident, value: float) -> list:
+        manager = resident.manager
+        shift, _ = measures.displacement(manager)
+        return [
+            self.run_number, self.world.time, self.births, resident.id, manager.age(),
+            shift.norm(), measures.velocity(manager), measures.displacement_velocity(manager),
+            value,
+        ]  # fmt: skip
+
+    def _summary_row(self) -> list:
+        parts = sum(r.manager.size for r in self.residents.values())
+        return [
+            self.run_number, self.world.time, len(self.residents), parts, self.births,
+            self.deaths,
+        ]  # fmt: skip
+
+    def _scheme_state(self) -> dict[str, Any]:
+        """A scheme's own state for the snapshot (scheme C: none)."""
+        return {}
+
+    def _restore_scheme_state(self, state: dict[str, Any]) -> None:
+        """Take a scheme's own state back from a snapshot."""
+
+    def _ended(self, reason: str) -> None:
+        """The run ended for ``reason``, before its final snapshot (scheme C: nothing more)."""
+
     # -- snapshots -------------------------------------------------------------------------
 
     def snapshot(self, reason: str = "") -> None:
         """Write the arena's snapshot (``reason``: how the run ended, for a final one)."""
         sizes = self.records.sync()
-        residents = [
-            (name, r.id, r.genotype, r.parents, r.insert_at, r.manager, r.birth, r.best_fitness)
-            for name, r in self.residents.items()
-        ]
         save_snapshot(
             self.output,
             {
                 "time": self.world.time,
                 "counters": (self.births, self.deaths, self.matings, self.next_id),
+                # residents and queued children's parents: one pickle keeps them the same
+                "residents": list(self.residents.values()),
                 "queue": [(genotype, parents) for genotype, _viable, parents in self.queue],
-                "residents": residents,
-                "timers": {
-                    "insert": self._insert_timer.last,
-                    **{k: t.last for k, t in self._timers.items()},
-                },
+                "timers": {k: t.last for k, t in self._timers.items()},
                 "next_snapshot": self._next_snapshot,
+                "scheme": self._scheme_state(),
                 "world": capture_state(self.world),
                 "records": sizes,
                 "reason": reason,
@@ -262,21 +398,18 @@ class Arena:
     def _restore(self, snapshot: dict[str, Any]) -> None:
         self.births, self.deaths, self.matings, self.next_id = snapshot["counters"]
         rebuild_world(self.world, snapshot, self.settings.controller_update_rate)
-        for name, number, genotype, parents, at, manager, birth, best in snapshot["residents"]:
-            self.residents[name] = Resident(
-                number, manager.robot, genotype, manager, parents, at, birth, best
-            )
+        for resident in snapshot["residents"]:
+            self.residents[resident.name] = resident
         for genotype, parents in snapshot["queue"]:
             viable = self._viable(genotype)
             if viable is None:  # it was viable when queued: the software changed
                 raise ValueError(f"{self.output}: a queued robot no longer develops the same")
             self.queue.append((genotype, viable, parents))
-        timers = snapshot["timers"]
-        self._insert_timer.last = timers["insert"]
         for key, timer in self._timers.items():
-            timer.last = timers[key]
+            timer.last = snapshot["timers"][key]
         self._next_snapshot = snapshot["next_snapshot"]
-        self.records = CsvRecords(self.output, snapshot["records"])
+        self._restore_scheme_state(snapshot["scheme"])
+        self.records = CsvRecords(self.output, snapshot["records"], headers=self.headers)
         self.resumed_from = snapshot["time"]
         if snapshot["reason"]:
             self.result = ArenaResult(self.births, self.deaths, self.world.time, snapshot["reason"])
@@ -310,12 +443,16 @@ class Arena:
                 return genotype, viable
         raise RuntimeError(f"no valid random robot in {self.settings.generation_attempts} attempts")
 
-    def _child(self, first: Resident, second: Resident) -> tuple[Any, Any] | None:
-        """Revolve's attempt_mate, up to ``max_mating_attempts`` times: crossover, then
-        mutation; the first viable child, or None (that birth slot is lost)."""
+    def _child(
+        self, first: Resident, second: Resident, attempts: int | None = None
+    ) -> tuple[Any, Any] | None:
+        """Revolve's attempt_mate, up to ``attempts`` times (default: the settings'
+        ``max_mating_attempts``): crossover, then mutation; the first viable child, or None
+        (that birth slot is lost)."""
         ops = self.operators
         self.matings += 1
-        for attempt in range(self.settings.max_mating_attempts):
+        tries = attempts if attempts is not None else self.settings.max_mating_attempts
+        for attempt in range(tries):
             child_id = self.next_id
             key = (self.matings, attempt)
             parents = [first.genotype, second.genotype]
@@ -339,59 +476,36 @@ class Arena:
                 return genotype, viable
         return None
 
-    def _birth(self, genotype: Any, viable: tuple[Any, Any], parents: tuple[int, int] | None):
-        robot, (analysis, layout) = viable
-        s = self.settings
-        occupied = [
+    def _occupied(self) -> list[tuple[float, float]]:
+        return [
             (r.manager.last_position.x, r.manager.last_position.y) for r in self.residents.values()
         ]
-        spot = birth_position(
-            occupied,
-            rng_for(self.seed, "clinic", self.births),
-            clinic_diameter=s.birth_clinic_diameter,
-            min_drop_distance=s.min_drop_distance,
-            area_uniform=s.area_uniform_clinic,
-        )
-        insert_at = Vector3(spot.x, spot.y, -float(analysis.bounding_box.min.z) + s.drop_height)
-        name = self._insert(robot, layout, insert_at)
+
+    def _birth(self, genotype: Any, viable: tuple[Any, Any], parents: Parents) -> bool:
+        """Drop a queued robot into the world, unless the scheme refuses it now (False)."""
+        robot, (analysis, layout) = viable
+        if not self._admit(robot, parents):
+            return False
+        spot = self._spot(parents)
+        if spot is None:
+            return False
+        s = self.settings
+        insert_at = Vector3(spot[0], spot[1], -float(analysis.bounding_box.min.z) + s.drop_height)
+        name = insert_robot(self.world, robot, layout, insert_at, s.controller_update_rate)
         position = self.world.model_pose(name).position
         manager = RobotManager(self.conf, robot, position, self.world.time, window=s.window)
         self.births += 1
-        resident = Resident(
-            int(genotype.id), robot, genotype, manager, parents, insert_at, self.births
-        )
+        ids = (parents[0].id, parents[1].id) if parents else None
+        resident = Resident(int(genotype.id), robot, genotype, manager, ids, insert_at, self.births)
+        self._welcome(resident, parents)
         self.residents[name] = resident
-        self.records.writer("robots").writerow(
-            self._robot_row(resident.id, robot, parents, position)
-        )
+        self.records.writer("robots").writerow(self._robot_row(resident, position))
         if self.recorder is not None:
             self.recorder.born(self, resident)
-
-    def _insert(self, robot: Any, layout: Any, at: Vector3) -> str:
-        return insert_robot(self.world, robot, layout, at, self.settings.controller_update_rate)
-
-    def _robot_row(
-        self, number: int, robot: Any, parents: tuple[int, int] | None, position: Vector3
-    ) -> list:
-        body = robot.measure_body()
-        brain = robot.brain
-        hidden = connections = 0
-        if isinstance(brain, BrainCPG):
-            connections = len(brain.weights)
-        elif isinstance(brain, BrainNN):
-            hidden = sum(1 for n in brain.neurons.values() if n.get("layer") == "hidden")
-            connections = len(brain.connections)
-        p1, p2 = parents if parents else ("", "")
-        motors = len(robot.hinges())
-        sensors = body.touch_sensor_count + body.brick_sensor_count
-        return [
-            self.run_number, number, self.world.time, p1, p2, body.absolute_size,
-            position.x, position.y, position.z, body.extremities, body.hinge_count,
-            motors, sensors, motors, hidden, connections,
-        ]  # fmt: skip
+        return True
 
     def _kill(self, resident: Resident, cause: str = "culled") -> None:
-        name = str(resident.robot.id)
+        name = resident.name
         last = resident.manager.last_position
         self.world.delete_model(name)
         del self.residents[name]
@@ -404,11 +518,22 @@ class Arena:
 
     # -- the loop --------------------------------------------------------------------------
 
+    def _insert_due(self, now: float) -> bool:
+        """Revolve's insert queue: one robot per insert interval; True while robots wait
+        (then no other rule runs)."""
+        if self.queue:
+            if self._timers["insert"].due(now):
+                self._birth(*self.queue.pop())
+            if self.queue:
+                return True
+        return False
+
     def _sample(self) -> None:
         now = self.world.time
         poses = self.records.writer("poses")
         for name, resident in self.residents.items():
-            resident.manager.update(now, self.world.model_pose(name), poses)
+            row = _NumberedRows(poses, resident.id)  # poses.csv names robots as robots.csv
+            resident.manager.update(now, self.world.model_pose(name), row)
 
     def _remove_diverged(self) -> None:
         """Robots whose physics diverged (the world has put them back at rest) leave the
@@ -423,86 +548,40 @@ class Arena:
                         self.progress(f"t = {event.time:.1f} s: robot {name} removed ({event})")
 
     def _log(self) -> None:
-        t = self.world.time
         fitness = self.records.writer("fitness")
         rows = []
         for resident in self.residents.values():
-            manager = resident.manager
-            shift, _ = measures.displacement(manager)
-            value = resident.fitness()
+            value = self.fitness(resident)
             if resident.best_fitness is None or value > resident.best_fitness:
                 resident.best_fitness = value
             rows.append((resident, value))
-            fitness.writerow([
-                self.run_number, t, self.births, resident.id, manager.age(),
-                shift.norm(), measures.velocity(manager),
-                measures.displacement_velocity(manager), value,
-            ])  # fmt: skip
-        parts = sum(r.manager.size for r in self.residents.values())
-        self.records.writer("summary").writerow(
-            [self.run_number, t, len(self.residents), parts, self.births, self.deaths]
-        )
+            fitness.writerow(self._fitness_row(resident, value))
+        self.records.writer("summary").writerow(self._summary_row())
         if self.recorder is not None:
             self.recorder.logged(self, rows)
+        if self.progress is not None:
+            self.progress(
+                f"t = {self.world.time:.1f} s: {len(self.residents)} robots, {self.births} "
+                f"births, {self.deaths} deaths"
+            )
 
     def evaluated(self) -> list[Resident]:
         return [r for r in self.residents.values() if r.manager.is_evaluated()]
 
     def _start(self) -> None:
+        """``population_size`` random robots queued; the first is born at once."""
         for _ in range(self.settings.population_size):
             genotype, viable = self._random_robot()
             self.queue.append((genotype, viable, None))
         self._birth(*self.queue.pop())
 
-    def _rules(self, now: float) -> str:
-        """One pass of scheme C's rules at simulated time ``now``; a reason to stop, or ""."""
-        s = self.settings
-        if self.queue:
-            if self._insert_timer.due(now):
-                self._birth(*self.queue.pop())
-            if self.queue:
-                return ""
-        timers = self._timers
-        if timers["log"].due(now):
-            self._log()
-            if self.progress is not None:
-                self.progress(
-                    f"t = {now:.1f} s: {len(self.residents)} robots, {self.births} births, "
-                    f"{self.deaths} deaths"
-                )
-        if timers["death"].due(now):
-            for resident in cull(
-                self.evaluated(),
-                Resident.fitness,
-                kill_fraction=s.kill_fraction,
-                population_limit=s.population_limit,
-                tournament_size=s.tournament_size,
-                cap=s.cull_cap,
-            ):
-                self._kill(resident)
-        if timers["birth"].due(now) and len(self.residents) < s.population_limit:
-            if self.births >= s.birth_limit:
-                return "birth limit"
-            pair = select_parents(
-                self.evaluated(),
-                s.tournament_size,
-                Resident.fitness,
-                rng_for(self.seed, "parents", self.matings),
-            )
-            if pair is not None:
-                child = self._child(*pair)
-                if child is not None:
-                    self.queue.append((*child, (pair[0].id, pair[1].id)))
-        if not self.residents:
-            return "extinction"
-        return ""
-
     def run(self, *, max_time: float | None = None) -> ArenaResult:
-        """Run until a birth is due after ``birth_limit`` births (``reason="birth limit"``), or
-        for ``max_time`` simulated seconds (default: the settings'; ``"time limit"``), or until
-        no robot is left (``"extinction"``). Resumes a run that was stopped; a run that ended
-        returns how it ended. The cull always leaves two tournaments' worth of evaluated
-        robots, so scheme C's population does not die out."""
+        """Run until the scheme stops (scheme C: a birth is due after ``birth_limit`` births,
+        ``reason="birth limit"``), or for ``max_time`` simulated seconds (default: the
+        settings'; ``"time limit"``), or until no robot is left (``"extinction"``). Resumes
+        a run that was stopped; a run that ended returns how it ended. Scheme C's cull always
+        leaves two tournaments' worth of evaluated robots, so its population does not die
+        out."""
         if self.result is not None:
             return self.result
         s = self.settings
@@ -524,5 +603,15 @@ class Arena:
                 self.snapshot()
                 self._next_snapshot += s.snapshot_interval
         self.result = ArenaResult(self.births, self.deaths, self.world.time, reason)
+        self._ended(reason)
         self.snapshot(reason)
         return self.result
+
+
+def arena_for(settings: Any) -> type[Arena]:
+    """The arena class that runs ``settings`` (`ArenaSettings`: `Arena`; `MeetSettings`:
+    `MeetArena`)."""
+    from .meet import MeetArena
+    from .settings import MeetSettings
+
+    return MeetArena if isinstance(settings, MeetSettings) else Arena

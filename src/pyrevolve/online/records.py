@@ -1,8 +1,10 @@
 """An arena's CSV records, with Revolve's columns, that a resumed run cuts back and goes on.
 
 ``robots.csv`` gets a row at each birth, ``poses.csv`` at each pose sample, ``fitness.csv`` and
-``summary.csv`` every log interval, ``deaths.csv`` at each death (the columns of
-``ElteHupkes/tol-revolve`` at ``3ee67aba``). A snapshot notes each file's length after a
+``summary.csv`` every log interval, ``deaths.csv`` at each death: the columns of
+``ElteHupkes/tol-revolve`` at ``3ee67aba`` for scheme C (`HEADERS`), at ``a449d133`` for
+scheme B (`MEET_HEADERS`: the robots' and the world's charge, and ``results.csv``, how each
+run ended). A snapshot notes each file's length after a
 flush to the disk; resuming from it truncates every file to that length, so the rows a killed
 run wrote after its last snapshot are written again, once, by the resumed run.
 """
@@ -14,7 +16,7 @@ import os
 from pathlib import Path
 from typing import IO, Any
 
-__all__ = ["HEADERS", "RECORDS", "CsvRecords"]
+__all__ = ["HEADERS", "MEET_HEADERS", "RECORDS", "CsvRecords"]
 
 HEADERS: dict[str, list[str]] = {
     "robots": [
@@ -28,19 +30,32 @@ HEADERS: dict[str, list[str]] = {
     "summary": ["run", "world_age", "robot_count", "part_count", "births", "deaths"],
     "deaths": ["run", "world_age", "robot_id", "x", "y", "z"],
 }  # fmt: skip
+MEET_HEADERS: dict[str, list[str]] = {
+    "robots": ["run", "id", "t_birth", "parent1", "parent2", "charge", "nparts", "x", "y", "z"],
+    "poses": HEADERS["poses"],
+    "fitness": [*HEADERS["fitness"], "charge", "size"],
+    "summary": ["run", "world_age", "charge", "robot_count", "part_count", "births", "deaths"],
+    "deaths": HEADERS["deaths"],
+    "results": ["run", "result"],
+}
 RECORDS = tuple(f"{name}.csv" for name in HEADERS)
 
 
 class CsvRecords:
-    """The five record files of one arena in ``folder``; ``writer(name).writerow(...)``."""
+    """The record files of one arena in ``folder``; ``writer(name).writerow(...)``."""
 
-    def __init__(self, folder: Path, sizes: dict[str, int] | None = None):
-        """New files with their headers, or (``sizes`` from a snapshot) the existing files cut
-        back to those lengths and appended to."""
+    def __init__(
+        self,
+        folder: Path,
+        sizes: dict[str, int] | None = None,
+        headers: dict[str, list[str]] = HEADERS,
+    ):
+        """New files with their ``headers``, or (``sizes`` from a snapshot) the existing files
+        cut back to those lengths and appended to."""
         self.folder = folder
         self._files: dict[str, IO[str]] = {}
         self._writers: dict[str, Any] = {}
-        for name, header in HEADERS.items():
+        for name, header in headers.items():
             path = folder / f"{name}.csv"
             if sizes is None:
                 handle = open(path, "w", newline="")  # noqa: SIM115 - closed in close()
@@ -78,4 +93,5 @@ class CsvRecords:
     @staticmethod
     def present(folder: Path) -> list[str]:
         """The record files already in ``folder``."""
-        return [name for name in RECORDS if (folder / name).exists()]
+        names = dict.fromkeys([*HEADERS, *MEET_HEADERS])
+        return [f"{name}.csv" for name in names if (folder / f"{name}.csv").exists()]

@@ -128,7 +128,7 @@ def arena_video(
     snapshot = load_snapshot(folder)
     if snapshot is None:
         raise RevolveError(f"{folder}: no arena snapshot to film yet")
-    online = OnlineSection(**config["online"])
+    online = OnlineSection.from_dict(config["online"]).settings
     simulation = config.get("simulation", {})
     world = World(
         simulation.get("world"),
@@ -137,7 +137,7 @@ def arena_video(
     )
     try:
         rebuild_world(world, snapshot, online.controller_update_rate)
-        names = [entry[0] for entry in snapshot["residents"]]
+        names = [resident.name for resident in snapshot["residents"]]
         points = np.array([world.model_pose(n).position.to_array() for n in names] or [[0, 0, 0]])
         centre = points.mean(axis=0)
         spread = float(np.max(np.linalg.norm(points[:, :2] - centre[:2], axis=1), initial=0.0))

@@ -38,10 +38,14 @@ __all__ = [
     "BirthSpot",
     "Mate",
     "Timer",
+    "WorldBattery",
     "birth_position",
     "choose_partner",
     "cull",
+    "initial_charge",
     "mating_candidates",
+    "near_point",
+    "robot_charge",
     "select_parents",
     "tournament",
     "will_mate_with",
@@ -55,11 +59,13 @@ class Timer:
     is True when more than ``period`` seconds have passed since it last fired, and re-arms at
     that moment. Ticks that come late are not made up for: the next one counts from then."""
 
-    def __init__(self, period: float):
+    def __init__(self, period: float, start: float | None = None):
+        """``start``: the time it last fired, as if (scheme B's timers start at 0); none: it
+        arms on its first call (scheme C's)."""
         if not period > 0:
             raise ValueError(f"a timer's period must be positive, got {period}")
         self.period = float(period)
-        self.last: float | None = None
+        self.last: float | None = start
 
     def due(self, now: float) -> bool:
         if self.last is None:
@@ -197,14 +203,15 @@ def will_mate_with(
     max_pair_children: int = 4,
     gestation_period: float = 360.0,
     mating_distance_threshold: float = 50.0,
-    mating_fitness_threshold: float = 0.5,
+    mating_fitness_threshold: float | None = 0.5,
     strict_pair_limit: bool = False,
 ) -> bool:
     """Whether ``own`` accepts ``partner`` (scheme B; both must accept): past its warm-up,
     not more than ``max_pair_children`` children with it already (so one more is allowed,
     as in Revolve; ``strict_pair_limit`` stops at the limit), past its gestation since its
     last mating, within the distance, and the partner fit (fitness > 0, and at least the
-    threshold × own fitness unless own is 0)."""
+    threshold × own fitness unless own is 0; a threshold of None: fitness plays no part, as
+    in scheme D)."""
     if own.age < warmup_time:
         return False
     had = own.children_with.get(partner.name, 0)
@@ -214,6 +221,8 @@ def will_mate_with(
         return False
     if math.hypot(own.x - partner.x, own.y - partner.y) > mating_distance_threshold:
         return False
+    if mating_fitness_threshold is None:
+        return True
     return partner.fitness > 0 and (
         own.fitness == 0 or partner.fitness / own.fitness >= mating_fitness_threshold
     )
@@ -242,3 +251,85 @@ def choose_partner(
         return None
     ranked = sorted(mutual, key=fitness, reverse=True)
     return ranked[0] if best else ranked[-1]
+
+
+def near_point(
+    x: float,
+    y: float,
+    occupied: Sequence[tuple[float, float]],
+    rng: random.Random,
+    *,
+    radius: float = 2.0,
+    clearance: float = 0.7,
+    tries: int = 100,
+) -> BirthSpot | None:
+    """Scheme D's spot for a child: within ``radius`` of (x, y) (its parents' midpoint) in a
+    random direction, at least ``clearance`` (planar) from every point of ``occupied``; up to
+    ``tries`` draws, else None (D's ``NoPositionFound``: the child is not born)."""
+    for _ in range(tries):
+        angle = rng.random() * 2 * math.pi
+        distance = rng.uniform(0.0, radius)
+        px, py = x + distance * math.cos(angle), y + distance * math.sin(angle)
+        if all(math.hypot(ox - px, oy - py) >= clearance for ox, oy in occupied):
+            return BirthSpot(px, py, True)
+    return None
+
+
+def robot_charge(initial_charge: float, age: float, size: int) -> float:
+    """Scheme B's battery: what is left of a robot's initial charge after running its
+    ``size`` parts for ``age`` seconds (it dies at ≤ 0)."""
+    return initial_charge - age * size
+
+
+class WorldBattery:
+    """Scheme B's world battery: ``charge`` units at the start, ``rate`` more each simulated
+    second (added when it is read, as Revolve's ``charge()`` did); robots' initial charges
+    are taken from it."""
+
+    def __init__(self, charge: float, rate: float, now: float = 0.0):
+        self.charge = float(charge)
+        self.rate = float(rate)
+        self.last_update = float(now)
+
+    def level(self, now: float) -> float:
+        elapsed = now - self.last_update
+        self.last_update = now
+        if elapsed > 0:
+            self.charge += self.rate * elapsed
+        return self.charge
+
+    def take(self, amount: float, now: float) -> float:
+        """Take ``amount`` if there is that much, else all there is; what was taken."""
+        level = self.level(now)
+        if level < amount:
+            self.charge = 0.0
+            return level
+        self.charge -= amount
+        return amount
+
+
+def initial_charge(
+    battery: WorldBattery,
+    now: float,
+    rng: random.Random,
+    *,
+    parents_fitness: tuple[float, float] | None,
+    total_fitness: float,
+    robots: int,
+    mean: float = 45000.0,
+    sigma: float = 22500.0,
+    discharge_fraction: float = 0.5,
+    max_charge: float = 270000.0,
+) -> float:
+    """Scheme B's charge for a new robot, taken from the world battery: a first robot gets
+    max(0, N(mean, sigma)); a child ``discharge_fraction`` × (its parents' mean fitness / the
+    population's total fitness, or 1/robots when that is 0) × the battery's level. Either is
+    capped by ``max_charge`` and by what the battery holds."""
+    if parents_fitness is not None:
+        share = 0.5 * (parents_fitness[0] + parents_fitness[1])
+        fraction = share / total_fitness if total_fitness > 0 else 1.0 / max(1, robots)
+        wanted = discharge_fraction * fraction * battery.level(now)
+    else:
+        wanted = max(0.0, rng.gauss(mean, sigma))
+    wanted = min(max_charge, wanted, battery.level(now))
+    return battery.take(wanted, now)

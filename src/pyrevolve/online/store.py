@@ -9,7 +9,8 @@ repetitions never collide. Beside it:
 * ``online_life``: run, birth number and time, death time and cause (``culled``,
   ``diverged``; none while alive);
 * ``online_sample``: every log interval, each living robot's age, fitness and speeds (the
-  rows of ``fitness.csv``): its fitness over time;
+  rows of ``fitness.csv``) and its core's planar position: its fitness over time, and the
+  arena's map;
 * ``online_summary``: every log interval, the population's size, parts, births and deaths.
 
 `ArenaRecorder.rewind` deletes what a killed run wrote after its last snapshot, so the
@@ -77,6 +78,8 @@ class SampleRow(_Base):
     displacement: Mapped[float] = mapped_column(Float)
     vel: Mapped[float] = mapped_column(Float)
     dvel: Mapped[float] = mapped_column(Float)
+    x: Mapped[float] = mapped_column(Float)  # its core's last sampled position
+    y: Mapped[float] = mapped_column(Float)
 
 
 class SummaryRow(_Base):
@@ -214,6 +217,7 @@ class OnlineRecorder:
                         age=manager.age(), fitness=value, displacement=shift.norm(),
                         vel=measures.velocity(manager),
                         dvel=measures.displacement_velocity(manager),
+                        x=manager.last_position.x, y=manager.last_position.y,
                     )
                 )  # fmt: skip
                 session.execute(
