@@ -4,6 +4,7 @@ whole runs with SIGKILL at random moments); a diverging robot leaves the arena."
 
 from __future__ import annotations
 
+import csv
 import dataclasses
 from pathlib import Path
 
@@ -98,3 +99,47 @@ def test_a_diverging_robot_is_removed_with_its_cause_and_the_world_goes_on(
         assert arena.world.time == pytest.approx(6.0)
         assert arena.births > result.births and arena.deaths == 1  # births went on
         assert len(arena.residents) == arena.births - 1
+
+
+def test_a_replay_from_a_kept_snapshot_shows_what_happened(uninterrupted: Path) -> None:
+    """Every snapshot is kept; a replay from the one before t = 30 s reaches 30 s with every
+    robot where poses.csv has it then, and the births and deaths of the run."""
+    from pyrevolve.online.replay import replay_from
+    from pyrevolve.online.snapshots import history
+
+    before = {p.name: p.read_bytes() for p in uninterrupted.iterdir() if p.is_file()}
+    kept = [t for t, _ in history(uninterrupted)]
+    assert kept[:4] == pytest.approx([7.0, 14.0, 21.0, 28.0], abs=0.2)
+    config = {
+        "genotype": "direct_tree",
+        "genotype_config": GENOTYPE,
+        "seed": 3,
+        "population": {"crossover_probability": 0.5, "mutation_probability": 0.8},
+        "simulation": {"world": str(ROOT / "worlds" / "plane.world"),
+                       "model_path": [str(ROOT / "models")]},
+    }  # fmt: skip
+    arena = replay_from(uninterrupted, 30.0, config)
+    try:
+        now = arena.world.time
+        assert now == pytest.approx(30.0, abs=1e-6)
+        with open(uninterrupted / "poses.csv", newline="") as handle:
+            rows = [r for r in csv.DictReader(handle)
+                    if abs(int(r["sec"]) + int(r["nsec"]) * 1e-9 - now) < 1e-6]  # fmt: skip
+        recorded = {int(r["id"]): (float(r["x"]), float(r["y"]), float(r["z"])) for r in rows}
+        shown = {
+            resident.id: tuple(arena.world.model_pose(name).position.to_array())
+            for name, resident in arena.residents.items()
+        }
+        assert shown == recorded and len(shown) >= 4
+        with open(uninterrupted / "robots.csv", newline="") as handle:
+            born = [r for r in csv.DictReader(handle) if float(r["t_birth"]) <= now]
+        assert arena.births == len(born)
+        for _ in range(25):  # and on: the births and deaths of the next 5 s
+            arena.step()
+        with open(uninterrupted / "robots.csv", newline="") as handle:
+            born = [r for r in csv.DictReader(handle) if float(r["t_birth"]) <= 35.0 + 1e-6]
+        assert arena.births == len(born)
+    finally:
+        arena.close()
+    after = {p.name: p.read_bytes() for p in uninterrupted.iterdir() if p.is_file()}
+    assert after == before  # a replay writes nothing

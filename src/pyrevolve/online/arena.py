@@ -61,7 +61,7 @@ from ..revolve_bot.brain.neural_network import BrainNN
 from ..revolve_bot.sdf_builder import BodyLayout
 from ..SDF.math import Vector3
 from ..simulation.snapshot import capture_state, restore_state
-from .records import HEADERS, CsvRecords
+from .records import HEADERS, CsvRecords, NullRecords
 from .rules import Timer, birth_position, cull, select_parents
 from .settings import ArenaSettings
 from .snapshots import load_snapshot, read_identity, save_snapshot, write_identity
@@ -187,7 +187,10 @@ class Arena:
         run: int = 0,
         progress: Callable[[str], None] | None = None,
         recorder: ArenaRecorder | None = None,
+        replay: dict[str, Any] | None = None,
     ):
+        """``replay``: a snapshot (`snapshots.load_snapshot_file`) to go on from without
+        writing anything: no records, no snapshots, ``output`` untouched (`replay_from`)."""
         from ..simulation.world import World
 
         self.settings = settings
@@ -197,28 +200,15 @@ class Arena:
         self.progress = progress
         self.recorder = recorder
         self.output = Path(output)
-        self.output.mkdir(parents=True, exist_ok=True)
-        identity = {
-            "scheme": type(self).__name__,
-            "seed": seed,
-            "run": run,
-            "settings": asdict(settings),
-        }
-        stored = read_identity(self.output)
-        if stored is None:
-            present = CsvRecords.present(self.output)
-            if present:  # never overwrite records this run did not write
-                raise FileExistsError(
-                    f"{self.output / present[0]}: an arena's records are already there; "
-                    "give the run another output folder"
-                )
-            write_identity(self.output, identity)
-        elif stored != identity:
-            raise FileExistsError(
-                f"{self.output}: holds an arena run with other settings or seed; give the run "
-                "another output folder"
-            )
-        snapshot = load_snapshot(self.output)
+        self.writes = replay is None
+        if self.writes:
+            self._claim_output({
+                "scheme": type(self).__name__,
+                "seed": seed,
+                "run": run,
+                "settings": asdict(settings),
+            })  # fmt: skip
+        snapshot = load_snapshot(self.output) if self.writes else replay
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             self.world = World(world, model_path=model_path, timestep=settings.timestep)
@@ -248,6 +238,25 @@ class Arena:
             raise
         if self.recorder is not None and self.result is None:
             self.recorder.rewind(self)
+
+    def _claim_output(self, identity: dict[str, Any]) -> None:
+        """Make ``output`` this run's folder, or check that it is (`FileExistsError` if it
+        holds another run's records or settings; nothing is touched then)."""
+        self.output.mkdir(parents=True, exist_ok=True)
+        stored = read_identity(self.output)
+        if stored is None:
+            present = CsvRecords.present(self.output)
+            if present:  # never overwrite records this run did not write
+                raise FileExistsError(
+                    f"{self.output / present[0]}: an arena's records are already there; "
+                    "give the run another output folder"
+                )
+            write_identity(self.output, identity)
+        elif stored != identity:
+            raise FileExistsError(
+                f"{self.output}: holds an arena run with other settings or seed; give the run "
+                "another output folder"
+            )
 
     def close(self) -> None:
         self.records.close()
@@ -376,7 +385,10 @@ class Arena:
     # -- snapshots -------------------------------------------------------------------------
 
     def snapshot(self, reason: str = "") -> None:
-        """Write the arena's snapshot (``reason``: how the run ended, for a final one)."""
+        """Write the arena's snapshot (``reason``: how the run ended, for a final one); a
+        replay writes none."""
+        if not self.writes:
+            return
         sizes = self.records.sync()
         save_snapshot(
             self.output,
@@ -409,9 +421,12 @@ class Arena:
             timer.last = snapshot["timers"][key]
         self._next_snapshot = snapshot["next_snapshot"]
         self._restore_scheme_state(snapshot["scheme"])
-        self.records = CsvRecords(self.output, snapshot["records"], headers=self.headers)
+        if self.writes:
+            self.records = CsvRecords(self.output, snapshot["records"], headers=self.headers)
+        else:
+            self.records = NullRecords()
         self.resumed_from = snapshot["time"]
-        if snapshot["reason"]:
+        if snapshot["reason"] and self.writes:  # a replay may go on past the run's end
             self.result = ArenaResult(self.births, self.deaths, self.world.time, snapshot["reason"])
 
     # -- robots ----------------------------------------------------------------------------
@@ -588,24 +603,33 @@ class Arena:
         limit = max_time if max_time is not None else s.max_time
         if self.resumed_from is None and not self.residents:
             self._start()
-        period = 1.0 / s.pose_update_frequency
         reason = ""
         while not reason:
-            self.world.run_for(period)
-            self._remove_diverged()
-            self._sample()
-            now = self.world.time
-            if limit is not None and now >= limit - 1e-9:
-                reason = "time limit"
-                break
-            reason = self._rules(now)
-            if not reason and now >= self._next_snapshot - 1e-9:
+            reason = self.step(limit)
+        return self.result  # type: ignore[return-value]
+
+    def step(self, limit: float | None = None) -> str:
+        """One pass of the loop: one pose sample's worth of simulated time, the samples and
+        the rules (and a snapshot when one is due). Returns why the run ended, or "" (a
+        viewer drives a replay with this). ``limit``: a time limit in simulated seconds."""
+        if self.result is not None:
+            return self.result.reason
+        s = self.settings
+        self.world.run_for(1.0 / s.pose_update_frequency)
+        self._remove_diverged()
+        self._sample()
+        now = self.world.time
+        timed_out = limit is not None and now >= limit - 1e-9
+        reason = "time limit" if timed_out else self._rules(now)
+        if not reason:
+            if now >= self._next_snapshot - 1e-9:
                 self.snapshot()
                 self._next_snapshot += s.snapshot_interval
+            return ""
         self.result = ArenaResult(self.births, self.deaths, self.world.time, reason)
         self._ended(reason)
         self.snapshot(reason)
-        return self.result
+        return reason
 
 
 def arena_for(settings: Any) -> type[Arena]:

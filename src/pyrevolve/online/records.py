@@ -16,7 +16,7 @@ import os
 from pathlib import Path
 from typing import IO, Any
 
-__all__ = ["HEADERS", "MEET_HEADERS", "RECORDS", "CsvRecords"]
+__all__ = ["HEADERS", "MEET_HEADERS", "RECORDS", "CsvRecords", "NullRecords"]
 
 HEADERS: dict[str, list[str]] = {
     "robots": [
@@ -95,3 +95,26 @@ class CsvRecords:
         """The record files already in ``folder``."""
         names = dict.fromkeys([*HEADERS, *MEET_HEADERS])
         return [f"{name}.csv" for name in names if (folder / f"{name}.csv").exists()]
+
+
+class NullRecords:
+    """Records that go nowhere (a replay of a stretch of a run writes nothing)."""
+
+    class _Nowhere:
+        def writerow(self, row: list[Any]) -> None:
+            pass
+
+    def __init__(self) -> None:
+        self._nowhere = self._Nowhere()
+
+    def writer(self, name: str) -> Any:
+        return self._nowhere
+
+    def sync(self) -> dict[str, int]:
+        return {}
+
+    def flush(self) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
