@@ -19,7 +19,6 @@ from pyrevolve.online.rules import (
     initial_charge,
     mating_candidates,
     near_point,
-    robot_charge,
     select_parents,
     tournament,
     will_mate_with,
@@ -224,12 +223,6 @@ def test_a_timer_that_starts_at_zero_fires_once_past_its_first_period() -> None:
 
 
 # --- batteries and births near the parents (schemes B and D) --------------------------------
-
-
-def test_a_robots_charge_runs_down_with_age_times_parts() -> None:
-    assert robot_charge(1000.0, 20.0, 10) == 800.0
-    assert robot_charge(1000.0, 100.0, 10) == 0.0
-    assert robot_charge(1000.0, 150.5, 10) == -505.0
 
 
 def test_the_world_battery_charges_with_time_and_gives_what_it_has() -> None:

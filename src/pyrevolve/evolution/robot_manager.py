@@ -11,11 +11,14 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Sized
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
 from pyrevolve.SDF.math import Pose, Quaternion, Vector3
+
+if TYPE_CHECKING:
+    from pyrevolve.online.rules import Mate
 
 __all__ = ["RobotManager"]
 
@@ -27,6 +30,16 @@ _X_AXIS = Vector3(1.0, 0.0, 0.0)
 
 #: How the speed window is kept: see `RobotManager`.
 WINDOWS = ("exact", "revolve_2016")
+
+#: The ``conf`` attributes `RobotManager.will_mate_with` passes on to the rule (Revolve's names,
+#: and the rule's ``strict_pair_limit``).
+MATE_OPTIONS = (
+    "max_pair_children",
+    "gestation_period",
+    "mating_distance_threshold",
+    "mating_fitness_threshold",
+    "strict_pair_limit",
+)
 
 
 class _Robot(Protocol):
@@ -90,6 +103,7 @@ class RobotManager:
         battery_level: float = 0.0,
         *,
         window: str = "exact",
+        genotype: Any = None,
     ) -> None:
         if window not in WINDOWS:
             raise ValueError(f"window must be one of {', '.join(WINDOWS)}, got {window!r}")
@@ -103,6 +117,9 @@ class RobotManager:
         self.speed_window: int = max(1, samples)
 
         self.robot = robot
+        #: what the robot developed from (Revolve's ``tree``), for `World.attempt_mate`; None
+        #: for a robot inserted as a body only
+        self.genotype: Any = genotype
         self.size: int = robot.size()
         self.starting_position: Vector3 = position
         self.starting_time: float | None = None if time is None else float(time)
@@ -111,7 +128,8 @@ class RobotManager:
         self.battery_level: float = battery_level
         self.initial_charge: float = battery_level
         self.dead: bool = False
-        # online-evolution bookkeeping kept from Revolve (mating is not implemented here)
+        # mate choice (Revolve's scheme B): children had with each partner, by name, and the
+        # time of the last mating (see `will_mate_with`, `did_mate_with`)
         self.mated_with: dict[str, int] = {}
         self.last_mate: float | None = None
 
@@ -290,12 +308,57 @@ class RobotManager:
         return self.battery_level
 
     def charge(self) -> float:
-        """Remaining charge if a robot spends its size per second (Revolve's online evolution)."""
+        """Remaining charge if a robot spends its size per second (Revolve's online evolution):
+        ``initial_charge − age·size``; scheme B deleted a robot once it was ≤ 0."""
         return self.initial_charge - self.age() * self.size
 
     def inverse_charge(self) -> float:
-        """Remaining charge if the cost per second is inversely proportional to size."""
+        """Remaining charge if the cost per second is inversely proportional to size:
+        ``initial_charge − age/size`` (ci-group Revolve's variant: large robots last longer)."""
         return self.initial_charge - self.age() / self.size
+
+    # -- mate choice (Revolve's scheme B) ----------------------------------------------------
+
+    def distance_to(self, vec: Vector3, planar: bool = True) -> float:
+        """Euclidean distance from the robot's last position to ``vec``; in the xy plane only
+        when ``planar`` (Revolve's default)."""
+        d = self.last_position - Vector3.of(vec)
+        return math.hypot(d.x, d.y) if planar else d.norm()
+
+    def mate_view(self) -> Mate:
+        """This robot as scheme B's mate choice reads it (`pyrevolve.online.rules.Mate`)."""
+        from pyrevolve.online.rules import Mate  # lazily: pyrevolve.online imports this module
+
+        return Mate(
+            name=self.name,
+            age=self.age(),
+            last_update=self.last_update if self.last_update is not None else 0.0,
+            last_mate=self.last_mate,
+            children_with=dict(self.mated_with),
+            x=self.last_position.x,
+            y=self.last_position.y,
+            fitness=self.old_revolve_fitness(),
+        )
+
+    def will_mate_with(self, other: RobotManager) -> bool:
+        """Whether this robot accepts ``other`` as a mate (Revolve's rule; mating needs both
+        to accept): `pyrevolve.online.rules.will_mate_with` on the two robots, with the
+        fitness `old_revolve_fitness`, this robot's warm-up, and ``conf``'s
+        ``max_pair_children``, ``gestation_period``, ``mating_distance_threshold`` and
+        ``mating_fitness_threshold`` where it has them (the rule's defaults, Revolve's
+        scheme B values 4, 360 s, 50 m and 0.5, where it does not)."""
+        from pyrevolve.online.rules import will_mate_with
+
+        options = {key: getattr(self.conf, key) for key in MATE_OPTIONS if hasattr(self.conf, key)}
+        return will_mate_with(
+            self.mate_view(), other.mate_view(), warmup_time=self.warmup_time, **options
+        )
+
+    def did_mate_with(self, other: RobotManager) -> None:
+        """Record a successful mating with ``other`` (Revolve: when the child is born): the
+        last mating is now (the latest sample's time) and one more child with ``other``."""
+        self.last_mate = self.last_update
+        self.mated_with[other.name] = self.mated_with.get(other.name, 0) + 1
 
     def old_revolve_fitness(self) -> float:
         """The online fitness of the original Revolve, `fitness.online_old_revolve`."""

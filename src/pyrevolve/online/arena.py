@@ -52,16 +52,16 @@ from typing import Any, Protocol
 
 from ..evolution import fitness as fitness_functions
 from ..evolution import measures
-from ..evolution.population.population import as_child
 from ..evolution.robot_manager import RobotManager
-from ..genotype.random_streams import accepts_keyword, call_with_rng, rng_for
-from ..revolve_bot.analyzer import analyze
+from ..genotype.random_streams import rng_for
 from ..revolve_bot.brain.cpg import BrainCPG
 from ..revolve_bot.brain.neural_network import BrainNN
 from ..revolve_bot.sdf_builder import BodyLayout
 from ..SDF.math import Vector3
 from ..simulation.snapshot import capture_state, restore_state
+from . import reproduction
 from .records import HEADERS, CsvRecords, NullRecords
+from .reproduction import Development
 from .rules import Timer, birth_position, cull, select_parents
 from .settings import ArenaSettings
 from .snapshots import load_snapshot, read_identity, save_snapshot, write_identity
@@ -435,60 +435,41 @@ class Arena:
         robot_id, self.next_id = self.next_id, self.next_id + 1
         return robot_id
 
-    def _viable(self, genotype: Any) -> tuple[Any, Any] | None:
-        """(robot, (body analysis, body layout)) when the genotype develops into a robot with
-        a motor and no intersecting parts (Revolve's "no motors" and analyzer checks)."""
-        robot = genotype.develop()
-        if not robot.hinges():
-            return None
-        layout = BodyLayout(robot)  # laid out once, for the analyzer and the model
-        analysis = analyze(robot, layout=layout)
-        if analysis.has_intersections:
-            return None
-        return robot, (analysis, layout)
+    def _viable(self, genotype: Any) -> Development | None:
+        return reproduction.viable(genotype)
 
-    def _random_robot(self) -> tuple[Any, Any]:
-        ops = self.operators
+    def _random_robot(self) -> tuple[Any, Development]:
         for _ in range(self.settings.generation_attempts):
             robot_id = self._take_id()
             rng = rng_for(self.seed, "genotype", robot_id)
-            genotype = call_with_rng(ops.constructor, ops.conf, robot_id, rng=rng)
-            viable = self._viable(genotype)
-            if viable is not None:
-                return genotype, viable
+            genotype = reproduction.random_genotype(self.operators, robot_id, rng)
+            development = self._viable(genotype)
+            if development is not None:
+                return genotype, development
         raise RuntimeError(f"no valid random robot in {self.settings.generation_attempts} attempts")
 
     def _child(
         self, first: Resident, second: Resident, attempts: int | None = None
-    ) -> tuple[Any, Any] | None:
+    ) -> tuple[Any, Development] | None:
         """Revolve's attempt_mate, up to ``attempts`` times (default: the settings'
         ``max_mating_attempts``): crossover, then mutation; the first viable child, or None
         (that birth slot is lost)."""
-        ops = self.operators
         self.matings += 1
         tries = attempts if attempts is not None else self.settings.max_mating_attempts
         for attempt in range(tries):
-            child_id = self.next_id
             key = (self.matings, attempt)
-            parents = [first.genotype, second.genotype]
-            extra = {"child_id": child_id} if accepts_keyword(ops.crossover, "child_id") else {}
-            genotype = call_with_rng(
-                ops.crossover,
-                parents,
-                ops.conf,
-                ops.crossover_conf,
-                rng=rng_for(self.seed, "crossover", *key),
-                **extra,
+            genotype = reproduction.child_genotype(
+                self.operators,
+                first.genotype,
+                second.genotype,
+                self.next_id,
+                crossover_rng=rng_for(self.seed, "crossover", *key),
+                mutation_rng=rng_for(self.seed, "mutation", *key),
             )
-            genotype = as_child(genotype, child_id, parents)
-            mutated = call_with_rng(
-                ops.mutation, genotype, ops.mutation_conf, rng=rng_for(self.seed, "mutation", *key)
-            )
-            genotype = as_child(mutated if mutated is not None else genotype, child_id, [])
-            viable = self._viable(genotype)
-            if viable is not None:
+            development = self._viable(genotype)
+            if development is not None:
                 self._take_id()
-                return genotype, viable
+                return genotype, development
         return None
 
     def _occupied(self) -> list[tuple[float, float]]:
@@ -496,9 +477,9 @@ class Arena:
             (r.manager.last_position.x, r.manager.last_position.y) for r in self.residents.values()
         ]
 
-    def _birth(self, genotype: Any, viable: tuple[Any, Any], parents: Parents) -> bool:
+    def _birth(self, genotype: Any, development: Development, parents: Parents) -> bool:
         """Drop a queued robot into the world, unless the scheme refuses it now (False)."""
-        robot, (analysis, layout) = viable
+        robot, analysis, layout = development.robot, development.analysis, development.layout
         if not self._admit(robot, parents):
             return False
         spot = self._spot(parents)
@@ -601,8 +582,6 @@ class Arena:
             return self.result
         s = self.settings
         limit = max_time if max_time is not None else s.max_time
-        if self.resumed_from is None and not self.residents:
-            self._start()
         reason = ""
         while not reason:
             reason = self.step(limit)
@@ -614,6 +593,8 @@ class Arena:
         viewer drives a replay with this). ``limit``: a time limit in simulated seconds."""
         if self.result is not None:
             return self.result.reason
+        if self.resumed_from is None and not self.residents and not self.births:
+            self._start()
         s = self.settings
         self.world.run_for(1.0 / s.pose_update_frequency)
         self._remove_diverged()

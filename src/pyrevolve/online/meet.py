@@ -51,7 +51,6 @@ from .rules import (
     initial_charge,
     mating_candidates,
     near_point,
-    robot_charge,
     will_mate_with,
 )
 
@@ -96,9 +95,8 @@ class MeetArena(Arena):
         return meet_fitness(resident.manager, self.settings.fitness_limit)
 
     def charge(self, resident: Resident) -> float:
-        """A robot's battery now: its initial charge − age × parts."""
-        manager = resident.manager
-        return robot_charge(manager.initial_charge, manager.age(), manager.size)
+        """A robot's battery now: its initial charge − age × parts (`RobotManager.charge`)."""
+        return resident.manager.charge()
 
     def _rules(self, now: float) -> str:
         s = self.settings

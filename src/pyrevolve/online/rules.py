@@ -45,7 +45,6 @@ __all__ = [
     "initial_charge",
     "mating_candidates",
     "near_point",
-    "robot_charge",
     "select_parents",
     "tournament",
     "will_mate_with",
@@ -273,12 +272,6 @@ def near_point(
         if all(math.hypot(ox - px, oy - py) >= clearance for ox, oy in occupied):
             return BirthSpot(px, py, True)
     return None
-
-
-def robot_charge(initial_charge: float, age: float, size: int) -> float:
-    """Scheme B's battery: what is left of a robot's initial charge after running its
-    ``size`` parts for ``age`` seconds (it dies at ≤ 0)."""
-    return initial_charge - age * size
 
 
 class WorldBattery:

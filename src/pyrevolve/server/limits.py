@@ -20,6 +20,7 @@ class Limits:
     max_buffered: int = 64 * 1024 * 1024  # bytes of unfinished frames, all clients [--max-buffered]
     frame_timeout: float = 30.0  # seconds for a frame to arrive once begun [--frame-timeout]
     max_frame: int = MAX_FRAME  # bytes in one frame
+    max_snapshots: int = 16  # world snapshots kept in memory; the oldest goes [--max-snapshots]
 
     def __post_init__(self) -> None:
         if self.max_connections < 1:
@@ -28,5 +29,7 @@ class Limits:
             raise RevolveError(f"max_buffered must not be negative, got {self.max_buffered}")
         if not (self.frame_timeout > 0 and math.isfinite(self.frame_timeout)):
             raise RevolveError(f"frame_timeout must be positive, got {self.frame_timeout}")
+        if self.max_snapshots < 1:
+            raise RevolveError(f"max_snapshots must be at least 1, got {self.max_snapshots}")
         if not 0 < self.max_frame <= MAX_FRAME:
             raise RevolveError(f"max_frame must be in (0, {MAX_FRAME}], got {self.max_frame}")

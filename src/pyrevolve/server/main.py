@@ -95,6 +95,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         f"connection (default {defaults.frame_timeout:g})",
     )
     parser.add_argument(
+        "--max-snapshots",
+        type=int,
+        default=defaults.max_snapshots,
+        metavar="N",
+        help="world snapshots (create_snapshot) kept in memory; a new one past N drops the "
+        f"oldest (default {defaults.max_snapshots})",
+    )
+    parser.add_argument(
         "--allow-any-path",
         action="store_true",
         help="let requests name files anywhere (default: only on the model path and in the "
@@ -139,6 +147,7 @@ def run(args: argparse.Namespace) -> int:
             max_connections=args.max_connections,
             max_buffered=args.max_buffered,
             frame_timeout=args.frame_timeout,
+            max_snapshots=args.max_snapshots,
         )
     except RevolveError as exc:
         print(f"error: {exc}", file=sys.stderr, flush=True)

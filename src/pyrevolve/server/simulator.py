@@ -5,12 +5,15 @@ time, never past a robot's death time) it serves the clients' requests, so a req
 sees a consistent world and is applied whole or not at all. Simulated time runs as fast as
 possible unless ``realtime``. Robot states (pose, ground contacts and time of every non-static
 model) are pushed to subscribed clients at the state update frequency, in simulated time.
+``create_snapshot`` keeps the world as it is, in memory, and ``restore_snapshot`` brings it
+back to that moment exactly (`snapshots`).
 
 Hostile or broken clients cannot stop it: every request field is checked (`fields`), every
 malformed frame gets an error reply, a long ``step`` runs in chunks between which the other
-clients are served, the number of connections, the bytes buffered for unfinished frames and
-the time a frame may take to arrive are capped (`Limits`), files named in requests must lie on
-the model path, and an unexpected exception in the world loop is logged and the loop goes on.
+clients are served, the number of connections, the bytes buffered for unfinished frames, the
+time a frame may take to arrive and the snapshots kept are capped (`Limits`), files named in
+requests must lie on the model path, and an unexpected exception in the world loop is logged
+and the loop goes on.
 """
 
 from __future__ import annotations
@@ -39,6 +42,7 @@ from ..simulation.world import World, load_entity
 from . import fields
 from .limits import Limits
 from .protocol import HEADER, FrameTooLarge, ProtocolError, decode, encode
+from .snapshots import Snapshot, restore_snapshot, take_snapshot
 
 __all__ = ["READY_LINE", "Limits", "SimulatorServer"]
 
@@ -129,6 +133,8 @@ class SimulatorServer:
         self._stepping = 0  # step requests in progress (the world loop waits for them)
         self._chunk = 1  # physics steps per _CHUNK_WALL, as last measured
         self._log_window = (0.0, 0, 0)  # (start, lines logged, lines suppressed)
+        self.snapshots: dict[str, Snapshot] = {}  # kept in memory, by name, oldest first
+        self._snapshot_count = 0
         if paused:
             world.pause()
         self.set_state_frequency(state_frequency)
@@ -145,6 +151,9 @@ class SimulatorServer:
             "subscribe_robot_states": self._subscribe,
             "model_list": self._model_list,
             "step": self._step,
+            "create_snapshot": self._create_snapshot,
+            "restore_snapshot": self._restore_snapshot,
+            "delete_snapshot": self._delete_snapshot,
             "ping": lambda c, m: {"time": self.world.time, "paused": self.world.paused},
         }
 
@@ -330,9 +339,11 @@ class SimulatorServer:
         if self._remove_states is not None:
             self._remove_states()
         self.state_frequency = frequency
-        self._remove_states = self.world.add_callback(
-            lambda w: self._publish_states(), 1.0 / frequency
-        )
+        self._remove_states = self.world.add_callback(self._state_tick, 1.0 / frequency)
+
+    def _state_tick(self, world: World) -> None:
+        """The world's robot-state callback (a method, so a snapshot can tell it apart)."""
+        self._publish_states()
 
     def robot_states(self) -> dict[str, Any]:
         """The ``robot_states`` event: per non-static model its pose and ``contacts``, the
@@ -734,6 +745,115 @@ class SimulatorServer:
         if notes:
             result["warnings"] = notes
         return result
+
+    # --- snapshots -----------------------------------------------------------------------------
+    def _create_snapshot(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
+        """Keep the world as it is now (`take_snapshot`) under ``name`` (default
+        ``snapshot_<n>``); with ``sdf``, the reply's ``data`` is the world's SDF at this
+        moment. Once ``max_snapshots`` are kept the oldest is dropped (``dropped``).
+        Subscribed clients get a ``snapshot_created`` event first, in the stream of states:
+        the states before it are those of the snapshot's past."""
+        name = fields.name(message, "name")
+        with_sdf = fields.flag(message, "sdf", False)
+        if name is None:
+            name = self._new_snapshot_name()
+        elif name in self.snapshots:
+            raise RevolveError(
+                f"a snapshot named '{name}' is already kept; give another name, or delete "
+                "it first (delete_snapshot)"
+            )
+        snapshot = take_snapshot(
+            self.world,
+            name,
+            states=self._state_tick,
+            state_frequency=self.state_frequency,
+            death_times=self.death_times,
+        )
+        dropped = []
+        while len(self.snapshots) >= self.limits.max_snapshots:
+            oldest = next(iter(self.snapshots))
+            del self.snapshots[oldest]
+            dropped.append(oldest)
+        self.snapshots[name] = snapshot
+        self.log(
+            f"Snapshot `{name}` taken at t={snapshot.time:.3f} s "
+            f"({len(snapshot.models)} models, {len(self.snapshots)} kept)."
+        )
+        self._broadcast({"event": "snapshot_created", "snapshot": name, "time": snapshot.time})
+        result: dict[str, Any] = {
+            "snapshot": name,
+            "time": snapshot.time,
+            "models": list(snapshot.models),
+            "dropped": dropped,
+        }
+        if with_sdf:
+            result["data"] = write(self.world.to_sdf())
+        return result
+
+    def _new_snapshot_name(self) -> str:
+        while True:
+            self._snapshot_count += 1
+            name = f"snapshot_{self._snapshot_count}"
+            if name not in self.snapshots:
+                return name
+
+    def _kept_snapshot(self, message: dict[str, Any]) -> Snapshot:
+        """The snapshot that ``data`` names, or a one-line refusal naming those kept."""
+        name = fields.text(message, "data", "the name of a snapshot")
+        snapshot = self.snapshots.get(name)
+        if snapshot is None:
+            kept = list(self.snapshots)
+            shown = ", ".join(kept[-10:]) if kept else "none"
+            if len(kept) > 10:
+                shown = f"{len(kept) - 10} older ones and {shown}"
+            raise RevolveError(
+                f"no snapshot named {name[:60]!r} (kept: {shown}; this simulator keeps the "
+                f"last {self.limits.max_snapshots}, in memory, until it stops)"
+            )
+        return snapshot
+
+    def _restore_snapshot(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
+        """Bring the world back to snapshot ``data``: its models (those deleted since come
+        back, those inserted since are gone), their state, the controllers' brains, the
+        life timeouts and the state stream's frequency and phase; whether the world is paused
+        stays as it is. The snapshot stays kept (it can be restored again). Subscribed
+        clients get a ``snapshot_restored`` event first, in the stream of states: the states
+        after it are those of the restored world."""
+        snapshot = self._kept_snapshot(message)
+        world, remove_states = restore_snapshot(snapshot, states=self._state_tick)
+        old = self.world
+        world.paused = old.paused
+        if self._remove_states is not None:
+            self._remove_states()
+        self.world, self._remove_states = world, remove_states
+        self.state_frequency = snapshot.state_frequency
+        self.death_times = dict(snapshot.death_times)
+        self._anchor = None  # the real-time pacing starts over from the restored clock
+        old.close()
+        self.log(
+            f"Snapshot `{snapshot.name}` restored, world back at t={world.time:.3f} s with "
+            f"{len(world.model_names())} models."
+        )
+        self._broadcast(
+            {
+                "event": "snapshot_restored",
+                "snapshot": snapshot.name,
+                "time": world.time,
+                "models": world.model_names(),
+            }
+        )
+        return {
+            "snapshot": snapshot.name,
+            "time": world.time,
+            "models": world.model_names(),
+            "frequency": self.state_frequency,
+        }
+
+    def _delete_snapshot(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:
+        """Forget snapshot ``data`` (its memory is freed)."""
+        snapshot = self._kept_snapshot(message)
+        del self.snapshots[snapshot.name]
+        return {"snapshot": snapshot.name, "time": self.world.time, "kept": list(self.snapshots)}
 
 
 async def _read_into(reader: asyncio.StreamReader, length: int) -> bytearray:
