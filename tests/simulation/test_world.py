@@ -326,3 +326,23 @@ def test_models_inserted_into_a_fork_are_not_in_the_original() -> None:
 def test_fork_of_an_unknown_model_plugin_is_an_error() -> None:
     with pytest.raises(SimulationError, match="fork: no model named 'nobody'"):
         World().fork(plugins={"nobody": []})
+
+
+def test_callbacks_run_on_their_step_however_the_steps_are_chunked() -> None:
+    """The clock's rounding drifts over a long run; a callback must still run at the step it
+    is due (not one late), and another callback (another chunking) must not move it."""
+    dt = 0.005
+
+    def ticks(*, extra: bool) -> list[int]:
+        world = World(timestep=dt)
+        steps: list[int] = []
+        world.add_callback(lambda w: steps.append(round(w.time / dt)), 0.125)
+        if extra:
+            world.add_callback(lambda w: None, 0.07)
+        for _ in range(600):  # 120 s: the drift passes 1e-9 of a step after about 85 s
+            world.run_for(0.2)
+        return steps
+
+    alone = ticks(extra=False)
+    assert alone == [25 * (k + 1) for k in range(960)]
+    assert ticks(extra=True) == alone

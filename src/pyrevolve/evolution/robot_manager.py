@@ -137,8 +137,12 @@ class RobotManager:
         self._ds: deque[float] = deque(maxlen=n)
         self._dt: deque[float] = deque(maxlen=n)
         self._positions: deque[Vector3] = deque(maxlen=n)
-        self._orientations: deque[np.ndarray] = deque(maxlen=n)
-        self._orientation_vecs: deque[Vector3] = deque(maxlen=n)
+        # the samples' rotations; their [roll, pitch, yaw] and +x directions are worked out
+        # when first read (most runs never read them), in order, as if appended with each
+        self._rotations: deque[Quaternion] = deque(maxlen=n)
+        self._rpy: deque[np.ndarray] = deque(maxlen=n)
+        self._vecs: deque[Any] = deque(maxlen=n)
+        self._unread_rpy = self._unread_vecs = 0
         self._contacts: deque[int] = deque(maxlen=n)
         self._seconds: deque[int] = deque(maxlen=n)
         self._times: deque[float] = deque(maxlen=n)
@@ -232,12 +236,31 @@ class RobotManager:
         self._ds.append(ds)
         self._dt.append(dt)
         self._positions.append(position)
-        self._orientations.append(np.array(rotation.get_rpy()))
-        self._orientation_vecs.append(rotation.normalized().rotate(_X_AXIS))
+        self._rotations.append(rotation)
+        self._unread_rpy = min(self._unread_rpy + 1, self.speed_window)
+        self._unread_vecs = min(self._unread_vecs + 1, self.speed_window)
         self._times.append(time)
         self._seconds.append(math.floor(time + TIME_EPS))
         if contacts is not None:
             self._contacts.append(int(contacts))
+
+    @property
+    def _orientations(self) -> deque[np.ndarray]:
+        """Each sample's ``[roll, pitch, yaw]`` (numpy)."""
+        if self._unread_rpy:
+            for rotation in list(self._rotations)[-self._unread_rpy :]:
+                self._rpy.append(np.array(rotation.get_rpy()))
+            self._unread_rpy = 0
+        return self._rpy
+
+    @property
+    def _orientation_vecs(self) -> deque[Any]:
+        """Each sample's world direction of the robot's local +x axis (a unit Vector3)."""
+        if self._unread_vecs:
+            for rotation in list(self._rotations)[-self._unread_vecs :]:
+                self._vecs.append(rotation.normalized().rotate(_X_AXIS))
+            self._unread_vecs = 0
+        return self._vecs
 
     def _step(self, time: float, position: Vector3) -> tuple[float, float] | None:
         """The exact window's step to ``position`` (None during the warm-up); updates the sums."""

@@ -2,8 +2,9 @@
 
 Tables: ``experiment`` (name, seed, configuration, status), ``individual`` (genotype,
 phenotype YAML, parents, fitness, status, behavioural and morphological measures, timing),
-``generation`` (the survivors of each generation and their fitness statistics) and ``software``
-(the versions each session of the run used: the start and every resume). SQLite by
+``generation`` (the survivors of each generation and their fitness statistics), ``software``
+(the versions each session of the run used: the start and every resume) and, for an online
+run, ``online_life``, ``online_sample`` and ``online_summary`` (`pyrevolve.online.store`). SQLite by
 default; any SQLAlchemy URL works (``postgresql+psycopg://...``). Each write is one transaction,
 so a process killed at any moment leaves either the whole row or none of it.
 """
@@ -34,7 +35,14 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
 from ..errors import RevolveError
 from ..software import SoftwareSession
 
-__all__ = ["ExperimentStore", "SoftwareSession", "StoredIndividual"]
+__all__ = [
+    "ExperimentStore",
+    "LifeRow",
+    "SampleRow",
+    "SoftwareSession",
+    "StoredIndividual",
+    "SummaryRow",
+]
 
 
 class _Base(DeclarativeBase):
@@ -93,6 +101,52 @@ class SoftwareRow(_Base):
     started: Mapped[float] = mapped_column(Float)
     from_generation: Mapped[int] = mapped_column(Integer)
     versions: Mapped[dict[str, str]] = mapped_column(JSON)
+
+
+# an online run (`pyrevolve.online.store` writes them; empty for an offline run)
+
+
+class LifeRow(_Base):
+    __tablename__ = "online_life"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    run: Mapped[int] = mapped_column(Integer)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    robot_id: Mapped[int] = mapped_column(Integer)
+    birth: Mapped[int] = mapped_column(Integer)
+    birth_time: Mapped[float] = mapped_column(Float)
+    death_time: Mapped[float | None] = mapped_column(Float, nullable=True)
+    cause: Mapped[str | None] = mapped_column(String(20), nullable=True)
+    parents: Mapped[list[int]] = mapped_column(JSON)
+
+
+class SampleRow(_Base):
+    __tablename__ = "online_sample"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    run: Mapped[int] = mapped_column(Integer)
+    time: Mapped[float] = mapped_column(Float)
+    births: Mapped[int] = mapped_column(Integer)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    age: Mapped[float] = mapped_column(Float)
+    fitness: Mapped[float] = mapped_column(Float)
+    displacement: Mapped[float] = mapped_column(Float)
+    vel: Mapped[float] = mapped_column(Float)
+    dvel: Mapped[float] = mapped_column(Float)
+    x: Mapped[float] = mapped_column(Float)  # its core's last sampled position
+    y: Mapped[float] = mapped_column(Float)
+
+
+class SummaryRow(_Base):
+    __tablename__ = "online_summary"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    run: Mapped[int] = mapped_column(Integer)
+    time: Mapped[float] = mapped_column(Float)
+    robots: Mapped[int] = mapped_column(Integer)
+    parts: Mapped[int] = mapped_column(Integer)
+    births: Mapped[int] = mapped_column(Integer)
+    deaths: Mapped[int] = mapped_column(Integer)
 
 
 @dataclass(frozen=True)
@@ -316,7 +370,14 @@ class ExperimentStore:
     def delete(self) -> None:
         """Remove this experiment and everything stored for it (one transaction), then close."""
         with Session(self.engine) as session:
-            for table in (IndividualRow, GenerationRow, SoftwareRow):
+            for table in (
+                IndividualRow,
+                GenerationRow,
+                SoftwareRow,
+                LifeRow,
+                SampleRow,
+                SummaryRow,
+            ):
                 session.execute(delete(table).where(table.experiment_id == self.experiment_id))
             session.execute(delete(ExperimentRow).where(ExperimentRow.id == self.experiment_id))
             session.commit()

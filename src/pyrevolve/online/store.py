@@ -21,11 +21,17 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from sqlalchemy import JSON, Float, ForeignKey, Integer, String, delete, select, update
-from sqlalchemy.orm import Mapped, Session, mapped_column
+from sqlalchemy import delete, select, update
+from sqlalchemy.orm import Session
 
 from ..evolution import measures
-from ..experiment.storage import ExperimentStore, IndividualRow, _Base
+from ..experiment.storage import (
+    ExperimentStore,
+    IndividualRow,
+    LifeRow,
+    SampleRow,
+    SummaryRow,
+)
 
 if TYPE_CHECKING:
     from collections.abc import Callable
@@ -51,56 +57,12 @@ def database_id(run: int, robot_id: int) -> int:
     return run * ID_STRIDE + robot_id
 
 
-class LifeRow(_Base):
-    __tablename__ = "online_life"
-    id: Mapped[int] = mapped_column(Integer, primary_key=True)
-    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
-    run: Mapped[int] = mapped_column(Integer)
-    individual_id: Mapped[int] = mapped_column(Integer)
-    robot_id: Mapped[int] = mapped_column(Integer)
-    birth: Mapped[int] = mapped_column(Integer)
-    birth_time: Mapped[float] = mapped_column(Float)
-    death_time: Mapped[float | None] = mapped_column(Float, nullable=True)
-    cause: Mapped[str | None] = mapped_column(String(20), nullable=True)
-    parents: Mapped[list[int]] = mapped_column(JSON)
-
-
-class SampleRow(_Base):
-    __tablename__ = "online_sample"
-    id: Mapped[int] = mapped_column(Integer, primary_key=True)
-    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
-    run: Mapped[int] = mapped_column(Integer)
-    time: Mapped[float] = mapped_column(Float)
-    births: Mapped[int] = mapped_column(Integer)
-    individual_id: Mapped[int] = mapped_column(Integer)
-    age: Mapped[float] = mapped_column(Float)
-    fitness: Mapped[float] = mapped_column(Float)
-    displacement: Mapped[float] = mapped_column(Float)
-    vel: Mapped[float] = mapped_column(Float)
-    dvel: Mapped[float] = mapped_column(Float)
-    x: Mapped[float] = mapped_column(Float)  # its core's last sampled position
-    y: Mapped[float] = mapped_column(Float)
-
-
-class SummaryRow(_Base):
-    __tablename__ = "online_summary"
-    id: Mapped[int] = mapped_column(Integer, primary_key=True)
-    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
-    run: Mapped[int] = mapped_column(Integer)
-    time: Mapped[float] = mapped_column(Float)
-    robots: Mapped[int] = mapped_column(Integer)
-    parts: Mapped[int] = mapped_column(Integer)
-    births: Mapped[int] = mapped_column(Integer)
-    deaths: Mapped[int] = mapped_column(Integer)
-
-
 class OnlineRecorder:
     """Writes one arena's events into the experiment database (each event one transaction).
 
     ``guard`` wraps every write (the run's `Interrupts.deferred`: Ctrl-C never cuts one)."""
 
     def __init__(self, store: ExperimentStore, run: int, guard: Callable[[], Any]):
-        _Base.metadata.create_all(store.engine)
         self.store = store
         self.run = run
         self.guard = guard

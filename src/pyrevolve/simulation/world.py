@@ -543,9 +543,12 @@ class World(ClosesOnExit):
     def _steps_to_next_callback(self) -> int:
         if not self._callbacks:
             return 1 << 30
+        # the steps until the nearest callback is due by `_run_due_callbacks`' test (within
+        # half a step): the clock's rounding drift then never delays a callback by a step,
+        # so when callbacks run does not depend on how the steps are chunked
         dt = self.model.opt.timestep
         nearest = min(c.next_time for c in self._callbacks)
-        return max(1, math.ceil((nearest - self.data.time) / dt - 1e-9))
+        return max(1, math.ceil((nearest - self.data.time) / dt - 0.5))
 
     def _run_due_callbacks(self) -> None:
         now = self.data.time + 0.5 * self.model.opt.timestep
