@@ -320,3 +320,13 @@ def test_a_lost_worker_resumes_its_run_from_the_snapshot(tmp_path: Path, referen
         assert float((tmp_path / f"resumed_{r}").read_text()) == crashed  # not from the start
     assert records(tmp_path) == records(reference)
     assert database(tmp_path) == database(reference)
+
+
+def test_repetitions_on_a_dask_cluster_give_the_same_experiment(
+    tmp_path: Path, reference: Path
+) -> None:
+    data = online_experiment(tmp_path)
+    data["evaluator"] = {"type": "dask", "workers": 2}
+    run_in_process(data)
+    assert records(tmp_path) == records(reference)
+    assert database(tmp_path) == database(reference)

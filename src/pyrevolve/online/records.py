@@ -11,8 +11,10 @@ run wrote after its last snapshot are written again, once, by the resumed run.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import os
+from collections.abc import Iterator
 from pathlib import Path
 from typing import IO, Any
 
@@ -41,6 +43,34 @@ MEET_HEADERS: dict[str, list[str]] = {
 RECORDS = tuple(f"{name}.csv" for name in HEADERS)
 
 
+@contextlib.contextmanager
+def _naming(path: Path) -> Iterator[None]:
+    """An OSError without a file name (a buffered write on a full disk) gets ``path``'s."""
+    try:
+        yield
+    except OSError as exc:
+        if exc.filename is None:
+            raise OSError(exc.errno, exc.strerror or str(exc), str(path)) from None
+        raise
+
+
+class _Named:
+    """A record file's ``write`` whose errors name the file."""
+
+    __slots__ = ("handle", "path")
+
+    def __init__(self, handle: IO[str], path: Path):
+        self.handle, self.path = handle, path
+
+    def write(self, text: str) -> int:
+        try:
+            return self.handle.write(text)
+        except OSError as exc:
+            if exc.filename is None:
+                raise OSError(exc.errno, exc.strerror or str(exc), str(self.path)) from None
+            raise
+
+
 class CsvRecords:
     """The record files of one arena in ``folder``; ``writer(name).writerow(...)``."""
 
@@ -67,7 +97,7 @@ class CsvRecords:
                 handle.truncate(sizes[name])
                 handle.seek(0, os.SEEK_END)
             self._files[name] = handle
-            self._writers[name] = csv.writer(handle)
+            self._writers[name] = csv.writer(_Named(handle, path))
 
     def writer(self, name: str) -> Any:
         return self._writers[name]
@@ -76,19 +106,24 @@ class CsvRecords:
         """Flush every file to the disk; returns their lengths (what a snapshot keeps)."""
         sizes = {}
         for name, handle in self._files.items():
-            handle.flush()
-            os.fsync(handle.fileno())
+            with _naming(self.folder / f"{name}.csv"):
+                handle.flush()
+                os.fsync(handle.fileno())
             sizes[name] = handle.tell()
         return sizes
 
     def flush(self) -> None:
-        for handle in self._files.values():
-            handle.flush()
+        for name, handle in self._files.items():
+            with _naming(self.folder / f"{name}.csv"):
+                handle.flush()
 
     def close(self) -> None:
-        for handle in self._files.values():
-            handle.close()
-        self._files = {}
+        """Close every file; one that cannot be flushed (a full disk) is closed all the same
+        (what it lost is after the last snapshot, which a resumed run writes again)."""
+        files, self._files = self._files, {}
+        for handle in files.values():
+            with contextlib.suppress(OSError):
+                handle.close()
 
     @staticmethod
     def present(folder: Path) -> list[str]:
