@@ -7,7 +7,7 @@ Runs, one after another, with the project's own runners:
 * **online**: `experiments/online_demo.yaml` (scheme C of tol-revolve: robots born into one
   world, scored while they live, culled), stopped at N births;
 * **the offline baselines** of `experiments/online_baselines/` ((15+15), (15,15), (15+1) and
-  the random baseline), each robot evaluated alone for 12 s as tol-revolve's
+  the random baseline, random search), each robot evaluated alone for 12 s as tol-revolve's
   ``offline_evolve.py`` did, with as many generations as fit in N births.
 
 Then it draws fitness against births for all of them into ``DIR/fitness_births.png``
@@ -44,13 +44,14 @@ import yaml
 HERE = Path(__file__).resolve().parent
 ONLINE_FILE = HERE / "online_demo.yaml"
 BASELINES = HERE / "online_baselines"
-OFFLINE = ("plus_15_15", "comma_15_15", "plus_15_1", "random")  # the baseline files, in order
+OFFLINE = ("plus_15_15", "comma_15_15", "plus_15_1", "random", "random_search")  # in order
 LABELS = {
     "online": "online (scheme C)",
     "plus_15_15": "(15+15)",
     "comma_15_15": "(15,15)",
     "plus_15_1": "(15+1)",
     "random": "random parents & survivors",
+    "random_search": "random search",
 }
 LAST = 15  # the table's "mean of the last births" window: one population's worth
 

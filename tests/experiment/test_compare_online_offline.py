@@ -39,7 +39,10 @@ def test_a_tiny_comparison_plots_and_tabulates_every_method(tmp_path: Path) -> N
     png = tmp_path / "fitness_births.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
     table = result.stdout.split("method", 1)[1]
-    labels = ["online (scheme C)", "(15+15)", "(15,15)", "(15+1)", "random parents & survivors"]
+    labels = [
+        "online (scheme C)", "(15+15)", "(15,15)", "(15+1)", "random parents & survivors",
+        "random search",
+    ]  # fmt: skip
     rows = {}
     for line in table.splitlines():
         for label in labels:
@@ -50,10 +53,12 @@ def test_a_tiny_comparison_plots_and_tabulates_every_method(tmp_path: Path) -> N
     births = {label: int(row[0]) for label, row in rows.items()}
     assert births == {
         "online (scheme C)": 20, "(15+15)": 15, "(15,15)": 15, "(15+1)": 20,
-        "random parents & survivors": 15,
+        "random parents & survivors": 15, "random search": 15,
     }  # fmt: skip
     summary = {s["method"]: s for s in json.loads((tmp_path / "summary.json").read_text())}
-    assert set(summary) == {"online", "plus_15_15", "comma_15_15", "plus_15_1", "random"}
+    assert set(summary) == {
+        "online", "plus_15_15", "comma_15_15", "plus_15_1", "random", "random_search",
+    }  # fmt: skip
     for s in summary.values():
         assert 0 <= s["mean_last_15"] <= s["final_best"] <= 1.0 and s["wall_seconds"] > 0
     assert "[online]" in result.stdout and "[plus_15_1]" in result.stdout  # progress lines
@@ -61,5 +66,5 @@ def test_a_tiny_comparison_plots_and_tabulates_every_method(tmp_path: Path) -> N
     # run again: every finished experiment is reused, only the plot and table are made anew
     again = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert again.returncode == 0, again.stderr
-    assert again.stdout.count("has already finished") == 5
+    assert again.stdout.count("has already finished") == 6
     assert again.stdout.split("method", 1)[1].split("plot:")[0] == table.split("plot:")[0]

@@ -1,5 +1,5 @@
 """The offline baselines of the thesis (experiments/online_baselines/) and the population
-options they need: ``parent_selection`` and ``management: random``."""
+options they need: ``parent_selection``, ``management: random`` and ``random_offspring``."""
 
 from __future__ import annotations
 
@@ -24,6 +24,7 @@ EXPECTED = {
     "comma_15_15": (15, 200, "generational", "tournament_without_replacement"),
     "plus_15_1": (1, 2986, "steady_state", "tournament_without_replacement"),
     "random": (15, 200, "random", "random"),
+    "random_search": (15, 200, "steady_state", "tournament_without_replacement"),
 }
 
 
@@ -169,3 +170,19 @@ def test_the_runner_chooses_parents_and_survivors_by_the_options(tmp_path: Path)
         everyone = sorted(pool | children, key=lambda i: -individuals[i].fitness)
         survivors_not_the_best |= set(now.members) != set(everyone[:6])
     assert worst_was_a_parent and survivors_not_the_best
+
+
+def test_random_search_evaluates_new_random_robots_and_keeps_the_best(tmp_path: Path) -> None:
+    """tol-revolve's --disable-evolution: every generation's offspring are new random robots
+    (no parents, each as generation 0's would be made), and the best of all survive."""
+    individuals, generations = evolve(tmp_path, "search", random_offspring=True)
+    assert len(individuals) == 6 * 5
+    assert all(not i.parents for i in individuals.values())
+    ids = sorted(individuals)
+    assert len({individuals[i].genotype for i in ids}) == len(ids)  # all different robots
+    for before, now in itertools.pairwise(generations):
+        children = {i.id for i in individuals.values() if i.generation == now.number}
+        everyone = sorted(set(before.members) | children, key=lambda i: -individuals[i].fitness)
+        assert set(now.members) == set(everyone[:6])
+    unchanged = parse_experiment({"simulation": {"world": WORLD}}).to_dict()
+    assert "random_offspring" not in unchanged["population"]  # older runs still resume

@@ -49,6 +49,10 @@ class PopulationSection:
     others); ``random`` (parents drawn uniformly, fitness unused: tol-revolve's
     ``--disable-selection``). With ``crossover_probability: 0`` each child has one parent,
     chosen by the same rule's single tournament (or draw).
+
+    ``random_offspring: true`` makes each generation's offspring new random robots instead of
+    children (tol-revolve's ``--disable-evolution``: random search), the survivors still
+    chosen by ``management``.
     """
 
     size: int = 10
@@ -57,6 +61,7 @@ class PopulationSection:
     tournament_size: int = 2
     management: str = "steady_state"
     parent_selection: str = "tournament"
+    random_offspring: bool = False
     crossover_probability: float = 0.8
     mutation_probability: float = 0.8  # plasticoding (direct_tree has per-operator chances)
 
@@ -121,6 +126,8 @@ class ExperimentConfig:
             data["online"] = plain(self.online.to_dict())
         if data["population"]["parent_selection"] == "tournament":  # as runs stored before it
             del data["population"]["parent_selection"]
+        if not data["population"]["random_offspring"]:  # as runs stored before it existed
+            del data["population"]["random_offspring"]
         return data
 
 

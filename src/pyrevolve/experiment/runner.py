@@ -268,6 +268,7 @@ class ExperimentRun:
             experiment_name=c.name,
             offspring_size=c.offspring_size,
             seed=c.seed,
+            random_offspring=c.population.random_offspring,
         )
 
     def run(self) -> bool:

@@ -230,7 +230,12 @@ class Population:
                 f"{len(recovered)} recovered offspring, but offspring_size is {conf.offspring_size}"
             )
         pool = canonical_order(self.individuals)
-        new = [self._offspring(pool, self._take_id()) for _ in range(missing)]
+        if conf.random_offspring:  # random search: new robots, no parents
+            new = [
+                self._new_individual(self._new_genotype(self._take_id())) for _ in range(missing)
+            ]
+        else:
+            new = [self._offspring(pool, self._take_id()) for _ in range(missing)]
         await self.evaluate(new, gen_num)
         offspring = canonical_order(recovered + new)
         survivors = call_with_rng(

@@ -41,7 +41,9 @@ class PopulationConfig:
     equal. An evaluation lasts ``grace_time + evaluation_time`` seconds. ``seed`` drives every
     draw of the population; give the genotype config the same seed. ``measure_individuals``
     (later Revolve; ``--measure-individuals``) False skips the morphological measures of new
-    individuals.
+    individuals. ``random_offspring`` makes each generation's offspring new random genotypes
+    instead of children (the thesis's random search baseline); survivors are still chosen by
+    ``population_management``.
     """
 
     population_size: int
@@ -65,6 +67,7 @@ class PopulationConfig:
     objective_functions: Sequence[Callable[..., Any]] | None = None
     seed: int = 0
     measure_individuals: bool = True
+    random_offspring: bool = False  # tol-revolve's --disable-evolution: random search
 
     def __post_init__(self) -> None:
         self.population_size = _count("population_size", self.population_size)
