@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from pyrevolve.evolution import RobotManager, fitness, measures
-from pyrevolve.SDF.math import Pose, Vector3
+from pyrevolve.SDF.math import Pose, Quaternion, Vector3
 
 
 def test_defaults_without_conf(robot):
@@ -299,3 +299,25 @@ def test_the_exact_window_differs_from_revolves_once_full(robot) -> None:
     assert abs(measures.velocity(manager) - speed) > 1e-4  # Revolve's sums drifted away
     with pytest.raises(ValueError, match="window must be one of exact, revolve_2016"):
         RobotManager(conf, robot, Vector3(), 0.0, window="revolve")
+
+
+def test_a_manager_pickled_with_its_orientations_worked_out_loads_and_goes_on(make_rm):
+    """Snapshots written before orientations were worked out on demand still load."""
+    import pickle
+    from collections import deque
+
+    rm = make_rm()
+    rm.update(0.0, Pose(Vector3(0, 0, 0), Quaternion.from_rpy(0.1, 0.2, 0.3)))
+    rm.update(0.2, Pose(Vector3(0.1, 0, 0), Quaternion.from_rpy(0.1, 0.2, 0.4)))
+    expected = [list(o) for o in rm._orientations] + [[0.0, 0.0, 0.5]]
+    state = dict(rm.__dict__)
+    state["_orientations"] = deque(rm._orientations, maxlen=rm.speed_window)
+    state["_orientation_vecs"] = deque(rm._orientation_vecs, maxlen=rm.speed_window)
+    for key in ("_rotations", "_rpy", "_vecs", "_unread_rpy", "_unread_vecs"):
+        del state[key]
+    old = type(rm).__new__(type(rm))
+    old.__dict__.update(state)
+    loaded = pickle.loads(pickle.dumps(old))
+    loaded.update(0.4, Pose(Vector3(0.2, 0, 0), Quaternion.from_rpy(0.0, 0.0, 0.5)))
+    np.testing.assert_allclose(np.array(list(loaded._orientations)), np.array(expected))
+    assert len(loaded._orientation_vecs) == len(expected)

@@ -2,8 +2,11 @@
 
 The page shows fitness over generations, the distributions of the morphological measures, a
 sortable table of every individual with its body, each individual's ancestry, and replays any
-individual in MuJoCo's web viewer, updating while ``revolve evolve`` runs. The database is only
-read (`pyrevolve.experiment.reader`), so the experiment never waits on the dashboard.
+individual in MuJoCo's web viewer, updating while ``revolve evolve`` runs. An online run's page
+(`pyrevolve.dashboard.online`) shows its population, births and deaths over time, fitness
+against births and a map of each arena at any logged moment, and replays an arena in 3D from
+any moment after its first kept snapshot. The database is only read
+(`pyrevolve.experiment.reader`), so the experiment never waits on the dashboard.
 """
 
 from __future__ import annotations
@@ -66,7 +69,9 @@ def serve_dashboard(
     with tempfile.TemporaryDirectory(prefix="revolve-dashboard-") as scratch:
         replays = ReplayManager(Path(output_dir), database, Path(scratch), name=reader.name)
         app = make_app(
-            DashboardData(reader, Path(scratch)), replays, loopback_only=is_loopback(host)
+            DashboardData(reader, Path(scratch), Path(output_dir)),
+            replays,
+            loopback_only=is_loopback(host),
         )
 
         async def main() -> None:

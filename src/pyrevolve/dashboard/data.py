@@ -2,7 +2,8 @@
 
 Everything comes through `pyrevolve.experiment.reader.ExperimentReader` (read-only, one short
 transaction per read), and is recomputed only when the reader's ``version()`` changes, so
-polling browsers cost the running experiment one tiny query each.
+polling browsers cost the running experiment one tiny query each. An online run's views are
+`pyrevolve.dashboard.online.OnlineData`'s (``DashboardData.online``).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from typing import Any
 from ..experiment.plots import MEASURE_LABELS, fitness_figure, measures_figure, svg_bytes
 from ..experiment.reader import ExperimentReader
 from ..experiment.storage import StoredIndividual
+from .online import OnlineData
 
 __all__ = ["DEFAULT_MEASURES", "DashboardData"]
 
@@ -46,8 +48,12 @@ class _Snapshot:
 class DashboardData:
     """The dashboard's view of one experiment (thread-safe: the server reads from a pool)."""
 
-    def __init__(self, reader: ExperimentReader, scratch: Path) -> None:
+    def __init__(
+        self, reader: ExperimentReader, scratch: Path, output_dir: Path | None = None
+    ) -> None:
+        """``output_dir``: the experiment's folder (an online run's snapshots are there)."""
         self.reader = reader
+        self.online: OnlineData | None = OnlineData(reader, output_dir) if reader.online else None
         self._scratch = Path(scratch)  # where pictures are drawn before they are read back
         self._lock = threading.Lock()
         self._snapshot: _Snapshot | None = None
@@ -123,13 +129,28 @@ class DashboardData:
 
     # --- what the pages ask for ------------------------------------------------------------
     def summary(self) -> dict[str, Any]:
+        if self.online is not None:
+            return self.online.summary()
         return self.snapshot().summary
 
-    def rows(self) -> list[dict[str, Any]]:
-        return self.snapshot().rows
+    def rows(self, limit: int | None = None) -> list[dict[str, Any]]:
+        """The table's rows: every individual, or the ``limit`` best (an online run: and
+        every living robot; by default its `online.TABLE_ROWS` best)."""
+        if self.online is not None:
+            return self.online.rows(limit) if limit is not None else self.online.rows()
+        rows = self.snapshot().rows
+        if limit is None:
+            return rows
+        scored = sorted(
+            (r for r in rows if r["fitness"] is not None), key=lambda r: (-r["fitness"], r["id"])
+        )
+        return sorted(scored[:limit], key=lambda r: r["id"])
 
     def individual(self, individual_id: int) -> dict[str, Any] | None:
-        """One individual with its measures, robot YAML and ancestry (back to generation 0)."""
+        """One individual with its measures, robot YAML and ancestry (back to generation 0;
+        an online robot's back to the first robots, with its life)."""
+        if self.online is not None:
+            return self._online_individual(self.online, individual_id)
         snapshot = self.snapshot()
         individual = snapshot.individuals.get(individual_id)
         if individual is None:
@@ -152,6 +173,38 @@ class DashboardData:
             "ancestry": [
                 self._row(a) for a in sorted(ancestry.values(), key=lambda a: (-a.generation, a.id))
             ],
+        }
+
+    def _online_individual(self, online: OnlineData, individual_id: int) -> dict[str, Any] | None:
+        individual = self.reader.individual(individual_id)
+        if individual is None:
+            return None
+        ancestry = self.reader.ancestry(individual_id)
+        life = online.life(individual_id)
+        return {
+            **self._row(individual),
+            "message": individual.message,
+            "morphology": individual.morphology,
+            "behaviour": {
+                k: _number(v) if isinstance(v, int | float) else v
+                for k, v in individual.behaviour.items()
+            },
+            "phenotype": individual.phenotype,
+            "survived": [],
+            "children": online.children(individual_id),
+            "ancestry": [
+                self._row(a) for a in sorted(ancestry.values(), key=lambda a: (-a.generation, a.id))
+            ],
+            "life": None
+            if life is None
+            else {
+                "run": life.run,
+                "robot": life.robot_id,
+                "birth": life.birth,
+                "born": life.birth_time,
+                "died": life.death_time,
+                "cause": life.cause,
+            },
         }
 
     def fitness_svg(self) -> bytes:
@@ -196,7 +249,7 @@ class DashboardData:
             if key in self._pictures:
                 self._pictures.move_to_end(key)
                 return self._pictures[key]
-        individual = self.snapshot().individuals.get(individual_id)
+        individual = None if self.online else self.snapshot().individuals.get(individual_id)
         if individual is None:
             individual = self.reader.individual(individual_id)
         if individual is None:

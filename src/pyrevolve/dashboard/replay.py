@@ -1,4 +1,5 @@
-"""Replays for the dashboard: one `revolve replay` process at a time, in MuJoCo's web viewer.
+"""Replays for the dashboard: one process at a time, in MuJoCo's web viewer: `revolve replay`
+for an individual, `pyrevolve.online.viewer` for an online run's arena from a moment of it.
 
 The replay runs in a process of its own (a robot that crashes the simulator takes only its
 replay down, and the dashboard's server never waits on a simulation), bound to 127.0.0.1 on a
@@ -10,6 +11,7 @@ failed), the replay is rendered to an MP4 instead, which needs headless OpenGL.
 from __future__ import annotations
 
 import importlib.util
+import json
 import os
 import subprocess
 import sys
@@ -21,28 +23,50 @@ from typing import Any
 __all__ = ["ReplayManager", "ReplayState"]
 
 _URL_LINE = "web viewer: "
+_ARENA_LINE = "arena: "  # an arena replay's first state (`pyrevolve.online.viewer`)
+ARENA_VIDEO_SECONDS = 20.0  # simulated seconds of an arena replay's video (~1 s each to film)
 _STOP_GRACE = 5.0  # seconds a replay gets to stop before it is killed
 
 
 @dataclass(frozen=True)
 class ReplayState:
     """Where the current replay is: ``idle``, ``starting``, ``viewer`` (live in the web viewer),
-    ``rendering`` (making the MP4), ``video`` (the MP4 is ready) or ``failed``."""
+    ``rendering`` (making the MP4), ``video`` (the MP4 is ready) or ``failed``. An arena
+    replay has a ``run`` (and the ``time`` asked for; None: its latest snapshot) instead of an
+    ``individual``, and ``arena``, the state it started from, once restored."""
 
     individual: int | None = None
     state: str = "idle"
     message: str = ""
     backend: str | None = None  # the replay's web viewer, http://127.0.0.1:PORT
     video: Path | None = None
+    run: int | None = None
+    time: float | None = None
+    arena: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        video = None
+        if self.state == "video":
+            video = (
+                "/replay/arena.mp4" if self.run is not None else f"/replay/{self.individual}.mp4"
+            )
         return {
             "individual": self.individual,
+            "run": self.run,
+            "time": self.time,
+            "arena": self.arena,
             "state": self.state,
             "message": self.message,
             "viewer": "/viewer/" if self.state == "viewer" else None,
-            "video": f"/replay/{self.individual}.mp4" if self.state == "video" else None,
+            "video": video,
         }
+
+    def but(self, state: str, message: str, **changes: Any) -> ReplayState:
+        """This replay in another state (the same subject and first state)."""
+        return ReplayState(
+            self.individual, state, message, run=self.run, time=self.time, arena=self.arena,
+            **changes,
+        )  # fmt: skip
 
 
 def web_viewer_available() -> bool:
@@ -64,12 +88,16 @@ class ReplayManager:
         *,
         name: str | None = None,
         web_viewer: bool | None = None,
+        arena_seconds: float = ARENA_VIDEO_SECONDS,
     ) -> None:
+        """``web_viewer``: whether replays use it (default: where this MuJoCo has it; else
+        they are videos); ``arena_seconds``: the simulated seconds of an arena's video."""
         self._output = Path(output_dir)
         self._name = name  # the experiment, where the database holds several
         self._database = database
         self._scratch = Path(scratch)
         self._web_viewer = web_viewer_available() if web_viewer is None else web_viewer
+        self._arena_seconds = arena_seconds
         self._lock = threading.Lock()
         self._state = ReplayState()
         self._process: subprocess.Popen[str] | None = None
@@ -80,17 +108,18 @@ class ReplayManager:
         with self._lock:
             return self._state
 
-    def _command(self, individual: int, *how: str) -> list[str]:
+    def _command(self, subject: ReplayState, *how: str) -> list[str]:
+        name = ["--name", self._name] if self._name else []
+        if subject.run is None:
+            return [
+                sys.executable, "-m", "pyrevolve.cli", "replay", str(self._output),
+                str(subject.individual), *name, *how,
+            ]  # fmt: skip
+        at = [] if subject.time is None else ["--time", repr(float(subject.time))]
         return [
-            sys.executable,
-            "-m",
-            "pyrevolve.cli",
-            "replay",
-            str(self._output),
-            str(individual),
-            *(["--name", self._name] if self._name else []),
-            *how,
-        ]
+            sys.executable, "-m", "pyrevolve.online.viewer", str(self._output),
+            str(subject.run), *at, *name, *how,
+        ]  # fmt: skip
 
     def _environment(self) -> dict[str, str]:
         env = dict(os.environ)
@@ -101,16 +130,27 @@ class ReplayManager:
 
     def start(self, individual: int) -> ReplayState:
         """Replay ``individual`` (stopping the replay before it)."""
+        return self._start(ReplayState(individual, "starting", "starting the simulation"))
+
+    def start_arena(self, run: int, time: float | None = None) -> ReplayState:
+        """Replay online run ``run``'s arena from simulated ``time`` on (None: from its latest
+        snapshot), births and deaths included (stopping the replay before it)."""
+        where = "its latest snapshot" if time is None else f"t = {time:g} s"
+        return self._start(
+            ReplayState(None, "starting", f"restoring run {run} at {where}", run=run, time=time)
+        )
+
+    def _start(self, subject: ReplayState) -> ReplayState:
         self.stop()
         with self._lock:
             self._generation += 1
             generation = self._generation
-            self._state = ReplayState(individual, "starting", "starting the simulation")
+            self._state = subject
         if self._web_viewer:
             target: Any = self._watch_viewer
         else:
             target = self._render_video
-        threading.Thread(target=target, args=(individual, generation), daemon=True).start()
+        threading.Thread(target=target, args=(subject, generation), daemon=True).start()
         return self.state
 
     def _set(self, generation: int, state: ReplayState) -> bool:
@@ -120,10 +160,12 @@ class ReplayManager:
             self._state = state
             return True
 
-    def _spawn(self, individual: int, generation: int, how: list[str]) -> subprocess.Popen[str]:
+    def _spawn(
+        self, subject: ReplayState, generation: int, how: list[str]
+    ) -> subprocess.Popen[str]:
         log = (self._scratch / f"replay-{generation}.log").open("w")
         process = subprocess.Popen(
-            self._command(individual, *how),
+            self._command(subject, *how),
             stdout=subprocess.PIPE,
             stderr=log,
             stdin=subprocess.DEVNULL,
@@ -146,47 +188,79 @@ class ReplayManager:
         errors = [line for line in lines if line.startswith("error:")]
         return (errors or [line for line in lines if line] or ["it exited"])[-1]
 
-    def _watch_viewer(self, individual: int, generation: int) -> None:
-        process = self._spawn(
-            individual, generation, ["--web", "--host", "127.0.0.1", "--port", "0"]
-        )
+    def _watch_viewer(self, subject: ReplayState, generation: int) -> None:
+        process = self._spawn(subject, generation, ["--web", "--host", "127.0.0.1", "--port", "0"])
         assert process.stdout is not None
         for line in process.stdout:  # read to the end, so the replay never blocks on its pipe
             if line.startswith(_URL_LINE):
                 backend = line[len(_URL_LINE) :].strip().rstrip("/")
-                self._set(generation, ReplayState(individual, "viewer", "live", backend))
+                live = "live"
+                if subject.arena is not None:
+                    live = (
+                        f"run {subject.run} live from t = {subject.arena.get('time', 0):.1f} s on"
+                    )
+                subject = subject.but("viewer", live, backend=backend)
+                self._set(generation, subject)
+            elif line.startswith(_ARENA_LINE):
+                subject = self._restored(subject, line, "starting the web viewer")
+                self._set(generation, subject)
         code = process.wait()
         if generation != self._generation:
             return  # it was stopped (a new replay, or the dashboard closing)
         problem = self._problem(generation)
         if self.state.state == "viewer":
-            self._set(generation, ReplayState(individual, "failed", f"it stopped: {problem}"))
+            self._set(generation, subject.but("failed", f"it stopped: {problem}"))
             return
         if code == 2 and "web viewer" not in problem:
-            self._set(generation, ReplayState(individual, "failed", problem))
+            self._set(generation, subject.but("failed", problem))
             return
-        self._render_video(individual, generation, why=problem)
+        self._render_video(subject, generation, why=problem)
 
-    def _render_video(self, individual: int, generation: int, why: str = "") -> None:
-        video = self._scratch / f"replay-{individual}.mp4"
+    @staticmethod
+    def _restored(subject: ReplayState, line: str, doing: str) -> ReplayState:
+        """The subject with the first state an arena replay printed."""
+        try:
+            arena = json.loads(line[len(_ARENA_LINE) :])
+        except ValueError:
+            return subject
+        message = f"run {subject.run} restored at t = {arena.get('time', 0):.1f} s; {doing}"
+        return ReplayState(
+            None, subject.state, message, run=subject.run, time=subject.time, arena=arena
+        )
+
+    def _render_video(self, subject: ReplayState, generation: int, why: str = "") -> None:
+        if subject.run is None:
+            video = self._scratch / f"replay-{subject.individual}.mp4"
+            how = ["--video", str(video)]
+        else:  # an arena's moment: made afresh each time (a running run's snapshot moves on)
+            video = self._scratch / f"arena-{generation}.mp4"
+            for old in self._scratch.glob("arena-*.mp4"):
+                old.unlink(missing_ok=True)
+            how = ["--video", str(video), "--seconds", repr(float(self._arena_seconds))]
         note = f"the web viewer cannot start here ({why}); " if why else ""
-        if not self._set(
-            generation, ReplayState(individual, "rendering", f"{note}rendering a video")
-        ):
+        if not self._set(generation, subject.but("rendering", f"{note}rendering a video")):
             return
         if not video.is_file():
-            process = self._spawn(individual, generation, ["--video", str(video)])
+            process = self._spawn(subject, generation, how)
             assert process.stdout is not None
-            process.stdout.read()
+            for line in process.stdout:
+                if line.startswith(_ARENA_LINE):
+                    subject = self._restored(subject, line, "rendering a video")
+                    self._set(generation, subject.but("rendering", f"{note}{subject.message}"))
             if process.wait() != 0 or not video.is_file():
-                self._set(generation, ReplayState(individual, "failed", self._problem(generation)))
+                self._set(generation, subject.but("failed", self._problem(generation)))
                 return
-        self._set(generation, ReplayState(individual, "video", f"{note}video", video=video))
+        self._set(generation, subject.but("video", f"{note}video", video=video))
 
     def video(self, individual: int) -> Path | None:
         """The rendered MP4 of ``individual``, if the current replay made it."""
         state = self.state
         return state.video if state.individual == individual and state.video else None
+
+    def arena_video(self) -> Path | None:
+        """The rendered MP4 of the current arena replay, if it made one."""
+        state = self.state
+        return state.video if state.run is not None and state.video else None
 
     def stop(self) -> None:
         """Stop the current replay, if any."""

@@ -3,13 +3,22 @@ proxy to the current replay's web viewer, all on one port.
 
 Routes:
 
-* ``/`` and ``/individual/ID``: the two pages (static HTML + JavaScript, no build step);
-* ``/api/summary``, ``/api/individuals``, ``/api/individual/ID``: JSON;
+* ``/`` and ``/individual/ID``: the pages (static HTML + JavaScript, no build step); ``/`` is
+  the online page (``online.html``) for an experiment with ``online:``;
+* ``/api/summary``, ``/api/individuals[?limit=N]``, ``/api/individual/ID``: JSON;
   ``POST /api/replay/ID`` starts a replay, ``GET /api/replay`` says how it is going;
 * ``/plot/fitness.svg``, ``/plot/measures.svg?m=NAME,...``, ``/body/ID.png``, ``/brain/ID.png``;
+* an online run's: ``/plot/fitness_births.svg``, ``/plot/population.svg``;
+  ``/api/online/map[?run=R][&t=T][&trail=S]``: run R's arena (default 0) at the last log at or
+  before T s (default: the latest), each robot with its trail of the S s before (default 60);
+  ``POST /api/online/replay[?run=R][&t=T]``: the arena in 3D from T on (default: from its
+  latest snapshot); ``/replay/arena.mp4`` where a video replaces it;
 * ``/viewer/...``, ``/model``, ``/ui``, ``/state``: MuJoCo's web viewer of the replay, proxied
   (its page asks for ``/model``, ``/ui`` and ``/state`` at the root); ``/replay/ID.mp4`` where a
   video replaces it. File drops into the viewer (``/drop``) are refused.
+
+A bad parameter is a 400, an unknown run or individual a 404, and a replay from before a run's
+first kept snapshot or after its last log a 409, each with a one-line JSON ``{"error": ...}``.
 
 Database reads and drawing run on a small thread pool, so a slow query or plot never stalls
 the server. Every response carries the cross-origin isolation headers the viewer's WASM needs
@@ -22,6 +31,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import math
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from importlib import resources
@@ -34,6 +44,7 @@ import tornado.websocket
 from ..errors import RevolveError
 from ..simulation.web_viewer import is_loopback
 from .data import DashboardData
+from .online import DEFAULT_TRAIL, MAX_TRAIL, OnlineData
 from .replay import ReplayManager
 
 __all__ = ["make_app"]
@@ -80,6 +91,56 @@ class _Base(tornado.web.RequestHandler):
         self.set_header("Content-Type", "application/json")
         self.finish(json.dumps({"error": self._reason}))
 
+    def whole(self, name: str, low: int, high: int, default: int | None = None) -> int | None:
+        """Query parameter ``name`` as a whole number in ``low``..``high`` (a 400 if it is
+        not one; ``default`` when it is absent)."""
+        text = self.get_argument(name, None)
+        if text is None:
+            return default
+        if (
+            not (text.isascii() and text.isdigit() and len(text) <= 12)
+            or not low <= int(text) <= high
+        ):
+            got = ascii(text[:40])
+            raise tornado.web.HTTPError(
+                400, reason=f"{name} must be a whole number from {low} to {high}, got {got}"
+            )
+        return int(text)
+
+    def seconds(self, name: str, high: float, default: float | None = None) -> float | None:
+        """Query parameter ``name`` as simulated seconds from 0 to ``high`` (a 400 if not)."""
+        text = self.get_argument(name, None)
+        if text is None:
+            return default
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not (math.isfinite(value) and 0 <= value <= high):
+            got = ascii(text[:40])
+            raise tornado.web.HTTPError(
+                400, reason=f"{name} must be a number of seconds from 0 to {high:g}, got {got}"
+            )
+        return value
+
+    def online(self) -> OnlineData:
+        """The online run's views (a 404 for an offline experiment)."""
+        online = self.app.data.online
+        if online is None:
+            raise tornado.web.HTTPError(404, reason="not an online experiment")
+        return online
+
+    def run_number(self, online: OnlineData) -> int:
+        """The ``run`` parameter: a 400 if it is not a number, a 404 if there is no such run."""
+        run = self.whole("run", 0, 10**6, default=0)
+        assert run is not None
+        if run not in online.runs:
+            last = online.runs[-1]
+            raise tornado.web.HTTPError(
+                404, reason=f"no run {run} (the experiment has runs 0 to {last})"
+            )
+        return run
+
 
 class _Context:
     """What the handlers share."""
@@ -100,14 +161,17 @@ class _Page(_Base):
         self.page = page
 
     def get(self, *_: str) -> None:
-        self.set_header("Content-Type", _content_type(self.page))
+        page = self.page
+        if page == "index.html" and self.app.data.online is not None:
+            page = "online.html"
+        self.set_header("Content-Type", _content_type(page))
         self.set_header("Cache-Control", "no-cache")
-        self.finish((_STATIC / self.page).read_bytes())
+        self.finish((_STATIC / page).read_bytes())
 
 
 class _Static(_Base):
     def get(self, name: str) -> None:
-        if name not in ("dashboard.js", "dashboard.css"):
+        if name not in ("dashboard.js", "dashboard.css", "online.js"):
             raise tornado.web.HTTPError(404)
         self.set_header("Content-Type", _content_type(name))
         self.set_header("Cache-Control", "no-cache")
@@ -130,12 +194,21 @@ class _Summary(_Base):
 
 class _Individuals(_Base):
     async def get(self) -> None:
-        self.write_json(await self.off_loop(self.app.data.rows))
+        limit = self.whole("limit", 1, 1_000_000)
+        self.write_json(await self.off_loop(lambda: self.app.data.rows(limit)))
+
+
+def _id(text: str) -> int:
+    """An individual's id from the URL (a 404 past what a database's integers hold)."""
+    if len(text) > 18:
+        raise tornado.web.HTTPError(404, reason=f"no individual {text[:40]}")
+    return int(text)
 
 
 class _Individual(_Base):
     async def get(self, individual_id: str) -> None:
-        found = await self.off_loop(lambda: self.app.data.individual(int(individual_id)))
+        number = _id(individual_id)
+        found = await self.off_loop(lambda: self.app.data.individual(number))
         if found is None:
             raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
         self.write_json(found)
@@ -144,7 +217,11 @@ class _Individual(_Base):
 class _Plot(_Base):
     async def get(self, name: str) -> None:
         data = self.app.data
-        if name == "fitness":
+        if name == "fitness_births":
+            svg = await self.off_loop(self.online().fitness_births_svg, drawing=True)
+        elif name == "population":
+            svg = await self.off_loop(self.online().population_svg, drawing=True)
+        elif name == "fitness":
             svg = await self.off_loop(data.fitness_svg, drawing=True)
         else:
             chosen = [m for m in self.get_argument("m", "").split(",") if m]
@@ -156,9 +233,8 @@ class _Plot(_Base):
 
 class _Picture(_Base):
     async def get(self, kind: str, individual_id: str) -> None:
-        png = await self.off_loop(
-            lambda: self.app.data.picture(kind, int(individual_id)), drawing=True
-        )
+        number = _id(individual_id)
+        png = await self.off_loop(lambda: self.app.data.picture(kind, number), drawing=True)
         if png is None:
             raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
         self.set_header("Content-Type", "image/png")
@@ -173,7 +249,7 @@ class _Replay(_Base):
     async def post(self, individual_id: str) -> None:
         if self.request.headers.get("X-Revolve") != "1":
             raise tornado.web.HTTPError(403, reason="replays are started from the dashboard")
-        number = int(individual_id)
+        number = _id(individual_id)
         found = await self.off_loop(lambda: self.app.data.reader.individual(number))
         if found is None:
             raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
@@ -185,9 +261,62 @@ class _Replay(_Base):
         self.write_json(state.to_dict())
 
 
+class _ArenaMap(_Base):
+    """A run's arena at a logged moment: every living robot's position and trail."""
+
+    async def get(self) -> None:
+        online = self.online()
+        run = self.run_number(online)
+        time = self.seconds("t", 1e9)
+        trail = self.seconds("trail", MAX_TRAIL, default=DEFAULT_TRAIL)
+        assert trail is not None
+        self.write_json(await self.off_loop(lambda: online.map(run, time, trail)))
+
+
+class _ArenaReplay(_Base):
+    """``POST``: a run's arena in 3D from ``t`` on (default: its latest snapshot)."""
+
+    async def post(self) -> None:
+        if self.request.headers.get("X-Revolve") != "1":
+            raise tornado.web.HTTPError(403, reason="replays are started from the dashboard")
+        online = self.online()
+        run = self.run_number(online)
+        time = self.seconds("t", 1e9)
+        kept = await self.off_loop(lambda: online.snapshot_times(run))
+        if not kept:
+            raise tornado.web.HTTPError(
+                409, reason=f"run {run} has kept no snapshot yet (one every "
+                f"{online.settings.snapshot_interval:g} s of simulated time)"
+            )  # fmt: skip
+        if time is not None:
+            if time < kept[0] - 1e-6:
+                raise tornado.web.HTTPError(
+                    409, reason=f"run {run}'s first kept snapshot is at t = {kept[0]:.1f} s: "
+                    "a 3D replay starts from one, so from there on"
+                )  # fmt: skip
+            summary = await self.off_loop(online.summary)
+            last = summary["online"]["runs"][run]["last_log"] or 0.0
+            if time > max(last, kept[-1]) + 1e-6:
+                raise tornado.web.HTTPError(
+                    409, reason=f"t = {time:g} s is after run {run}'s last log "
+                    f"(t = {max(last, kept[-1]):.1f} s)"
+                )  # fmt: skip
+        state = await self.off_loop(lambda: self.app.replays.start_arena(run, time))
+        self.write_json(state.to_dict())
+
+
+class _ArenaVideo(_Base):
+    def get(self) -> None:
+        video = self.app.replays.arena_video()
+        if video is None:
+            raise tornado.web.HTTPError(404, reason="no video of an arena")
+        self.set_header("Content-Type", "video/mp4")
+        self.finish(video.read_bytes())
+
+
 class _Video(_Base):
     def get(self, individual_id: str) -> None:
-        video = self.app.replays.video(int(individual_id))
+        video = self.app.replays.video(_id(individual_id))
         if video is None:
             raise tornado.web.HTTPError(404, reason="no video of that individual")
         self.set_header("Content-Type", "video/mp4")
@@ -282,9 +411,12 @@ def make_app(
             (r"/api/individual/(\d+)", _Individual, args),
             (r"/api/replay", _Replay, args),
             (r"/api/replay/(\d+)", _Replay, args),
-            (r"/plot/(fitness|measures)\.svg", _Plot, args),
+            (r"/plot/(fitness|measures|fitness_births|population)\.svg", _Plot, args),
             (r"/(body|brain)/(\d+)\.png", _Picture, args),
             (r"/replay/(\d+)\.mp4", _Video, args),
+            (r"/replay/arena\.mp4", _ArenaVideo, args),
+            (r"/api/online/map", _ArenaMap, args),
+            (r"/api/online/replay", _ArenaReplay, args),
             (r"/viewer/(.*)", _ViewerHttp, args),
             (r"/model", _ViewerHttp, args),
             (r"/(ui|state)", _ViewerSocket, args),

@@ -244,6 +244,15 @@ class RobotManager:
         if contacts is not None:
             self._contacts.append(int(contacts))
 
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """Unpickle, also a manager pickled when orientations were worked out at once."""
+        if "_rotations" not in state:
+            state["_rpy"] = state.pop("_orientations")
+            state["_vecs"] = state.pop("_orientation_vecs")
+            state["_rotations"] = deque(maxlen=state["_rpy"].maxlen)
+            state["_unread_rpy"] = state["_unread_vecs"] = 0
+        self.__dict__.update(state)
+
     @property
     def _orientations(self) -> deque[np.ndarray]:
         """Each sample's ``[roll, pitch, yaw]`` (numpy)."""

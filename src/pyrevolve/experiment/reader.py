@@ -24,7 +24,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, NamedTuple, TypeVar
 from urllib.parse import quote
 
 from sqlalchemy import Engine, create_engine, event, func, inspect, select
@@ -38,15 +38,28 @@ from .storage import (
     ExperimentRow,
     GenerationRow,
     IndividualRow,
+    LifeRow,
+    SampleRow,
     SoftwareRow,
     StoredIndividual,
+    SummaryRow,
     _generations_of,
     _individual_of,
     _individuals_of,
     _stored,
+    online_log_columns,
 )
 
-__all__ = ["ExperimentReader", "GenerationStats"]
+__all__ = [
+    "ExperimentReader",
+    "GenerationStats",
+    "IndividualSummary",
+    "OnlineLife",
+    "OnlineLog",
+    "OnlineLogs",
+    "OnlineSample",
+    "OnlineSummary",
+]
 
 _T = TypeVar("_T")
 _RETRIES = 20  # immutable reads repeated because a run started during them
@@ -63,6 +76,92 @@ class GenerationStats:
     worst: float | None
     evaluations: int
     seconds: float
+
+
+@dataclass(frozen=True)
+class IndividualSummary:
+    """An individual without its genotype, phenotype and behaviour: a row of a table."""
+
+    id: int
+    generation: int
+    parents: tuple[int, ...]
+    fitness: float | None
+    status: str
+    message: str
+    size: int | None  # its morphology's ``absolute_size``
+    hinges: int | None  # and ``hinge_count``
+    seconds: float
+
+
+class OnlineLife(NamedTuple):
+    """One robot's life in an online run (`pyrevolve.online.store`), with its individual's
+    fitness (the best of its life so far)."""
+
+    run: int
+    individual_id: int
+    robot_id: int
+    birth: int
+    birth_time: float
+    death_time: float | None
+    cause: str | None
+    parents: tuple[int, ...]
+    fitness: float | None
+
+
+class OnlineSample(NamedTuple):
+    """A living robot at one log of an online run: its age, fitness, speeds and position."""
+
+    run: int
+    time: float
+    births: int
+    individual_id: int
+    age: float
+    fitness: float
+    displacement: float
+    vel: float
+    dvel: float
+    x: float
+    y: float
+
+
+class OnlineSummary(NamedTuple):
+    """The population of an online run at one log."""
+
+    run: int
+    time: float
+    robots: int
+    parts: int
+    births: int
+    deaths: int
+
+
+class OnlineLog(NamedTuple):
+    """One log of an online run, aggregated over its sample rows: the births so far, the best
+    and mean fitness of the living robots and how many there were; ``first_id`` and
+    ``last_id`` bound its rows' ids (a run writes a log's rows at once, after its earlier
+    ones, so a stretch of logs is a range of ids)."""
+
+    run: int
+    time: float
+    births: int
+    best: float
+    mean: float
+    robots: int
+    first_id: int
+    last_id: int
+
+
+@dataclass(frozen=True)
+class OnlineLogs:
+    """Every log of an online run (`ExperimentReader.online_logs`), by run and time, and how
+    far the sample rows were read (to read only the new ones next time)."""
+
+    logs: tuple[OnlineLog, ...] = ()
+    last_id: int = 0  # the last sample row read
+    rows: int = 0  # the sample rows up to it
+
+    def of_run(self, run: int) -> list[OnlineLog]:
+        return [log for log in self.logs if log.run == run]
 
 
 def _generation_stats(row: GenerationRow) -> GenerationStats:
@@ -315,6 +414,234 @@ class ExperimentReader:
                 found.update((i.id, i) for i in layer)
                 wanted = {p for i in layer for p in i.parents if p not in found}
             return dict(sorted(found.items()))
+
+        return self._read(read)
+
+    def individual_table(
+        self, limit: int | None = None, *, keep_status: str | None = None
+    ) -> list[IndividualSummary]:
+        """The individuals as table rows, by id, without their genotypes and phenotypes: all,
+        or the ``limit`` best by fitness and every one whose status is ``keep_status`` (an
+        online run's living robots), so a large run's table stays small."""
+        from sqlalchemy import or_
+
+        def read(session: Session) -> list[IndividualSummary]:
+            columns = (
+                IndividualRow.individual_id,
+                IndividualRow.generation,
+                IndividualRow.parents,
+                IndividualRow.fitness,
+                IndividualRow.status,
+                IndividualRow.message,
+                IndividualRow.morphology,
+                IndividualRow.seconds,
+            )
+            mine = IndividualRow.experiment_id == self._id
+            query = select(*columns).where(mine)
+            if limit is not None:
+                best = (
+                    select(IndividualRow.individual_id)
+                    .where(mine, IndividualRow.fitness.is_not(None))
+                    .order_by(IndividualRow.fitness.desc(), IndividualRow.individual_id)
+                    .limit(limit)
+                )
+                wanted = [IndividualRow.individual_id.in_(best)]
+                if keep_status is not None:
+                    wanted.append(IndividualRow.status == keep_status)
+                query = query.where(or_(*wanted))
+            rows = session.execute(query.order_by(IndividualRow.individual_id)).all()
+            return [
+                IndividualSummary(
+                    r.individual_id,
+                    r.generation,
+                    tuple(r.parents),
+                    r.fitness,
+                    r.status,
+                    r.message,
+                    (r.morphology or {}).get("absolute_size"),
+                    (r.morphology or {}).get("hinge_count"),
+                    r.seconds,
+                )
+                for r in rows
+            ]
+
+        return self._read(read)
+
+    # --- online runs (`pyrevolve.online.store`; none in an offline experiment) -------------
+
+    @property
+    def online(self) -> bool:
+        """Whether the experiment is an online run (its configuration has ``online:``)."""
+        return bool(self.config.get("online"))
+
+    def _online_tables(self, session: Session) -> bool:
+        """Whether the online tables are there (not in offline experiments, nor before an
+        online run has started its first arena)."""
+
+        return inspect(session.connection()).has_table(SampleRow.__tablename__)
+
+    def online_version(self) -> tuple[int, ...]:
+        """A cheap fingerprint of an online run's logs and deaths (which change no individual
+        count): the last sample and summary row, and the deaths; () without online tables."""
+
+        def read(session: Session) -> tuple[int, ...]:
+            if not self._online_tables(session):
+                return ()
+
+            def last(table: Any) -> Any:
+                return (
+                    select(func.coalesce(func.max(table.id), 0))
+                    .where(table.experiment_id == self._id)
+                    .scalar_subquery()
+                )
+
+            deaths = (
+                select(func.count())
+                .where(LifeRow.experiment_id == self._id, LifeRow.death_time.is_not(None))
+                .scalar_subquery()
+            )
+            return tuple(session.execute(select(last(SampleRow), last(SummaryRow), deaths)).one())
+
+        return self._read(read)
+
+    def online_lives(self) -> list[OnlineLife]:
+        """Every robot's life, by run and birth, with its individual's fitness."""
+
+        def read(session: Session) -> list[OnlineLife]:
+            if not self._online_tables(session):
+                return []
+            rows = (
+                session.connection()
+                .execute(
+                    select(
+                        LifeRow.run,
+                        LifeRow.individual_id,
+                        LifeRow.robot_id,
+                        LifeRow.birth,
+                        LifeRow.birth_time,
+                        LifeRow.death_time,
+                        LifeRow.cause,
+                        LifeRow.parents,
+                        IndividualRow.fitness,
+                    )
+                    .outerjoin(
+                        IndividualRow,
+                        (IndividualRow.experiment_id == LifeRow.experiment_id)
+                        & (IndividualRow.individual_id == LifeRow.individual_id),
+                    )
+                    .where(LifeRow.experiment_id == self._id)
+                    .order_by(LifeRow.run, LifeRow.birth)
+                )
+                .all()
+            )
+            return [OnlineLife(*r[:7], tuple(r.parents or ()), r.fitness) for r in rows]
+
+        return self._read(read)
+
+    def online_summaries(self) -> list[OnlineSummary]:
+        """The population at every log, by run and time."""
+
+        def read(session: Session) -> list[OnlineSummary]:
+            if not self._online_tables(session):
+                return []
+            rows = (
+                session.connection()
+                .execute(
+                    select(
+                        SummaryRow.run,
+                        SummaryRow.time,
+                        SummaryRow.robots,
+                        SummaryRow.parts,
+                        SummaryRow.births,
+                        SummaryRow.deaths,
+                    )
+                    .where(SummaryRow.experiment_id == self._id)
+                    .order_by(SummaryRow.run, SummaryRow.time)
+                )
+                .all()
+            )
+            return [OnlineSummary._make(r) for r in rows]
+
+        return self._read(read)
+
+    def online_logs(self, after: OnlineLogs | None = None) -> OnlineLogs:
+        """Every log of the online run, aggregated in the database (`OnlineLog`). Given the
+        result of an earlier call, only the sample rows written since are aggregated, unless
+        the rows it read are no longer all there (a resumed run rewound them), when all are
+        read again: polling a long run costs its new rows only."""
+
+        def read(session: Session) -> OnlineLogs:
+            if not self._online_tables(session):
+                return OnlineLogs()
+            mine = SampleRow.experiment_id == self._id
+            start = after or OnlineLogs()
+            if start.last_id:
+                kept = session.scalar(
+                    select(func.count()).where(mine, SampleRow.id <= start.last_id)
+                )
+                if kept != start.rows:
+                    start = OnlineLogs()
+            rows = (
+                session.connection()
+                .execute(
+                    select(*online_log_columns(), func.min(SampleRow.id), func.max(SampleRow.id))
+                    .where(mine, SampleRow.id > start.last_id)
+                    .group_by(SampleRow.run, SampleRow.time)
+                )
+                .all()
+            )
+            if not rows:
+                return start
+            new = [OnlineLog(r[0], r[1], r[2], r[3], float(r[4]), r[5], r[6], r[7]) for r in rows]
+            logs = sorted([*start.logs, *new], key=lambda log: (log.run, log.time))
+            return OnlineLogs(
+                tuple(logs),
+                max(start.last_id, *(log.last_id for log in new)),
+                start.rows + sum(log.robots for log in new),
+            )
+
+        return self._read(read)
+
+    def online_samples(
+        self, run: int, start: float, end: float, *, ids: tuple[int, int] | None = None
+    ) -> list[OnlineSample]:
+        """Run ``run``'s sample rows logged from ``start`` to ``end`` s (both included), by
+        time and robot; ``ids`` (the first and last row id of that stretch, from
+        `online_logs`) makes it a range of the primary key instead of a scan."""
+
+        def read(session: Session) -> list[OnlineSample]:
+            if not self._online_tables(session):
+                return []
+            where = [
+                SampleRow.experiment_id == self._id,
+                SampleRow.run == run,
+                SampleRow.time >= start,
+                SampleRow.time <= end,
+            ]
+            if ids is not None:
+                where.append(SampleRow.id.between(*ids))
+            rows = (
+                session.connection()
+                .execute(
+                    select(
+                        SampleRow.run,
+                        SampleRow.time,
+                        SampleRow.births,
+                        SampleRow.individual_id,
+                        SampleRow.age,
+                        SampleRow.fitness,
+                        SampleRow.displacement,
+                        SampleRow.vel,
+                        SampleRow.dvel,
+                        SampleRow.x,
+                        SampleRow.y,
+                    )
+                    .where(*where)
+                    .order_by(SampleRow.time, SampleRow.id)
+                )
+                .all()
+            )
+            return [OnlineSample._make(r) for r in rows]
 
         return self._read(read)
 

@@ -42,6 +42,7 @@ __all__ = [
     "SoftwareSession",
     "StoredIndividual",
     "SummaryRow",
+    "online_log_columns",
 ]
 
 
@@ -147,6 +148,21 @@ class SummaryRow(_Base):
     parts: Mapped[int] = mapped_column(Integer)
     births: Mapped[int] = mapped_column(Integer)
     deaths: Mapped[int] = mapped_column(Integer)
+
+
+def online_log_columns() -> tuple[Any, ...]:
+    """An online run's logs, one per run and log time (group by run and time): run, time,
+    births, the best and mean fitness of the living robots, and how many lived."""
+    from sqlalchemy import func
+
+    return (
+        SampleRow.run,
+        SampleRow.time,
+        func.max(SampleRow.births),
+        func.max(SampleRow.fitness),
+        func.avg(SampleRow.fitness),
+        func.count(),
+    )
 
 
 @dataclass(frozen=True)

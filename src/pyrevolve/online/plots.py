@@ -13,6 +13,8 @@ from matplotlib.figure import Figure
 
 __all__ = ["fitness_births_figure", "population_figure"]
 
+_VECTOR_DOTS = 500  # more robots' dots than this are drawn as an image in an SVG
+
 
 def _by_run(rows: Sequence[Any], run: Any) -> dict[int, list[Any]]:
     grouped: dict[int, list[Any]] = {}
@@ -44,9 +46,10 @@ def fitness_births_figure(
         if best_of_life.get(life.individual_id) is not None
     ]
     if dots:
+        # thousands of dots would make the dashboard's SVG megabytes: then they are one image
         ax.scatter(
             [b for b, _ in dots], [f for _, f in dots], s=6, color="tab:gray", alpha=0.5,
-            label="each robot's best", zorder=0,
+            label="each robot's best", zorder=0, rasterized=len(dots) > _VECTOR_DOTS,
         )  # fmt: skip
     ax.set_xlabel("births")
     ax.set_ylabel("fitness (online_old_revolve)")

@@ -21,10 +21,11 @@ _SETTINGS = {"Arena": ArenaSettings, "MeetArena": MeetSettings}
 
 
 def replay_from(folder: str | Path, time: float, config: dict[str, Any]) -> Arena:
-    """The arena of the run in ``folder`` as it was at simulated ``time`` (at most the run's
-    last snapshot time + what it then simulates), ready to `Arena.step` on. ``config`` is
+    """The arena of the run in ``folder`` as it was at simulated ``time`` (the first pose
+    sample at or after it), after that moment's rules, ready to `Arena.step` on. ``config`` is
     the experiment's stored configuration (its genotype and variation settings make the same
-    children). Close it when done; it writes nothing."""
+    children). If the run ended on the way, ``arena.result`` says how. Close it when done; it
+    writes nothing."""
     from ..experiment.genotypes import genotype_operators
 
     folder = Path(folder)
@@ -56,11 +57,10 @@ def replay_from(folder: str | Path, time: float, config: dict[str, Any]) -> Aren
         run=identity["run"],
         replay=load_snapshot_file(before[-1]),
     )
-    try:
-        while arena.world.time < time - 1e-9 and not arena.step(limit=time):
+    try:  # every pass with its rules, the one at ``time`` too, as the run did
+        while arena.world.time < time - 1e-9 and not arena.step():
             pass
     except BaseException:
         arena.close()
         raise
-    arena.result = None  # stopped at ``time`` only: it may step on
     return arena

@@ -31,6 +31,7 @@ from ..experiment.storage import (
     LifeRow,
     SampleRow,
     SummaryRow,
+    online_log_columns,
 )
 
 if TYPE_CHECKING:
@@ -202,18 +203,9 @@ class OnlineRecorder:
 
 def fitness_by_log(store: ExperimentStore) -> list[tuple[int, float, int, float, float, int]]:
     """Per run and log time: (run, time, births, best, mean fitness of the living, robots)."""
-    from sqlalchemy import func
-
     with Session(store.engine) as session:
         rows = session.execute(
-            select(
-                SampleRow.run,
-                SampleRow.time,
-                func.max(SampleRow.births),
-                func.max(SampleRow.fitness),
-                func.avg(SampleRow.fitness),
-                func.count(),
-            )
+            select(*online_log_columns())
             .where(SampleRow.experiment_id == store.experiment_id)
             .group_by(SampleRow.run, SampleRow.time)
             .order_by(SampleRow.run, SampleRow.time)

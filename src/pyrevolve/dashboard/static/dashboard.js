@@ -1,9 +1,10 @@
 // The Revolve dashboard: plain JavaScript, no build step. Both pages poll /api/summary every
 // two seconds and redraw what changed (the database's version says whether anything did).
+// An online run's page (online.html) adds online.js, which uses the helpers here.
 "use strict";
 
 const POLL_MS = 2000;
-const state = { version: null, rows: [], sortKey: "fitness", sortDir: -1, measures: null };
+const state = { version: null, rows: [], total: null, sortKey: "fitness", sortDir: -1, measures: null };
 
 function el(tag, attrs = {}, ...children) {
   const node = document.createElement(tag);
@@ -126,7 +127,7 @@ function showTable() {
       el("td", { class: "num", text: String(row.id) }),
       el("td", { class: "num", text: String(row.generation) }),
       el("td", { class: "num", text: fmt(row.fitness) }),
-      el("td", { class: `status-${row.status}`, text: row.status }),
+      el("td", { class: `status-${row.status}`, text: row.status === "dead" && row.message ? `dead (${row.message})` : row.status }),
       el("td", { class: "num", text: fmt(row.size) }),
       el("td", { class: "num", text: fmt(row.hinges) }),
       el("td", { text: row.parents.join(", ") || "–" }),
@@ -140,7 +141,7 @@ function showTable() {
     });
     return tr;
   }));
-  document.getElementById("count").textContent = `(${rows.length} of ${state.rows.length})`;
+  document.getElementById("count").textContent = `(${rows.length} of ${state.total ?? state.rows.length})`;
   for (const th of document.querySelectorAll("#individuals th")) {
     th.classList.toggle("asc", th.dataset.key === state.sortKey && state.sortDir > 0);
     th.classList.toggle("desc", th.dataset.key === state.sortKey && state.sortDir < 0);
@@ -198,8 +199,9 @@ function showAncestry(individual) {
     byGeneration.get(a.generation).push(a);
   }
   const generations = [...byGeneration.keys()].sort((x, y) => y - x);
+  const word = individual.life ? "birth" : "generation";  // an online robot's is its birth's number
   box.replaceChildren(...generations.map((g) => el("div", { class: "generation", "data-generation": String(g) },
-    el("span", { text: `generation ${g}` }),
+    el("span", { text: `${word} ${g}` }),
     ...byGeneration.get(g).map((a) => {
       const chip = el("a", { class: a.id === individual.id ? "chip self" : "chip", href: `/individual/${a.id}`, "data-id": String(a.id) },
         `#${a.id} `, el("small", { text: `${fmt(a.fitness, 4)}${a.parents.length ? " ← " + a.parents.join(", ") : ""}` }));
@@ -216,14 +218,20 @@ async function showIndividual() {
   const first = individual.survived[0], last = individual.survived[individual.survived.length - 1];
   const survived = first === undefined ? "none"
     : first === last ? `generation ${first}` : `generations ${first}–${last}`;
+  const life = individual.life;  // an online robot's life in its arena
   document.getElementById("facts").replaceChildren(
-    card("fitness", fmt(individual.fitness)),
+    card(life ? "best fitness of its life" : "fitness", fmt(individual.fitness)),
     card("status", individual.status, null, individual.message),
-    card("born in generation", String(individual.generation)),
-    card("survived", survived),
+    ...(life ? [
+      card("born", `birth ${life.birth}, t = ${fmt(life.born, 1)} s`, null, `run ${life.run}, robot ${life.robot}`),
+      card("death", life.died === null ? "still alive" : `t = ${fmt(life.died, 1)} s`, null, life.cause || ""),
+    ] : [
+      card("born in generation", String(individual.generation)),
+      card("survived", survived),
+    ]),
     card("parents", individual.parents.join(", ") || "–"),
     card("children", individual.children.join(", ") || "–"),
-    card("evaluation", `${fmt(individual.seconds, 2)} s`),
+    ...(life ? [] : [card("evaluation", `${fmt(individual.seconds, 2)} s`)]),
   );
   document.getElementById("body").src = `/body/${id}.png`;
   document.getElementById("brain").src = `/brain/${id}.png`;
@@ -284,7 +292,7 @@ async function followReplay(id) {
 if (document.body.dataset.page === "experiment") {
   setUpTable();
   pollExperiment();
-} else {
+} else if (document.body.dataset.page === "individual") {
   showIndividual().catch((error) => {
     document.getElementById("facts").replaceChildren(el("p", { text: String(error.message) }));
   });
