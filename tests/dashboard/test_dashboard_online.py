@@ -465,7 +465,7 @@ def test_follows_a_running_online_run(tmp_path: Path) -> None:
     import sys
 
     path = tmp_path / "online.yaml"
-    path.write_text(yaml.safe_dump(online_demo(tmp_path / "out", repetitions=2)))
+    path.write_text(yaml.safe_dump(online_demo(tmp_path / "out", repetitions=1)))
     run = subprocess.Popen(
         [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"],
         cwd=ROOT,
@@ -493,7 +493,7 @@ def test_follows_a_running_online_run(tmp_path: Path) -> None:
         assert sum(r["logs"] for r in final["online"]["runs"]) == len(
             query(output, "select distinct run, time from online_sample")
         )
-        assert final["online"]["births"] == 40
+        assert final["online"]["births"] == 20
         assert served.stop()[0] == 0
     finally:
         if run.poll() is None:

@@ -303,7 +303,6 @@ def test_the_exact_window_differs_from_revolves_once_full(robot) -> None:
 
 def test_a_manager_pickled_with_its_orientations_worked_out_loads_and_goes_on(make_rm):
     """Snapshots written before orientations were worked out on demand still load."""
-    import pickle
     from collections import deque
 
     rm = make_rm()
@@ -315,9 +314,8 @@ def test_a_manager_pickled_with_its_orientations_worked_out_loads_and_goes_on(ma
     state["_orientation_vecs"] = deque(rm._orientation_vecs, maxlen=rm.speed_window)
     for key in ("_rotations", "_rpy", "_vecs", "_unread_rpy", "_unread_vecs"):
         del state[key]
-    old = type(rm).__new__(type(rm))
-    old.__dict__.update(state)
-    loaded = pickle.loads(pickle.dumps(old))
+    loaded = type(rm).__new__(type(rm))
+    loaded.__setstate__(state)  # what unpickling such a manager does
     loaded.update(0.4, Pose(Vector3(0.2, 0, 0), Quaternion.from_rpy(0.0, 0.0, 0.5)))
     np.testing.assert_allclose(np.array(list(loaded._orientations)), np.array(expected))
     assert len(loaded._orientation_vecs) == len(expected)

@@ -131,6 +131,7 @@ def test_stopped_by_ctrl_c_and_killed_at_random_moments_it_ends_as_an_unstopped_
     tmp_path: Path, reference: Path
 ) -> None:
     data = online_experiment(tmp_path)
+    data["evaluator"] = {"type": "serial"}  # in the runner's process (workers: the next test)
     path = tmp_path / "online.yaml"
     path.write_text(yaml.safe_dump(data))
     command = [sys.executable, "-m", "pyrevolve.cli", "evolve", str(path), "--no-report", "-q"]
@@ -153,10 +154,8 @@ def test_stopped_by_ctrl_c_and_killed_at_random_moments_it_ends_as_an_unstopped_
             _, stderr = process.communicate(timeout=60)
             assert process.returncode == 130
             line = stderr.strip().splitlines()[-1]
-            assert line.startswith(
-                "interrupted: experiment 'online_test' stopped with its runs on the workers; "
-                "each run goes on from its last snapshot: `revolve evolve "
-            )
+            assert line.startswith("interrupted: experiment 'online_test' stopped in run ")
+            assert "; each run goes on from its last snapshot: `revolve evolve " in line
             assert database(tmp_path)["status"] == [("interrupted",)]
         else:
             os.killpg(process.pid, signal.SIGKILL)
