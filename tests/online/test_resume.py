@@ -143,3 +143,14 @@ def test_a_replay_from_a_kept_snapshot_shows_what_happened(uninterrupted: Path) 
         arena.close()
     after = {p.name: p.read_bytes() for p in uninterrupted.iterdir() if p.is_file()}
     assert after == before  # a replay writes nothing
+
+
+def test_a_folder_another_arena_is_writing_is_refused(tmp_path: Path) -> None:
+    from pyrevolve.experiment.run_lock import ExperimentLocked
+
+    with _arena(tmp_path) as first:
+        first.run(max_time=2.0)
+        with pytest.raises(ExperimentLocked, match=r"arena .* is already being run by PID"):
+            _arena(tmp_path)
+    with _arena(tmp_path) as again:  # the first has let go: the folder is free
+        assert again.result is not None and again.result.reason == "time limit"

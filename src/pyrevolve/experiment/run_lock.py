@@ -90,6 +90,14 @@ class RunLock:
         self._engine: Any = None
         self._connection: Any = None
 
+    @classmethod
+    def on_file(cls, path: Path, name: str) -> RunLock:
+        """A lock held in the file ``path`` itself, for a run that is not an experiment in a
+        database (an online arena's folder); ``name`` says what is run in refusals."""
+        lock = cls("sqlite://", name, path.parent)
+        lock.path = path
+        return lock
+
     @property
     def held(self) -> bool:
         return self._fd is not None or self._connection is not None

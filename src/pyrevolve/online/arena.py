@@ -77,6 +77,7 @@ __all__ = [
     "rebuild_world",
 ]
 
+LOCK = "arena.lock"  # held by the run writing the folder (its host and PID in it)
 ROBOTS_HEADER = HEADERS["robots"]
 POSES_HEADER = HEADERS["poses"]
 FITNESS_HEADER = HEADERS["fitness"]
@@ -169,7 +170,8 @@ class Arena:
     ``operators`` are an experiment's genotype operators (`GenotypeOperators`); every random
     choice draws from a stream named by ``seed`` and what it is for (a birth, a mating, ...),
     so a seed gives one run. A folder holding this run's snapshot resumes it; one holding
-    another run's records is refused (`FileExistsError`, nothing touched).
+    another run's records is refused (`FileExistsError`, nothing touched), and so is a folder
+    another live process is writing (`ExperimentLocked`, naming its host and PID).
     """
 
     headers: dict[str, list[str]] = HEADERS
@@ -191,8 +193,6 @@ class Arena:
     ):
         """``replay``: a snapshot (`snapshots.load_snapshot_file`) to go on from without
         writing anything: no records, no snapshots, ``output`` untouched (`replay_from`)."""
-        from ..simulation.world import World
-
         self.settings = settings
         self.operators = operators
         self.seed = seed
@@ -201,13 +201,38 @@ class Arena:
         self.recorder = recorder
         self.output = Path(output)
         self.writes = replay is None
+        self._lock = None
         if self.writes:
-            self._claim_output({
-                "scheme": type(self).__name__,
-                "seed": seed,
-                "run": run,
-                "settings": asdict(settings),
-            })  # fmt: skip
+            from ..experiment.run_lock import RunLock
+
+            identity = self._identity(seed, run)
+            if self.output.is_dir():
+                self._check_output(identity)  # another run's folder: refused, untouched
+            self.output.mkdir(parents=True, exist_ok=True)
+            self._lock = RunLock.on_file(self.output / LOCK, f"arena {self.output}")
+            self._lock.acquire()  # one run at a time writes a folder (ExperimentLocked)
+        try:
+            self._open(settings, seed, run, world, model_path, replay)
+        except BaseException:
+            if self._lock is not None:
+                self._lock.release()
+            raise
+
+    def _open(
+        self,
+        settings: Any,
+        seed: int,
+        run: int,
+        world: str | Path | None,
+        model_path: tuple[str, ...],
+        replay: dict[str, Any] | None,
+    ) -> None:
+        from ..simulation.world import World
+
+        if self.writes:
+            identity = self._identity(seed, run)
+            if self._check_output(identity) is None:
+                write_identity(self.output, identity)
         snapshot = load_snapshot(self.output) if self.writes else replay
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -239,10 +264,17 @@ class Arena:
         if self.recorder is not None and self.result is None:
             self.recorder.rewind(self)
 
-    def _claim_output(self, identity: dict[str, Any]) -> None:
-        """Make ``output`` this run's folder, or check that it is (`FileExistsError` if it
-        holds another run's records or settings; nothing is touched then)."""
-        self.output.mkdir(parents=True, exist_ok=True)
+    def _identity(self, seed: int, run: int) -> dict[str, Any]:
+        return {
+            "scheme": type(self).__name__,
+            "seed": seed,
+            "run": run,
+            "settings": asdict(self.settings),
+        }
+
+    def _check_output(self, identity: dict[str, Any]) -> dict[str, Any] | None:
+        """The identity ``output`` holds (None: a new folder); `FileExistsError` when it holds
+        another run's records or settings (nothing is touched then)."""
         stored = read_identity(self.output)
         if stored is None:
             present = CsvRecords.present(self.output)
@@ -251,16 +283,18 @@ class Arena:
                     f"{self.output / present[0]}: an arena's records are already there; "
                     "give the run another output folder"
                 )
-            write_identity(self.output, identity)
         elif stored != identity:
             raise FileExistsError(
                 f"{self.output}: holds an arena run with other settings or seed; give the run "
                 "another output folder"
             )
+        return stored
 
     def close(self) -> None:
         self.records.close()
         self.world.close()
+        if self._lock is not None:
+            self._lock.release()
 
     def __enter__(self) -> Arena:
         return self
