@@ -217,8 +217,7 @@ def test_bad_parameters_are_400_and_unknown_runs_404(dashboard: Dashboard) -> No
     assert dashboard.post("/api/online/replay?run=0", {})[0] == 403
     assert dashboard.post("/api/online/replay?run=7", {"X-Revolve": "1"})[0] == 404
     assert dashboard.post("/api/online/replay?t=x", {"X-Revolve": "1"})[0] == 400
-    status, body = dashboard.post("/api/online/replay?run=0&t=1", {"X-Revolve": "1"})
-    assert status == 409 and "first kept snapshot" in body["error"]
+    assert dashboard.post("/api/online/replay?run=0&t=-1", {"X-Revolve": "1"})[0] == 400
     status, body = dashboard.post("/api/online/replay?run=0&t=5000", {"X-Revolve": "1"})
     assert status == 409 and "after run 0's last log" in body["error"]
     # and the host check holds for the new routes

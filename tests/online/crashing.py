@@ -20,7 +20,7 @@ def crash_after_first_snapshot(job: str, settings: SimulationSettings) -> Evalua
 
         def snapshot(self: Arena, reason: str = "") -> None:
             real(self, reason)
-            if not reason:  # a periodic snapshot, mid-run: the worker is lost here
+            if not reason and self.world.time > 0:  # the first periodic snapshot, mid-run
                 marker.write_text(f"{self.world.time}")
                 os._exit(9)
 

@@ -51,7 +51,7 @@ def test_a_stopped_run_resumes_from_its_snapshot_in_process(
         def snapshot_then_crash(reason: str = "") -> None:
             real(reason)
             taken.append(arena.world.time)
-            if len(taken) == 3:
+            if len(taken) == 4:  # the start, 7, 14 and 21 s
                 raise KeyboardInterrupt
 
         arena.snapshot = snapshot_then_crash  # type: ignore[method-assign]
@@ -109,7 +109,7 @@ def test_a_replay_from_a_kept_snapshot_shows_what_happened(uninterrupted: Path) 
 
     before = {p.name: p.read_bytes() for p in uninterrupted.iterdir() if p.is_file()}
     kept = [t for t, _ in history(uninterrupted)]
-    assert kept[:4] == pytest.approx([7.0, 14.0, 21.0, 28.0], abs=0.2)
+    assert kept[:4] == pytest.approx([0.0, 7.0, 14.0, 21.0], abs=0.2)  # the start too
     config = {
         "genotype": "direct_tree",
         "genotype_config": GENOTYPE,

@@ -629,6 +629,7 @@ class Arena:
             return self.result.reason
         if self.resumed_from is None and not self.residents and not self.births:
             self._start()
+            self.snapshot()  # the start is kept too: a replay can begin at t = 0
         s = self.settings
         self.world.run_for(1.0 / s.pose_update_frequency)
         self._remove_diverged()
