@@ -155,8 +155,15 @@ class DashboardData:
         individual = snapshot.individuals.get(individual_id)
         if individual is None:
             return None
-        ancestry = self.reader.ancestry(individual_id)
         survived = [n for n, ids in sorted(snapshot.members.items()) if individual_id in ids]
+        children = sorted(i.id for i in snapshot.individuals.values() if individual_id in i.parents)
+        return self._page(individual, survived, children)
+
+    def _page(
+        self, individual: StoredIndividual, survived: list[int], children: list[int]
+    ) -> dict[str, Any]:
+        """An individual's page: its row, measures, robot YAML and ancestry."""
+        ancestry = self.reader.ancestry(individual.id)
         return {
             **self._row(individual),
             "message": individual.message,
@@ -167,9 +174,7 @@ class DashboardData:
             },
             "phenotype": individual.phenotype,
             "survived": survived,
-            "children": sorted(
-                i.id for i in snapshot.individuals.values() if individual_id in i.parents
-            ),
+            "children": children,
             "ancestry": [
                 self._row(a) for a in sorted(ancestry.values(), key=lambda a: (-a.generation, a.id))
             ],
@@ -179,22 +184,9 @@ class DashboardData:
         individual = self.reader.individual(individual_id)
         if individual is None:
             return None
-        ancestry = self.reader.ancestry(individual_id)
         life = online.life(individual_id)
         return {
-            **self._row(individual),
-            "message": individual.message,
-            "morphology": individual.morphology,
-            "behaviour": {
-                k: _number(v) if isinstance(v, int | float) else v
-                for k, v in individual.behaviour.items()
-            },
-            "phenotype": individual.phenotype,
-            "survived": [],
-            "children": online.children(individual_id),
-            "ancestry": [
-                self._row(a) for a in sorted(ancestry.values(), key=lambda a: (-a.generation, a.id))
-            ],
+            **self._page(individual, [], online.children(individual_id)),
             "life": None
             if life is None
             else {

@@ -19,7 +19,13 @@ from ..software import describe, differences
 from .safe_io import atomic_path, remove_partials, storage_errors, write_text_atomically
 from .storage import ExperimentRow, ExperimentStore, SoftwareSession
 
-__all__ = ["open_store", "software_lines", "write_best_robot", "write_report"]
+__all__ = [
+    "open_store",
+    "software_lines",
+    "write_best_robot",
+    "write_best_table",
+    "write_report",
+]
 
 
 def open_store(output_dir: Path, database: str | None = None) -> ExperimentStore:
@@ -78,6 +84,16 @@ def write_report(
         store.close()
 
 
+def write_best_table(
+    folder: Path, sessions: list[SoftwareSession], lines: list[str], files: dict[str, Path]
+) -> None:
+    """``best_individuals.txt``: the software each session ran, then the table's ``lines``."""
+    files["best_table"] = folder / "best_individuals.txt"
+    write_text_atomically(
+        files["best_table"], "\n".join([*software_lines(sessions), *lines]) + "\n"
+    )
+
+
 def write_best_robot(folder: Path, phenotype: str, files: dict[str, Path]) -> Any:
     """The best robot as YAML, SDF and pictures of its body and brain; the robot."""
     from ..revolve_bot import RevolveBot
@@ -126,10 +142,7 @@ def _write_report(
             f"{','.join(map(str, ind.parents)) or '-'}"
         )
     sessions = store.software_sessions()
-    files["best_table"] = folder / "best_individuals.txt"
-    write_text_atomically(
-        files["best_table"], "\n".join([*software_lines(sessions), *lines]) + "\n"
-    )
+    write_best_table(folder, sessions, lines, files)
     best = ranked[0]
     robot = write_best_robot(folder, best.phenotype, files)
     summary = {

@@ -22,10 +22,9 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import RenderingUnavailable, RevolveError
-from ..experiment.report import software_lines, write_best_robot
+from ..experiment.report import write_best_robot, write_best_table
 from ..experiment.safe_io import atomic_path, write_text_atomically
 from ..experiment.storage import ExperimentStore
-from .experiment import repetition_folder
 from .store import fitness_by_log, lives, summaries
 
 __all__ = ["arena_video", "write_online_report"]
@@ -71,10 +70,7 @@ def write_online_report(
             f"{','.join(map(str, ind.parents)) or '-'}"
         )
     sessions = store.software_sessions()
-    files["best_table"] = folder / "best_individuals.txt"
-    write_text_atomically(
-        files["best_table"], "\n".join([*software_lines(sessions), *lines]) + "\n"
-    )
+    write_best_table(folder, sessions, lines, files)
     best = ranked[0]
     write_best_robot(folder, best.phenotype, files)
     runs = sorted({life.run for life in life_rows})
@@ -94,9 +90,8 @@ def write_online_report(
     if video and runs:
         path = folder / "arena.mp4"
         try:
-            arena = repetition_folder(output, runs[0])
             with atomic_path(path) as partial:
-                arena_video(store.config, arena, partial, video_seconds)
+                arena_video(store.config, output, runs[0], partial, video_seconds)
             files["video"] = path
         except RenderingUnavailable as exc:
             write_text_atomically(folder / "video_unavailable.txt", f"{exc}\n")
@@ -105,7 +100,8 @@ def write_online_report(
 
 def arena_video(
     config: dict[str, Any],
-    folder: Path,
+    output: Path,
+    run: int,
     path: str | Path,
     seconds: float,
     *,
@@ -113,42 +109,15 @@ def arena_video(
     width: int = 960,
     height: int = 540,
 ) -> int:
-    """Film ``seconds`` of the arena in ``folder`` from its snapshot on (nothing there is
-    changed) to the MP4 ``path``, looking down on every living robot; the frame count."""
-    import mujoco
-    import numpy as np
-
+    """Film ``seconds`` of run ``run``'s arena from its latest snapshot on (nothing in
+    ``output`` is changed) to the MP4 ``path``, looking down on every living robot; the
+    frame count (`pyrevolve.online.viewer.film_arena`)."""
     from ..simulation.render import require_rendering
-    from ..simulation.world import World
-    from .arena import rebuild_world
-    from .settings import OnlineSection
-    from .snapshots import load_snapshot
+    from .viewer import film_arena, open_arena
 
-    require_rendering()
-    snapshot = load_snapshot(folder)
-    if snapshot is None:
-        raise RevolveError(f"{folder}: no arena snapshot to film yet")
-    online = OnlineSection.from_dict(config["online"]).settings
-    simulation = config.get("simulation", {})
-    world = World(
-        simulation.get("world"),
-        model_path=tuple(simulation.get("model_path", ())),
-        timestep=online.timestep,
-    )
+    require_rendering()  # before anything is built
+    arena = open_arena(output, run, config)
     try:
-        rebuild_world(world, snapshot, online.controller_update_rate)
-        names = [resident.name for resident in snapshot["residents"]]
-        points = np.array([world.model_pose(n).position.to_array() for n in names] or [[0, 0, 0]])
-        centre = points.mean(axis=0)
-        spread = float(np.max(np.linalg.norm(points[:, :2] - centre[:2], axis=1), initial=0.0))
-        camera = mujoco.MjvCamera()
-        camera.lookat[:] = centre
-        camera.distance, camera.elevation, camera.azimuth = 1.8 * spread + 1.5, -55.0, 90.0
-        stop = world.record_video(path, fps=fps, width=width, height=height, camera=camera)
-        try:
-            world.run_for(seconds)
-        finally:
-            frames = stop()
+        return film_arena(arena, path, seconds, fps=fps, width=width, height=height)
     finally:
-        world.close()
-    return frames
+        arena.close()

@@ -83,6 +83,13 @@ class OnlineRecorder:
             IndividualRow.individual_id < low + ID_STRIDE,
         ]
 
+    def _individual(self, robot_id: int) -> list[Any]:
+        """The conditions picking robot ``robot_id``'s individual row."""
+        return [
+            IndividualRow.experiment_id == self.experiment,
+            IndividualRow.individual_id == self._id(robot_id),
+        ]
+
     def rewind(self, arena: Arena) -> None:
         """Forget what was written after the arena's state (a snapshot's, or a fresh start's)."""
         t = arena.world.time if arena.resumed_from is not None else -1.0
@@ -111,9 +118,7 @@ class OnlineRecorder:
             for resident in arena.residents.values():
                 session.execute(
                     update(IndividualRow)
-                    .where(
-                        *self._individuals(), IndividualRow.individual_id == self._id(resident.id)
-                    )
+                    .where(*self._individual(resident.id))
                     .values(fitness=resident.best_fitness)
                 )
             session.commit()
@@ -162,7 +167,7 @@ class OnlineRecorder:
             )
             session.execute(
                 update(IndividualRow)
-                .where(*self._individuals(), IndividualRow.individual_id == me)
+                .where(*self._individual(resident.id))
                 .values(status="dead", message=cause, fitness=resident.best_fitness)
             )
             session.commit()
@@ -185,9 +190,7 @@ class OnlineRecorder:
                 )  # fmt: skip
                 session.execute(
                     update(IndividualRow)
-                    .where(
-                        *self._individuals(), IndividualRow.individual_id == self._id(resident.id)
-                    )
+                    .where(*self._individual(resident.id))
                     .values(fitness=resident.best_fitness)
                 )
             session.add(
