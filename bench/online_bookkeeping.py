@@ -33,6 +33,7 @@ from _common import machine_note
 from pyrevolve.experiment.genotypes import genotype_operators
 from pyrevolve.online.arena import Arena
 from pyrevolve.online.settings import ArenaSettings
+from pyrevolve.simulation.world import World
 
 ROOT = Path(__file__).resolve().parents[1]
 GENOTYPE = {"min_parts": 5, "max_parts": 14, "init_n_parts_mu": 9, "init_n_parts_sigma": 3}
@@ -65,19 +66,26 @@ def time_ours(arena: Arena, seconds: float) -> float:
     return time.process_time() - started
 
 
-def recorded_controls(arena: Arena, seconds: float) -> tuple[np.ndarray, np.ndarray]:
-    """The full-physics state now and the control of every step of the next ``seconds``
-    (stepping the arena's world one step at a time, its controllers ticking as usual)."""
-    world = arena.world
+def physics_state(world: World) -> np.ndarray:
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     state = np.empty(mujoco.mj_stateSize(world.model, spec))
     mujoco.mj_getState(world.model, world.data, state, spec)
-    steps = round(seconds / world.model.opt.timestep)
+    return state
+
+
+def recorded_controls(arena: Arena, seconds: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The full-physics state and the solver's warm start now, and the control of every step
+    of the next ``seconds`` (stepping the arena's world one step at a time, its controllers
+    ticking as usual)."""
+    world = arena.world
+    state, warmstart = physics_state(world), world.data.qacc_warmstart.copy()
+    per_pass = round(1.0 / arena.settings.pose_update_frequency / world.model.opt.timestep)
+    steps = round(seconds * arena.settings.pose_update_frequency) * per_pass  # as `time_ours`
     control = np.empty((steps, world.model.nu))
     for k in range(steps):
         control[k] = world.data.ctrl
         world.step(1)
-    return state, control
+    return state, warmstart, control
 
 
 def main() -> None:
@@ -97,12 +105,19 @@ def main() -> None:
                 assert timed.world.time == twin.world.time
                 ours_s, bare_s = [], []
                 for _ in range(args.rounds):
-                    state, control = recorded_controls(twin, args.seconds)
+                    state, warmstart, control = recorded_controls(twin, args.seconds)
                     data = mujoco.MjData(twin.world.model)
                     started = time.process_time()
-                    rollout.rollout(twin.world.model, data, state[None], control[None])
+                    states, _ = rollout.rollout(
+                        twin.world.model, data, state[None], control[None],
+                        initial_warmstart=warmstart[None],
+                    )  # fmt: skip
                     bare_s.append(time.process_time() - started)
                     ours_s.append(time_ours(timed, args.seconds))
+                    # the same physics, bit for bit: bare and ours both end where the twin is
+                    end = physics_state(twin.world)
+                    assert np.array_equal(states[0, -1], end), "bare is not the same physics"
+                    assert np.array_equal(physics_state(timed.world), end), "nor ours"
                 timed.close()
                 twin.close()
             ours_m, bare_m = statistics.median(ours_s), statistics.median(bare_s)

@@ -181,7 +181,18 @@ class CPGBrain(RuntimeBrain):
 
     def update(self, inputs: np.ndarray, time: float, step: float) -> np.ndarray:
         self.state = matvec(self.rk4_matrix(step), self.state)
-        return cpg_output(self.state[1::2], self.bound, self._scale)[self._motor_to_cpg]
+        # `cpg_output` on Python floats, motor by motor: the same IEEE operations in the same
+        # order (so the same bits) at a third of the cost of numpy's calls on a few numbers
+        # (this runs 8 times per simulated second for every robot of an arena)
+        a = self.state[1::2].tolist()
+        scale = self._scale.tolist()
+        bound = self.bound
+        return np.array(
+            [
+                scale[i] * (2.0 / (1.0 + math.pow(2.718, -2.0 * a[i] / bound)) - 1.0)
+                for i in self._motor_to_cpg.tolist()
+            ]
+        )
 
 
 def cpg_output(a: np.ndarray, bound: float | np.ndarray, scale: np.ndarray) -> np.ndarray:

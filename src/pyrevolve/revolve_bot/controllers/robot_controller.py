@@ -280,6 +280,7 @@ class RobotController:
         limited = np.array([m.jnt_limited[m.joint(mt.joint).id] for mt in self.motors], dtype=bool)
         ranges[~limited] = (-np.pi, np.pi)  # Revolve clips motor limits to [−π, π]
         self._low, self._span = ranges[:, 0], ranges[:, 1] - ranges[:, 0]
+        self._motor_terms = (self._low.tolist(), self._span.tolist(), self._gain.tolist())
         self._bodies = [
             mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, s.body) for s in self.sensors
         ]
@@ -322,12 +323,21 @@ class RobotController:
 
     def apply(self, outputs: np.ndarray) -> None:
         """Set each motor's velocity target from brain outputs in [0, 1]."""
-        # np.minimum/np.maximum: the same numbers as np.clip at a third of its call overhead
-        # (this runs 8 times per simulated second for every robot)
+        # On Python floats, motor by motor: the numbers of the element-wise numpy formula
+        # low + clip(out, 1e-5, 0.99999)·span → gain·(target − angle) → clip to ±MAX_SERVO_SPEED
+        # (IEEE operations in the same order; max/min keep a NaN as np.maximum does) at a
+        # third of its cost, as this runs 8 times per simulated second for every robot
         d = self.world.data
-        target = self._low + np.minimum(np.maximum(outputs, 1e-5), 0.99999) * self._span
-        command = self._gain * (target - d.qpos[self._qpos])
-        d.ctrl[self._ctrl] = np.minimum(np.maximum(command, -MAX_SERVO_SPEED), MAX_SERVO_SPEED)
+        shape = self._ctrl.shape
+        if not (isinstance(outputs, np.ndarray) and outputs.shape == shape):
+            outputs = np.broadcast_to(np.asarray(outputs, dtype=float), shape)
+        values = outputs.tolist()
+        angles = d.qpos[self._qpos].tolist()
+        top = MAX_SERVO_SPEED
+        d.ctrl[self._ctrl] = [
+            min(max(gain * ((low + min(max(out, 1e-5), 0.99999) * span) - angle), -top), top)
+            for out, low, span, gain, angle in zip(values, *self._motor_terms, angles, strict=True)
+        ]
 
     def reset(self) -> None:
         self.brain.reset()
