@@ -15,14 +15,13 @@ from ..SDF.writer import write
 from .brain import Brain
 from .modules import ActiveHingeModule, CoreModule, RevolveModule, RobotError
 from .yaml_format import body_from_yaml, body_to_yaml
+from .yaml_loader import load_robot_yaml
 
 if TYPE_CHECKING:
     from .sdf_builder import BodyLayout
 
 __all__ = ["RevolveBot"]
 
-# libyaml's C parser when PyYAML has it: the pure-Python one costs ~15 ms per robot
-_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _YAML_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
 
 # slot -> direction for the substrate grid (Revolve's Orientation enum) and moves per direction
@@ -98,7 +97,7 @@ class RevolveBot:
     def load_yaml(self, text: str) -> None:
         """Parse a robot YAML document (body and brain), validating it against itself."""
         try:
-            data = yaml.load(text, Loader=_YAML_LOADER)
+            data = load_robot_yaml(text)
         except yaml.YAMLError as exc:
             mark = getattr(exc, "problem_mark", None)
             where = f"line {mark.line + 1}, column {mark.column + 1}: " if mark else ""

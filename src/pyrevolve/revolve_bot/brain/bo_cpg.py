@@ -51,6 +51,9 @@ BO_DEFAULTS: dict[str, Any] = {
 # range_lb = −range_ub)
 BO_CPG_DEFAULTS: dict[str, Any] = {**CPG_DEFAULTS, "signal_factor_all": 4.0, "range_ub": 1.5}
 _INTEGERS = ("n_init_samples", "n_learning_iterations", "n_cooldown_iterations", "verbose")
+# read as `if (verbose)` by Revolve's C++, so a boolean (spider9.yaml at 03ffcadb–a0dd7160
+# says ``verbose: true``) means 1 or 0
+_FLAGS = ("verbose",)
 _NUMBERS = (
     "kernel_noise",
     "kernel_sigma_sq",
@@ -90,7 +93,9 @@ class BrainCPGBO(Brain):
             values: dict[str, Any] = {}
             for key, value in section.items():
                 where = f"{path}.{name}.{key}"
-                if key in _INTEGERS:
+                if key in _FLAGS and isinstance(clean_value(value), bool):
+                    values[key] = int(clean_value(value))
+                elif key in _INTEGERS:
                     values[key] = int(number(value, where))
                 elif key in _NUMBERS:
                     values[key] = number(value, where)

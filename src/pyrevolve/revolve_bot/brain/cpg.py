@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 from lxml import etree
 
 from ..modules import RobotError
+from ..yaml_loader import YamlSet
 from .base import Brain, clean_value, number, rv
 
 if TYPE_CHECKING:
@@ -69,6 +70,8 @@ class BrainCPG(Brain):
         weights: list[float] = []
         for key, value in controller_yaml.items():
             if key == "weights":
+                if isinstance(value, YamlSet):  # {w1, w2, ...}: the numbers as written
+                    value = value.written
                 if not isinstance(value, list):
                     raise RobotError(f"{path}.controller.weights: expected a list, got {value!r}")
                 weights = [
@@ -98,6 +101,8 @@ class BrainCPG(Brain):
     def validate(self, robot: RevolveBot) -> None:
         from ..cpg_topology import cpg_topology
 
+        if not self.weights and self.learner.get("type") == "bo":
+            return  # Revolve's BO learns this CPG's weights (`RobotController._brain`)
         hinges, pairs = cpg_topology(robot)
         expected = len(hinges) + len(pairs)
         if len(self.weights) != expected:
