@@ -91,7 +91,7 @@ def test_a_manager_script_runs_its_own_online_experiment(paused_simulator: int) 
             assert not analysis.has_intersections and analysis.bounding_box == bbox
 
         future = await world.insert_population(trees, on_the_ground(bboxes))
-        assert isinstance(future, asyncio.Future) and future.done()  # Revolve's joint future
+        assert future.done()  # Revolve's joint future, already resolved
         managers = await future
         assert [m.name for m in managers] == [f"robot_{i}" for i in ids]
         assert [m.genotype for m in managers] == trees

@@ -3,6 +3,11 @@
 ``world = await WorldManager.create(world_address=("127.0.0.1", 11345))`` connects to the
 simulator server (`pyrevolve.server`). Every request is answered by the server; a failed
 request raises `SimulationError` with the server's message.
+
+Every call of Revolve's API gives a `Reply` (see `futures`): the simulator's answer, which is
+also its own completed future, so Revolve's once-awaited form (``reply = await
+world.insert_model(sdf)``, release ``71d7dc12``) and its twice-awaited one (``reply = await
+(await world.insert_model(sdf))``, the thesis era and master) both give the reply.
 """
 
 from __future__ import annotations
@@ -13,12 +18,13 @@ import itertools
 import logging
 import os
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import Any
 
 from ...errors import DisconnectError, SimulationError
 from ...server.protocol import encode, read_frame
+from .futures import Reply
 
-__all__ = ["DEFAULT_ADDRESS", "WorldManager", "completed"]
+__all__ = ["DEFAULT_ADDRESS", "WorldManager"]
 
 DEFAULT_ADDRESS = ("127.0.0.1", 11345)
 ADDRESS_VARIABLE = "REVOLVE_WORLD_ADDRESS"  # host:port; revolve.py sets it from --port-start
@@ -108,7 +114,7 @@ class WorldManager:
 
     async def request(
         self, request: str, data: Any = None, dbl_data: Any = None, **fields: Any
-    ) -> dict[str, Any]:
+    ) -> Reply:
         """Send one request and wait for its reply (raises SimulationError on failure)."""
         if not self.connected or self._writer is None:
             raise DisconnectError("not connected to the simulator")
@@ -125,42 +131,41 @@ class WorldManager:
         reply = await future
         if not reply.get("ok"):
             raise SimulationError(f"simulator refused {request}: {reply.get('error')}")
-        return reply
+        return Reply(reply)
 
     # --- Revolve's API ---------------------------------------------------------------------------
-    async def insert_model(
-        self, sdf: Any, timeout: float | None = None
-    ) -> asyncio.Future[dict[str, Any]]:
+    async def insert_model(self, sdf: Any, timeout: float | None = None) -> Reply:
         """Insert SDF (text or an object with an SDF ``str()``); ``timeout`` is the life span
         in simulated seconds after which the simulator removes the model.
 
-        As in Revolve, the coroutine gives a future of the simulator's response, so both
-        ``await world.insert_model(sdf)`` and ``response = await (await
-        world.insert_model(sdf))`` work. The coroutine returns once the simulator answered,
-        so a refused model raises `SimulationError` at the first ``await``.
+        The reply (with the model's ``name``) is also its future, so ``response = await
+        world.insert_model(sdf)`` and ``response = await (await world.insert_model(sdf))``
+        both work. The coroutine returns once the simulator answered, so a refused model
+        raises `SimulationError` at the first ``await``.
         """
-        return completed(await self.request("insert_sdf", data=str(sdf), dbl_data=timeout))
+        return await self.request("insert_sdf", data=str(sdf), dbl_data=timeout)
 
-    async def delete_model(
-        self, name: str, req: str = "entity_delete"
-    ) -> asyncio.Future[dict[str, Any]]:
-        """Delete model ``name``; a future of the response, as `insert_model`. Like Gazebo,
-        the simulator answers "success" for a model that is not there (its ``warnings`` say
-        so, and are logged)."""
+    async def delete_model(self, name: str, req: str = "entity_delete") -> Reply:
+        """Delete model ``name``; the reply, awaited once or twice, as `insert_model`. Like
+        Gazebo, the simulator answers "success" for a model that is not there (its
+        ``warnings`` say so, and are logged)."""
         reply = await self.request(req, data=name)
         for note in reply.get("warnings", []):
             logger.warning("simulator: %s", note)
-        return completed(reply)
+        return reply
 
-    async def pause(self, pause: bool = True) -> dict[str, Any]:
+    async def pause(self, pause: bool = True) -> Reply:
+        """Pause (or resume) the world; the reply says ``paused`` and ``time`` (Revolve's
+        gave None), and is awaitable as Revolve's docstring promised a future."""
         logger.info("Pausing the world." if pause else "Resuming the world.")
         return await self.request("pause", data=bool(pause))
 
     async def reset(
         self, rall: bool = False, time_only: bool = True, model_only: bool = False
-    ) -> dict[str, Any]:
+    ) -> Reply:
         """Gazebo's WorldControl reset: ``rall`` everything, ``time_only`` the clock,
-        ``model_only`` the models' poses."""
+        ``model_only`` the models' poses. The reply (``time``; Revolve's gave None), as
+        `pause`."""
         return await self.request("reset", rall=rall, time_only=time_only, model_only=model_only)
 
     async def world_sdf(self) -> str:
@@ -183,13 +188,3 @@ class WorldManager:
 
 
 _TOKEN = object()
-
-
-T = TypeVar("T")
-
-
-def completed(value: T) -> asyncio.Future[T]:
-    """A future that already holds ``value``: what Revolve's request methods returned."""
-    future: asyncio.Future[T] = asyncio.get_running_loop().create_future()
-    future.set_result(value)
-    return future

@@ -11,9 +11,13 @@ builds from ``conf.genotype`` (default ``direct_tree``), ``conf.genotype_config`
 come from streams named by ``conf.seed`` (default 0), the robot id and the mating's number,
 so a script run twice against the same world makes the same robots and children.
 
-Call shapes follow Revolve: every helper is a coroutine; ``insert_population`` and
-``build_walls`` give a future of all their insertions (``await (await
-world.insert_population(trees, poses))``), as ``insert_model`` does.
+Call shapes follow Revolve: every helper is a coroutine, and what Revolve gave as a future
+comes as a value that is its own completed future (`pyrevolve.gazebo.manage.futures`), so
+both of Revolve's forms give the same: ``robot_manager = await world.insert_robot(robot,
+pose)`` (its tutorials) and ``robot_manager = await (await world.insert_robot(robot,
+pose))`` (its master's scripts); ``delete_robot`` gives the reply, ``delete_all_robots`` the
+list of replies, ``insert_population`` the list of robot managers and ``build_walls`` that
+of the insertions' replies.
 """
 
 from __future__ import annotations
@@ -31,7 +35,8 @@ from pathlib import Path
 from typing import Any
 
 from ...evolution.robot_manager import RobotManager
-from ...gazebo.manage.world import WorldManager, completed
+from ...gazebo.manage.futures import Ready, ReadyList, Reply
+from ...gazebo.manage.world import WorldManager
 from ...genotype.random_streams import rng_for
 from ...online import reproduction
 from ...SDF.math import Pose, Quaternion, Vector3
@@ -40,6 +45,7 @@ __all__ = [
     "DEFAULT_INSERT_POSE",
     "WALL_HEIGHT",
     "WALL_THICKNESS",
+    "InsertedRobotManager",
     "RobotState",
     "World",
     "wall_sdf",
@@ -63,6 +69,11 @@ class RobotState:
         self.name, self.pose, self.contacts = name, pose, contacts
 
 
+class InsertedRobotManager(Ready, RobotManager):
+    """The `RobotManager` that `World.insert_robot` gives: also its own completed future,
+    as Revolve's master gave a future of it (``await`` gives the manager itself)."""
+
+
 class World(WorldManager):
     """``connection = await World.create(settings, world_address=("127.0.0.1", port))``;
     ``operators=`` gives the genotype operators (see the module docstring)."""
@@ -80,6 +91,7 @@ class World(WorldManager):
         self.start_time: float | None = None
         self.last_time: float | None = None
         self.robot_id = 0  # Revolve's robot id sequencer (`get_robot_id`)
+        self.state_update_frequency = float(getattr(conf, "pose_update_frequency", 5))
         self.matings = 0  # mating attempts so far: names each one's random streams
         self.seed = int(getattr(conf, "seed", 0) or 0)
         #: the data of the latest `create_snapshot` (what it pickled), for `restore_snapshot`
@@ -106,9 +118,16 @@ class World(WorldManager):
         self.on_event("model_removed", self._model_removed)
         self.on_event("snapshot_created", self._snapshot_created)
         self.on_event("snapshot_restored", self._snapshot_restored)
-        frequency = getattr(self.conf, "pose_update_frequency", 5)
-        await self.request("set_robot_state_update_frequency", data=float(frequency))
+        await self.set_state_update_frequency(self.state_update_frequency)
         await self.request("subscribe_robot_states", data=True)
+
+    async def set_state_update_frequency(self, freq: float) -> Reply:
+        """Have the simulator send robot states ``freq`` times per simulated second (to every
+        client; Revolve's default 10, ours ``conf.pose_update_frequency`` or 5); the reply
+        (its ``frequency``), awaited once or twice, as Revolve's."""
+        reply = await self.request("set_robot_state_update_frequency", data=float(freq))
+        self.state_update_frequency = float(reply["frequency"])
+        return reply
 
     @property
     def operators(self) -> Any:
@@ -136,9 +155,10 @@ class World(WorldManager):
         *,
         genotype: Any = None,
         initial_battery: float = 0.0,
-    ) -> RobotManager:
-        """Insert a RevolveBot at ``pose``; returns its RobotManager. Robot ids made only of
-        digits are refused, as in Revolve (deleting such a robot would remove other models).
+    ) -> InsertedRobotManager:
+        """Insert a RevolveBot at ``pose``; returns its RobotManager, awaited once or twice
+        (see the module docstring). Robot ids made only of digits are refused, as in Revolve
+        (deleting such a robot would remove other models).
         ``genotype`` (what the robot developed from) lets `attempt_mate` mate it;
         ``initial_battery`` is its manager's initial charge (`RobotManager.charge`)."""
         name = str(revolve_bot.id)
@@ -161,7 +181,7 @@ class World(WorldManager):
             update_rate=rate,
         )
         position = Vector3.of(reply["position"])
-        manager = RobotManager(
+        manager = InsertedRobotManager(
             self.conf,
             revolve_bot,
             position,
@@ -203,21 +223,22 @@ class World(WorldManager):
     def remove_update_trigger(self, callback: Callable[[World], None]) -> None:
         self._update_triggers.remove(callback)
 
-    async def delete_robot(self, robot: RobotManager) -> asyncio.Future[dict[str, Any]]:
-        """Stop following ``robot`` and delete it; a future of the response (`delete_model`)."""
+    async def delete_robot(self, robot: RobotManager) -> Reply:
+        """Stop following ``robot`` and delete it; the reply, awaited once or twice
+        (`delete_model`)."""
         self.unregister_robot(robot)
         return await self.delete_model(robot.name, req="delete_robot")
 
-    async def delete_all_robots(self) -> asyncio.Future[list[dict[str, Any]]]:
-        """Delete every robot still alive (and forget the dead ones); as in Revolve, a future
-        of all the responses (``await (await world.delete_all_robots())``)."""
-        replies = []
+    async def delete_all_robots(self) -> ReadyList[Reply]:
+        """Delete every robot still alive (and forget the dead ones); the list of replies,
+        awaited once or twice (Revolve's future of all the responses)."""
+        replies: ReadyList[Reply] = ReadyList()
         for manager in list(self.robots.values()):
             if not manager.dead:
-                replies.append((await self.delete_robot(manager)).result())
+                replies.append(await self.delete_robot(manager))
             else:
                 self.unregister_robot(manager)
-        return completed(replies)
+        return replies
 
     def unregister_robot(self, robot: RobotManager) -> None:
         self.robots.pop(robot.name, None)
@@ -228,7 +249,7 @@ class World(WorldManager):
     def get_robot_by_name(self, name: str) -> RobotManager | None:
         return self.robots.get(name)
 
-    async def reset(self, **kwargs: Any) -> dict[str, Any]:  # type: ignore[override]
+    async def reset(self, **kwargs: Any) -> Reply:  # type: ignore[override]
         reply = await super().reset(**kwargs)
         self.start_time = self.last_time = None
         return reply
@@ -274,14 +295,14 @@ class World(WorldManager):
 
     async def insert_population(
         self, trees: Iterable[Any], poses: Iterable[Vector3 | Pose | Sequence[float]]
-    ) -> asyncio.Future[list[RobotManager]]:
+    ) -> ReadyList[InsertedRobotManager]:
         """Insert each genotype (developed; a RevolveBot goes in as it is) at its pose, one
-        after the other; a future of their RobotManagers, in order, as Revolve's joint
-        future (``managers = await (await world.insert_population(trees, poses))``)."""
+        after the other; their RobotManagers, in order, awaited once or twice (Revolve's
+        joint future: ``managers = await (await world.insert_population(trees, poses))``)."""
         robots, places = list(trees), list(poses)
         if len(robots) != len(places):
             raise ValueError(f"insert_population: {len(robots)} robots but {len(places)} poses")
-        managers = []
+        managers: ReadyList[InsertedRobotManager] = ReadyList()
         for tree, pose in zip(robots, places, strict=True):
             placement = pose if isinstance(pose, Pose | Vector3) else Vector3.of(pose)
             if hasattr(tree, "develop"):
@@ -290,7 +311,7 @@ class World(WorldManager):
                 manager = await self.insert_robot(tree, placement)
             managers.append(manager)
         logger.info("Done inserting population.")
-        return completed(managers)
+        return managers
 
     async def attempt_mate(self, ra: RobotManager, rb: RobotManager) -> tuple[Any, Any] | bool:
         """One mating of ``ra`` and ``rb`` (Revolve's ``attempt_mate``): crossover of their
@@ -323,14 +344,13 @@ class World(WorldManager):
         return child, development.analysis.bounding_box
 
     # --- scenery --------------------------------------------------------------------------------
-    async def build_walls(
-        self, points: Sequence[Vector3 | Sequence[float]]
-    ) -> asyncio.Future[list[dict[str, Any]]]:
+    async def build_walls(self, points: Sequence[Vector3 | Sequence[float]]) -> ReadyList[Reply]:
         """Close the polygon through ``points`` with walls: between each point and the next
         (the last back to the first) a static box ``wall_<i>`` as long as the segment,
         `WALL_THICKNESS` thick and `WALL_HEIGHT` high, centred on the segment, as Revolve's
         ``Wall`` (so points at z = 0 sink half the wall into the ground; give z = 0.5 for a
-        wall standing on it). A future of the insertions' responses, as Revolve's."""
+        wall standing on it). The insertions' replies, awaited once or twice (Revolve's
+        future of them)."""
         corners = [Vector3.of(point) for point in points]
         if len(corners) < 2:
             raise ValueError(f"build_walls: needs at least 2 points, got {len(corners)}")
@@ -338,8 +358,7 @@ class World(WorldManager):
             wall_sdf(f"wall_{i}", start, corners[(i + 1) % len(corners)])
             for i, start in enumerate(corners)
         ]
-        replies = [await (await self.insert_model(wall)) for wall in walls]
-        return completed(replies)
+        return ReadyList([await self.insert_model(wall) for wall in walls])
 
     # --- snapshots ------------------------------------------------------------------------------
     def get_snapshot_data(self) -> dict[str, Any]:
@@ -391,9 +410,7 @@ class World(WorldManager):
         logger.info("snapshot %s written to %s", name, folder)
         return folder
 
-    async def restore_snapshot(
-        self, data: Mapping[str, Any] | str | os.PathLike[str]
-    ) -> dict[str, Any]:
+    async def restore_snapshot(self, data: Mapping[str, Any] | str | os.PathLike[str]) -> Reply:
         """Bring the simulator and this client back to a snapshot: ``data`` is what
         `create_snapshot` pickled (`last_snapshot`, the loaded ``snapshot.pickle``, or the
         folder or file holding it). The world's models and their state are those of that
