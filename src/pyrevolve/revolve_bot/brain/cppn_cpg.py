@@ -20,6 +20,16 @@ What Revolve did (branch ``development`` of ci-group/revolve):
   hinges first, in (x, y, z) order, then the couplings in the order of their 8-tuples
   (both are std::maps). A genome with hidden neurons therefore sees the previous query's hidden
   activations; this is reproduced here (`CPPN` keeps the network between queries).
+* The CPG is the refactored one (brains/controller/DifferentialCPG.cpp). Its equations,
+  initial state and output formula are those of master's gazebo/brains/DifferentialCPG.cpp,
+  which the ``cpg`` brain runs, but it drives each motor from the oscillator's **B** neuron:
+  its neurons are a std::vector filled per actuator with A (w = +1) then B (w = −1), so the
+  output loop's ``i % 2 == 1`` picks B (its comment says A), where master's std::map keyed by
+  (x, y, z = ±1) puts B before A and the same test picks A. The built brain is a `CPGBrain`
+  with ``output_neuron="B"`` (`OUTPUT_NEURON`). Development's file is also that of
+  cpg-cppn-neat(-parenthesis), brain-speciation and the gecco2020 and alife2020 paper tags,
+  whose cppn-cpg experiments ran on it; the later ``learning`` branch reads B too (it changes
+  the CPPN queries). Master has no cppn-cpg brain.
 * Revolve's genomes came from evolution; a robot starts as
   ``multineat.Genome(id, 8, 0, 1, False, TANH, TANH, 0, params, 0)`` with the parameters of
   ``NeatBrainGenomeConfig`` (BrainType.CPG): every input linked to the output with weight 0, so
@@ -50,6 +60,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "CPPN",
+    "OUTPUT_NEURON",
     "REVOLVE_CPPN_PARAMETERS",
     "BrainCPPNCPG",
     "cppn_cpg_samples",
@@ -95,6 +106,7 @@ REVOLVE_CPPN_PARAMETERS: dict[str, float | bool] = {
     "AllowLoops": False,
 }
 N_INPUTS = 8  # (x, y, z, tag) of two neurons; MultiNEAT counts the bias among the inputs
+OUTPUT_NEURON = "B"  # the CPG neuron that drives a motor (see the module text)
 _INF = re.compile(r"(?<![A-Za-z0-9_.])(-?)inf(?![A-Za-z0-9_])")
 
 

@@ -89,7 +89,17 @@ def servomotor_coordinates(config: etree._Element) -> list[tuple[int, int, int]]
 class CPGBrain(RuntimeBrain):
     """Revolve's DifferentialCPG: per hinge an oscillator pair dA/dt = −w·B, dB/dt = w·A,
     coupled A–A for hinges two grid cells apart, one RK4 step per update; output
-    sf·b·(2/(1 + 2.718^(−2A/b)) − 1). Weights in [0, 1] map to [−range_ub, range_ub]."""
+    sf·b·(2/(1 + 2.718^(−2x/b)) − 1) of the output neuron's state x. Weights in [0, 1] map
+    to [−range_ub, range_ub].
+
+    ``output_neuron`` says which neuron that is: ``"A"`` as in master's
+    gazebo/brains/DifferentialCPG.cpp (the ``cpg`` brain), ``"B"`` as in the refactored
+    brains/controller/DifferentialCPG.cpp of the branches that have DifferentialCPPNCPG (the
+    ``cppn-cpg`` brain; see `pyrevolve.revolve_bot.brain.cppn_cpg`)."""
+
+    # class defaults: a brain pickled before the choice existed (a snapshot) reads A
+    output_neuron = "A"
+    _read = 1
 
     def __init__(
         self,
@@ -104,8 +114,11 @@ class CPGBrain(RuntimeBrain):
         signal_factor_mid: float = 2.5,
         signal_factor_left_right: float = 2.5,
         abs_output_bound: float = 1.0,
+        output_neuron: str = "A",
         seed: int = 0,
     ):
+        if output_neuron not in ("A", "B"):
+            raise RobotError(f"CPG output neuron {output_neuron!r}: expected 'A' or 'B'")
         n = len(coordinates)
         self.order = hinge_order(coordinates)  # CPG position -> motor index
         pairs = coupled_pairs(coordinates)
@@ -129,6 +142,8 @@ class CPGBrain(RuntimeBrain):
         self.init_state = init_neuron_state
         self.random = reset_neuron_random
         self.bound = abs_output_bound
+        self.output_neuron = output_neuron
+        self._read = 1 if output_neuron == "A" else 0  # its offset in each [B, A] pair
         sorted_x = [coordinates[i][0] for i in self.order]
         if use_frame_of_reference:
             self.factors = np.array(
@@ -145,14 +160,24 @@ class CPGBrain(RuntimeBrain):
 
     @classmethod
     def from_element(
-        cls, controller: etree._Element, coordinates: Sequence[tuple[int, int]], seed: int = 0
+        cls,
+        controller: etree._Element,
+        coordinates: Sequence[tuple[int, int]],
+        seed: int = 0,
+        output_neuron: str = "A",
     ) -> CPGBrain:
         text = controller.get("weights", "")
         try:
             weights = [float(v) for v in text.split(";") if v.strip()]
         except ValueError:
             raise RobotError(f"rv:controller weights {text!r} are not numbers") from None
-        return cls(coordinates, weights, **cpg_parameters(controller), seed=seed)
+        return cls(
+            coordinates,
+            weights,
+            **cpg_parameters(controller),
+            output_neuron=output_neuron,
+            seed=seed,
+        )
 
     @staticmethod
     def weight_count(coordinates: Sequence[tuple[int, int]]) -> int:
@@ -184,12 +209,12 @@ class CPGBrain(RuntimeBrain):
         # `cpg_output` on Python floats, motor by motor: the same IEEE operations in the same
         # order (so the same bits) at a third of the cost of numpy's calls on a few numbers
         # (this runs 8 times per simulated second for every robot of an arena)
-        a = self.state[1::2].tolist()
+        x = self.state[self._read :: 2].tolist()  # the output neurons' states (A or B)
         scale = self._scale.tolist()
         bound = self.bound
         return np.array(
             [
-                scale[i] * (2.0 / (1.0 + math.pow(2.718, -2.0 * a[i] / bound)) - 1.0)
+                scale[i] * (2.0 / (1.0 + math.pow(2.718, -2.0 * x[i] / bound)) - 1.0)
                 for i in self._motor_to_cpg.tolist()
             ]
         )
