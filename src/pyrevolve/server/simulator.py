@@ -8,6 +8,15 @@ model) are pushed to subscribed clients at the state update frequency, in simula
 ``create_snapshot`` keeps the world as it is, in memory, and ``restore_snapshot`` brings it
 back to that moment exactly (`snapshots`).
 
+What a robot does here depends only on the robot, the world and the settings, never on the
+wall clock or the other clients: the chunks of steps change nothing (callbacks run at their
+simulated times; only the step at which a diverging model is caught, and reset, depends on
+them), a client that connects and asks for the frequency already in use leaves the stream's
+phase alone, a robot inserted into a world holding no robot starts the stream's periods (its
+first state comes one period after its insertion, as an embedded evaluation samples), a
+deleted model leaves nothing behind, and ``reset`` with ``rall`` brings back the pristine
+world: clock, solver warm start, the stream's phase and the real-time pacing.
+
 Hostile or broken clients cannot stop it: every request field is checked (`fields`), every
 malformed frame gets an error reply, a long ``step`` runs in chunks between which the other
 clients are served, the number of connections, the bytes buffered for unfinished frames, the
@@ -334,12 +343,31 @@ class SimulatorServer:
 
     # --- robot states --------------------------------------------------------------------------
     def set_state_frequency(self, frequency: float) -> None:
+        """States ``frequency`` times per simulated second. The frequency in use changes
+        nothing: every World client asks for its frequency when it connects, and a client
+        joining (a viewer, a script watching) must not move the samples of a robot being
+        evaluated. Another frequency starts its periods now."""
         if not frequency > 0 or not math.isfinite(frequency):
             raise RevolveError(f"state update frequency must be positive, got {frequency}")
+        if self._remove_states is not None and frequency == self.state_frequency:
+            return
+        self.state_frequency = frequency
+        self._restart_states()
+
+    def _restart_states(self) -> None:
+        """The state stream's periods count from now: the next state one period on."""
         if self._remove_states is not None:
             self._remove_states()
-        self.state_frequency = frequency
-        self._remove_states = self.world.add_callback(self._state_tick, 1.0 / frequency)
+        self._remove_states = self.world.add_callback(self._state_tick, 1.0 / self.state_frequency)
+
+    def _robot_names(self) -> list[str]:
+        """The models the state stream reports: non-static ones with a body."""
+        world = self.world
+        return [
+            name
+            for name in world.model_names()
+            if not world.record(name).model.static and world.record(name).canonical_body
+        ]
 
     def _state_tick(self, world: World) -> None:
         """The world's robot-state callback (a method, so a snapshot can tell it apart)."""
@@ -351,10 +379,7 @@ class SimulatorServer:
         (`World.contact_count`, what a `RobotManager` records with each pose)."""
         world = self.world
         robots = []
-        for name in world.model_names():
-            record = world.record(name)
-            if record.model.static or not record.canonical_body:
-                continue
+        for name in self._robot_names():
             pose = world.model_pose(name)
             robots.append(
                 {
@@ -581,12 +606,17 @@ class SimulatorServer:
         placement = None
         if values is not None:
             placement = Pose.from_xyz_rpy(*values) if len(values) == 6 else Pose(Vector3.of(values))
+        alone = not self._robot_names()
         name = self.world.insert_model(model, placement)
         try:
             self._check_inserted(name)
         except Exception:
             self.world.delete_model(name)
             raise
+        if alone and name in self._robot_names():
+            # the first robot in the world: its states come at its own age's periods, wherever
+            # the clock stood (Revolve's stream, idle without robots, also began at insertion)
+            self._restart_states()
         if lifetime is not None and lifetime > 0:
             self.death_times[name] = self.world.time + float(lifetime)
         is_light = name in self.world.light_names()
@@ -678,6 +708,7 @@ class SimulatorServer:
         model_only = fields.flag(message, "model_only", False)
         self.world.reset(time=rall or time_only, models=rall or model_only)
         # death sentences count from now on a reset clock
+        self._anchor = None  # the real-time pacing starts over from the reset clock
         return {"time": self.world.time}
 
     def _world_sdf(self, client: _Client, message: dict[str, Any]) -> dict[str, Any]:

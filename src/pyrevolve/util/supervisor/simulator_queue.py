@@ -2,7 +2,16 @@
 
 One simulator per worker (ports ``port_start + i``). An evaluation inserts the robot with a
 life timeout of ``evaluation_time + grace_time``, runs until the simulator removes it, and
-scores it with the fitness function. An evaluation that fails or takes longer than
+scores it with the fitness function.
+
+An evaluation depends only on the robot and the settings, as an embedded one does (and gives
+its fitness bit for bit): before each one the world is paused, whatever an earlier robot
+left there is deleted and the world is reset to its pristine state (clock at zero, models at
+their start, solver warm start cleared); the robot goes in while the world is paused, its
+lowest point ``z_start`` above the ground (its bounding box is measured when the caller did
+not give ``simulation_boundaries``), so its states come at its own age's periods from the
+first. Revolve reset the world after each robot instead and inserted it into the running
+world, at whatever time the request arrived. An evaluation that fails or takes longer than
 ``EVALUATION_TIMEOUT`` seconds of wall-clock time is put back on the queue and that worker's
 simulator is relaunched; after 3 failed attempts a robot gets ``(None, None)``. This is the
 compatibility path for Revolve's manager scripts; `pyrevolve.experiment` has the fast
@@ -52,6 +61,7 @@ class SimulatorQueue:
         self._queue: asyncio.Queue[tuple[Any, Any, Any, FitnessFunction, asyncio.Future[Any]]] = (
             asyncio.Queue()
         )
+        self._scenery: dict[int, set[str]] = {}  # per simulator, the models its world starts with
         self.restarts = 0
 
     async def start(self) -> None:
@@ -114,8 +124,23 @@ class SimulatorQueue:
                 future.set_result(result)
 
     async def _prepare(self, i: int) -> None:
+        """Pause simulator ``i`` and note the models its world starts with (its scenery; the
+        first time only: a debug simulator that is not relaunched keeps what a failed
+        evaluation left)."""
         world = self._connections[i]
         await world.pause(True)
+        if i not in self._scenery:
+            self._scenery[i] = {model["name"] for model in await world.model_list()}
+
+    async def _pristine_world(self, i: int) -> None:
+        """Simulator ``i`` as it started, paused: the models an earlier evaluation left are
+        deleted, then everything is reset (clock, poses, velocities, solver warm start, the
+        state stream's phase, the brains)."""
+        world = self._connections[i]
+        await world.pause(True)
+        for model in await world.model_list():
+            if model["name"] not in self._scenery[i]:
+                await world.delete_model(model["name"])
         await world.reset(rall=True, time_only=True, model_only=False)
 
     async def _evaluate_robot(
@@ -126,10 +151,9 @@ class SimulatorQueue:
             return None, None
         world = self._connections[i]
         max_age = float(conf.evaluation_time) + float(getattr(conf, "grace_time", 0.0))
-        z = float(getattr(self.settings, "z_start", 0.03))
-        bounds = getattr(robot, "simulation_boundaries", None)
-        if bounds is not None:
-            z -= float(bounds.min.z)
+        z = float(getattr(self.settings, "z_start", 0.03)) - _lowest_point(robot)
+        await self._pristine_world(i)
+        # inserted while paused: the manager is registered before the first state is sent
         manager = await world.insert_robot(robot, Vector3(0.0, 0.0, z), max_age)
         await world.pause(False)
         while not manager.dead:
@@ -140,7 +164,6 @@ class SimulatorQueue:
         fitness = fitness_fun(manager, robot)
         measures = BehaviouralMeasurements(manager, robot)
         world.unregister_robot(manager)
-        await world.reset(rall=True, time_only=True, model_only=False)
         return fitness, measures
 
     async def _restart_simulator(self, i: int) -> None:
@@ -166,3 +189,18 @@ class SimulatorQueue:
         for supervisor in self._supervisors:
             if supervisor is not None:
                 await supervisor.stop()
+
+
+def _lowest_point(robot: Any) -> float:
+    """How far below its origin the robot's lowest point lies (its bounding box's ``min.z``):
+    from ``simulation_boundaries`` when the caller measured it (`Population` does), else
+    measured here, so that it stands where an embedded evaluation puts it."""
+    bounds = getattr(robot, "simulation_boundaries", None)
+    if bounds is None:
+        from ...revolve_bot import RevolveBot
+        from ...revolve_bot.analyzer import analyze
+
+        if not isinstance(robot, RevolveBot):
+            return 0.0
+        bounds = analyze(robot).bounding_box
+    return float(bounds.min.z)
