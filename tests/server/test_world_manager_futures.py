@@ -208,3 +208,34 @@ def test_set_state_update_frequency_gives_the_reply_awaited_once_or_twice(port: 
             assert gaps and all(g == pytest.approx(1 / frequency) for g in gaps)
 
     with_world(port, scenario)
+
+
+def test_states_read_with_the_insert_reply_reach_the_new_robot_manager(port: int) -> None:
+    """The listener may dispatch states that came in the same read as the insert reply before
+    `insert_robot` resumes; they go to the robot's manager, not nowhere."""
+
+    async def scenario(world: World) -> None:
+        request = world.request
+
+        async def request_then_a_state(kind: str, *args: Any, **fields: Any) -> Any:
+            reply = await request(kind, *args, **fields)
+            if kind == "insert_robot":  # a state for the robot, dispatched before we resume
+                world._update_states(
+                    {
+                        "time": reply["time"] + 0.2,
+                        "robots": [
+                            {"name": "early", "position": [1.0, 2.0, 0.1],
+                             "orientation": [1.0, 0.0, 0.0, 0.0]},
+                        ],
+                    }
+                )  # fmt: skip
+            return reply
+
+        world.request = request_then_a_state  # type: ignore[method-assign]
+        manager = await world.insert_robot(robot("early"), Vector3(0, 0, 0.05))
+        world.request = request  # type: ignore[method-assign]
+        assert manager.last_update == pytest.approx(manager.starting_time + 0.2)
+        assert (manager.last_position.x, manager.last_position.y) == (1.0, 2.0)
+        await world.delete_robot(manager)
+
+    with_world(port, scenario)

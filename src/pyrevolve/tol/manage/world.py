@@ -92,6 +92,8 @@ class World(WorldManager):
         self.last_time: float | None = None
         self.robot_id = 0  # Revolve's robot id sequencer (`get_robot_id`)
         self.state_update_frequency = float(getattr(conf, "pose_update_frequency", 5))
+        #: robots being inserted: the states that came before their manager exists
+        self._pending_states: dict[str, list[tuple[float, RobotState]]] = {}
         self.matings = 0  # mating attempts so far: names each one's random streams
         self.seed = int(getattr(conf, "seed", 0) or 0)
         #: the data of the latest `create_snapshot` (what it pickled), for `restore_snapshot`
@@ -171,15 +173,21 @@ class World(WorldManager):
         rate = float(getattr(self.conf, "controller_update_rate", 8.0))
         placement = pose if isinstance(pose, Pose) else Pose(pose)
         r, p, y = placement.rotation.get_rpy()
-        # the robot travels as YAML and the simulator builds it: no SDF text on the way
-        reply = await self.request(
-            "insert_robot",
-            data=revolve_bot.to_yaml(),
-            dbl_data=life_timeout,
-            name=name,
-            pose=[*placement.position, r, p, y],
-            update_rate=rate,
-        )
+        # states that arrive between the reply and this coroutine's resumption (read in the
+        # same batch as the reply) are kept for the manager instead of being dropped
+        self._pending_states[name] = []
+        try:
+            # the robot travels as YAML and the simulator builds it: no SDF text on the way
+            reply = await self.request(
+                "insert_robot",
+                data=revolve_bot.to_yaml(),
+                dbl_data=life_timeout,
+                name=name,
+                pose=[*placement.position, r, p, y],
+                update_rate=rate,
+            )
+        finally:
+            early = self._pending_states.pop(name)
         position = Vector3.of(reply["position"])
         manager = InsertedRobotManager(
             self.conf,
@@ -190,6 +198,8 @@ class World(WorldManager):
             genotype=genotype,
         )
         self.robots[manager.name] = manager
+        for time, state in early:
+            manager.update_state(self, time, state)
         return manager
 
     def _update_states(self, message: dict[str, Any]) -> None:
@@ -202,10 +212,14 @@ class World(WorldManager):
             name = entry["name"]
             present.add(name)
             manager = self.robots.get(name)
-            if manager is not None and not manager.dead:
+            pending = self._pending_states.get(name)
+            if (manager is not None and not manager.dead) or pending is not None:
                 pose = Pose(Vector3.of(entry["position"]), Quaternion.of(entry["orientation"]))
                 state = RobotState(name, pose, entry.get("contacts"))
-                manager.update_state(self, time, state)
+                if manager is not None:
+                    manager.update_state(self, time, state)
+                else:
+                    pending.append((time, state))  # type: ignore[union-attr]
         for name, manager in self.robots.items():
             if name not in present:
                 manager.dead = True  # removed by the simulator (its life timeout ran out)
