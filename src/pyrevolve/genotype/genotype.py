@@ -25,8 +25,11 @@ class Genotype(ABC):
     id: Any
 
     @abstractmethod
-    def develop(self) -> RevolveBot:
-        """The robot (phenotype) this genotype encodes."""
+    def develop(self, environment: Any = None) -> RevolveBot:
+        """The robot (phenotype) this genotype encodes; ``environment`` (a name, as Revolve's
+        tag ``paper/frontiers2020_plasticoding`` passes it) matters to a genotype whose robot
+        depends on it (a plastic plasticoding) and may be left out by callers and
+        implementations that need none."""
 
     @abstractmethod
     def clone(self, new_id: Any = None) -> Genotype:

@@ -16,7 +16,8 @@ read while armed mounts a module on the current reference, as long as fewer than
   nothing is mounted. Sensors take no cell.
 
 A mounted module other than a sensor becomes the reference (the old one is pushed on a
-stack). moveb pops the stack; movef steps onto the front child; movel/mover step onto the
+stack), unless the config has ``move_to_new=False`` (the frontiers2020 tag's default).
+moveb pops the stack; movef steps onto the front child; movel/mover step onto the
 left/right child of a core or brick and onto the front child of a hinge; never onto a
 sensor or a missing child. Orientation: an AJ2 turns 90° unless its parent is an AJ2; any
 other module on an AJ2 turns 270°.
@@ -193,8 +194,9 @@ class _Development:
         self.cells.add(cell)
         ref.children[slot] = module
         self.mounting = None
-        self.stack.append(ref)
-        self.reference = module
+        if self.conf.move_to_new:
+            self.stack.append(ref)
+            self.reference = module
         if letter.is_joint:
             self.add_neuron(letter, module.id, params)
 
