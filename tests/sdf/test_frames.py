@@ -16,6 +16,7 @@ from pyrevolve.SDF.frames import (
     model_placement,
     resolve_model_frames,
     resolve_world_frames,
+    world_frame_graph,
 )
 from pyrevolve.SDF.math import Pose
 
@@ -268,3 +269,168 @@ def test_validate_reports_every_problem_once() -> None:
     assert all(p.startswith("<string>:") for p in problems), problems
     with pytest.raises(SDFError, match=r"collision name 'c' .* more problems: revolve check"):
         parse_string(text)
+
+
+# --- `M::__model__` names, and placement frames reached through relative_to -------------------
+
+NESTED_MODEL_FRAME_JOINTS = f"""<sdf version="1.8"><model name="m">
+  <link name="base"/>
+  <model name="M1"><pose>1 0 0 0 0 {HALF_PI!r}</pose>
+    <link name="l1"><pose>0 1 0 0 0 0</pose></link>
+    <model name="M2"><pose>0 0 1 0 0 0</pose><link name="l2"/></model>
+    <joint name="inner" type="fixed"><parent>l1</parent><child>M2::__model__</child></joint>
+  </model>
+  <link name="arm"><pose>0 0 2 0 0 0</pose></link>
+  <joint name="j_parent" type="revolute"><parent>M1::__model__</parent><child>arm</child>
+    <pose>0 0 0.5 0 0 0</pose><axis><xyz expressed_in="M1::__model__">1 0 0</xyz></axis></joint>
+  <joint name="j_child" type="fixed"><parent>base</parent><child>M1::__model__</child>
+    <pose>0 0 1 0 0 0</pose></joint>
+</model></sdf>"""
+
+
+def test_joint_ends_name_a_nested_model_frame() -> None:
+    """SDF 1.8: `M1::__model__` is the frame of nested model M1, the same as `M1`: a joint to
+    it moves M1's canonical link, and a joint whose child it is sits at M1's frame."""
+    graph = model_frame_graph(parse_string(NESTED_MODEL_FRAME_JOINTS).models[0])
+    assert graph.end_key("", "M1::__model__") == "M1"
+    assert graph.link_of(graph.end_key("", "M1::__model__")) == "M1::l1"
+    assert graph.end_key("M1::", "M2::__model__") == "M1::M2"  # from inside M1
+    assert graph.link_of(graph.end_key("M1::", "M2::__model__")) == "M1::M2::l2"
+    assert "M1::__model__" in graph and "M1::M2::__model__" in graph
+    assert graph.resolve("M1::__model__") == graph.resolve("M1")
+    expect(graph.resolve("M1::l1"), 0, 0, 0, 0, 0, HALF_PI)  # 1 along M1's y, world -x
+    expect(graph.resolve("j_parent"), 0, 0, 2.5, 0, 0, 0)  # at its child, arm
+    expect(graph.resolve("j_child"), 1, 0, 1, 0, 0, HALF_PI)  # 1 above M1's frame
+    expect(graph.resolve("M1::inner"), 1, 0, 1, 0, 0, HALF_PI)  # at M2's frame
+
+
+MODEL_FRAME_NAMES = f"""<sdf version="1.8"><world name="w">
+  <model name="m" placement_frame="M1::__model__"><pose>0 0 1 0 0 0</pose>
+    <link name="base"><pose relative_to="M1::__model__">0 0 -1 0 0 0</pose></link>
+    <model name="M1"><pose>1 0 0 0 0 {HALF_PI!r}</pose>
+      <link name="l1"><pose>0 1 0 0 0 0</pose></link></model>
+    <frame name="f" attached_to="M1::__model__"><pose relative_to="M1::__model__">0 0 3 0 0 0</pose>
+    </frame>
+  </model>
+  <model name="other"><pose relative_to="m::M1::__model__">2 0 0 0 0 0</pose><link name="l"/>
+  </model>
+  <frame name="wf" attached_to="m::__model__"><pose>0 0 0.5 0 0 0</pose></frame>
+</world></sdf>"""
+
+
+def test_attached_to_relative_to_and_placement_frame_name_model_frames() -> None:
+    """`M1::__model__` and `m::__model__` in attached_to, relative_to and placement_frame (the
+    poses libsdformat 12 resolves for tests/data/sdf_semantics/accept_model_frame_nested_name)."""
+    world = parse_string(MODEL_FRAME_NAMES).worlds[0]
+    frames = resolve_world_frames(world)
+    # M1's frame is placed at (0, 0, 1); M1 sits at (1, 0, 0) turned 90° in m, so m's frame is
+    # 1 back along M1's turned x (world +y) and turned -90°
+    expect(frames["m::M1"], 0, 0, 1, 0, 0, 0)
+    expect(frames["m"], 0, 1, 1, 0, 0, -HALF_PI)
+    expect(frames["m::base"], 0, 0, 0, 0, 0, 0)
+    expect(frames["m::M1::l1"], 0, 1, 1, 0, 0, 0)
+    expect(frames["m::f"], 0, 0, 4, 0, 0, 0)
+    expect(frames["other"], 2, 0, 1, 0, 0, 0)
+    expect(frames["wf"], 0, 1, 1.5, 0, 0, -HALF_PI)
+    graph = world_frame_graph(world)
+    assert graph.link_of("m::f") == "m::M1::l1"  # M1's canonical link
+    assert graph.link_of("wf") == "m::base"  # m's: its first link
+    assert model_placement(world.models[0]).is_close(frames["m"], 1e-12)
+
+
+PLATE = f"""<sdf version="1.9"><model name="plate">
+  <link name="base"><pose>0 0 0.5 0 0 0</pose></link>
+  <frame name="top" attached_to="base"><pose>0 0 0.5 0 0 0</pose></frame>
+  <frame name="corner"><pose relative_to="top">0.5 0.5 0 0 0 {HALF_PI!r}</pose></frame>
+</model></sdf>"""
+
+
+@pytest.fixture
+def plate_path(tmp_path: Path) -> list[Path]:
+    (tmp_path / "plate").mkdir()
+    (tmp_path / "plate" / "model.sdf").write_text(PLATE)
+    return [tmp_path]
+
+
+def test_include_placement_frame_through_a_relative_to_chain(plate_path: list[Path]) -> None:
+    """The placement frame `corner` is relative_to `top`, attached_to `base`; a model before
+    the include is relative_to `corner`. X_MP comes from the included model alone, so that
+    chain is no cycle (as libsdformat resolves accept_include_placement_frame_chain.sdf)."""
+    world = parse_string(
+        """<sdf version="1.9"><world name="w">
+        <model name="before"><pose relative_to="p::corner">0 0 1 0 0 0</pose><link name="l"/>
+        </model>
+        <include><uri>model://plate</uri><name>p</name><placement_frame>corner</placement_frame>
+          <pose>1 2 0 0 0 0</pose></include>
+        <frame name="at_top" attached_to="p::top"/>
+        <model name="rack"><link name="base"/>
+          <model name="holder"><pose relative_to="q::corner">0 0 0.1 0 0 0</pose>
+            <link name="h"/></model>
+          <include><uri>model://plate</uri><name>q</name>
+            <placement_frame>corner</placement_frame><pose relative_to="base">0 0 1 0 0 0</pose>
+          </include>
+        </model>
+        </world></sdf>""",
+        model_path=plate_path,
+    ).worlds[0]
+    assert [m.name for m in world.models] == ["before", "rack", "p"]  # includes come last
+    frames = resolve_world_frames(world)
+    # in the plate: corner at (0.5, 0.5, 1) turned 90°; placed at (1, 2, 0) unturned, the
+    # model frame is turned -90° and (0.5, 0.5, 1) back: 0.5 along -x, 0.5 along +y, 1 down
+    expect(frames["p::corner"], 1, 2, 0, 0, 0, 0)
+    expect(frames["p"], 0.5, 2.5, -1, 0, 0, -HALF_PI)
+    expect(frames["p::base"], 0.5, 2.5, -0.5, 0, 0, -HALF_PI)
+    expect(frames["p::top"], 0.5, 2.5, 0, 0, 0, -HALF_PI)
+    expect(frames["at_top"], 0.5, 2.5, 0, 0, 0, -HALF_PI)
+    expect(frames["before"], 1, 2, 1, 0, 0, 0)
+    expect(frames["rack::q::corner"], 0, 0, 1, 0, 0, 0)
+    expect(frames["rack::holder"], 0, 0, 1.1, 0, 0, 0)
+    expect(frames["rack::q"], -0.5, 0.5, 0, 0, 0, -HALF_PI)
+
+
+def test_a_real_cycle_through_a_placement_frame_is_still_a_cycle(plate_path: list[Path]) -> None:
+    # the included model is placed relative to a model relative to its placement frame
+    outer = """<sdf version="1.9"><world name="w">
+        <model name="a"><pose relative_to="p::corner">0 0 1 0 0 0</pose><link name="l"/></model>
+        <include><uri>model://plate</uri><name>p</name><placement_frame>corner</placement_frame>
+          <pose relative_to="a">1 2 0 0 0 0</pose></include>
+        </world></sdf>"""
+    problems = validate(parse_string(outer, model_path=plate_path, validate=False))
+    assert problems == [
+        "<string>:2: /sdf/world[w]/model[a]: "
+        "relative_to cycle: a -> p::corner -> p::top -> p::base -> p -> a"
+    ], problems
+    with pytest.raises(SDFError, match=r"model\[a\]: relative_to cycle: a -> p::corner"):
+        parse_string(outer, model_path=plate_path)
+    # the placement frame is in a cycle inside the model
+    inner = """<sdf version="1.9"><world name="w"><model name="m" placement_frame="f">
+        <link name="l"/>
+        <frame name="f"><pose relative_to="g">1 0 0 0 0 0</pose></frame>
+        <frame name="g"><pose relative_to="f">0 1 0 0 0 0</pose></frame>
+        </model></world></sdf>"""
+    problems = validate(parse_string(inner, validate=False))
+    assert problems == [
+        "<string>:1: /sdf/world[w]/model[m]: relative_to cycle: m::f -> m::g -> m::f"
+    ], problems
+    with pytest.raises(SDFError, match="relative_to cycle: f -> g -> f"):
+        model_placement(parse_string(inner, validate=False).worlds[0].models[0])
+
+
+def test_placement_frames_that_lead_into_each_other_are_a_cycle() -> None:
+    """X's placement frame j2 is a joint at W's link (a joint may name a link fully scoped, as
+    files before 1.8 do), W is relative to Y's link and Y's placement frame jy is a joint at
+    X's link: placing X needs Y placed, which needs X placed: a cycle, not endless recursion."""
+    model = E.Model(
+        "m",
+        models=(
+            E.Model("W", E.FramedPose(relative_to="Y::q"), links=(E.Link("w"),)),
+            E.Model("X", placement_frame="j2", links=(E.Link("xl"),),
+                    joints=(E.Joint("j2", "fixed", "xl", "W::w"),)),
+            E.Model("Y", placement_frame="jy", links=(E.Link("q"),),
+                    joints=(E.Joint("jy", "fixed", "q", "X::xl"),)),
+        ),
+    )  # fmt: skip
+    with pytest.raises(SDFError, match="relative_to cycle through placement_frame of model"):
+        resolve_model_frames(model)
+    problems = validate(E.SDFRoot(models=(model,)))
+    assert any("relative_to cycle through placement_frame" in p for p in problems), problems

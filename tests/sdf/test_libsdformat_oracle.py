@@ -16,7 +16,9 @@ SDF 1.2 files (``<gazebo version="1.2">``) are rejected by both, so they stay in
 `DEPARTURES` lists the files where we disagree on purpose. Each names a substring of
 libsdformat's error: the substring must occur in its diagnostics and every error it reports
 must contain it, apart from the generic lines (`FOLLOW_ON`) that libsdformat wraps around any
-error, so a departure cannot hide a second reason.
+error, so a departure cannot hide a second reason. `ACCEPTED_SINCE` lists files that a later
+libsdformat 12 release accepts, as the spec does: against an older oracle they are departures
+of the same kind, against that release or newer they are compared in full.
 
 Needs g++, pkg-config and libsdformat 12 (``apt-get install libsdformat-dev g++``). Without them
 the tests skip, unless ``REVOLVE_REQUIRE_SDFORMAT_ORACLE=1`` (set in CI): then they fail.
@@ -69,6 +71,21 @@ DEPARTURES: dict[str, tuple[str, str]] = {
     "sdf_models/worlds/simple_arm.world": ("has invalid inertia", _INERTIA),
     "sdf_models/ragdoll/model-1_4.sdf": (_MU_ERROR, _MU),
     "sdf_models/ragdoll/model.sdf": (_MU_ERROR, _MU),
+}
+
+_MODEL_FRAME_JOINT = (
+    "SDF 1.8 lets a joint's parent or child be `M::__model__`, the same frame as nested model "
+    "`M`; libsdformat accepts it from 12.4.0 (sdformat#833), 12.3 finds no such frame"
+)
+
+# path relative to tests/data -> (the first libsdformat release that accepts it, substring of
+# the error older releases give, why we accept)
+ACCEPTED_SINCE: dict[str, tuple[tuple[int, ...], str, str]] = {
+    "sdf_semantics/accept_joint_nested_model_frame_1_8.sdf": (
+        (12, 4, 0),
+        "::__model__] specified by joint with name[",
+        _MODEL_FRAME_JOINT,
+    ),
 }
 
 # Errors libsdformat adds around any other error (the element chain of a bad value, the file
@@ -130,6 +147,15 @@ def oracle(tmp_path_factory: pytest.TempPathFactory) -> Path:
     if build.returncode != 0:
         pytest.fail(f"building {ORACLE_SOURCE.name} failed:\n{build.stdout}{build.stderr}")
     return binary
+
+
+@pytest.fixture(scope="session")
+def oracle_version(oracle: Path) -> tuple[int, ...]:
+    """The libsdformat release the oracle is built against, e.g. (12, 3, 0)."""
+    text = subprocess.run(
+        ["pkg-config", "--modversion", "sdformat12"], capture_output=True, text=True, check=True
+    ).stdout.strip()
+    return tuple(int(part) for part in re.findall(r"\d+", text)[:3])
 
 
 @pytest.fixture(scope="session")
@@ -257,20 +283,25 @@ def _case_id(path: Path) -> str:
 
 
 def test_departures_name_corpus_files() -> None:
-    missing = [name for name in DEPARTURES if not (DATA / name).is_file()]
-    assert not missing, f"DEPARTURES names files that do not exist: {missing}"
+    missing = [name for name in (*DEPARTURES, *ACCEPTED_SINCE) if not (DATA / name).is_file()]
+    assert not missing, f"DEPARTURES or ACCEPTED_SINCE name files that do not exist: {missing}"
 
 
 @pytest.mark.parametrize("path", CASES, ids=_case_id)
-def test_same_as_libsdformat(path: Path, oracle: Path, empty_cwd: Path) -> None:
+def test_same_as_libsdformat(
+    path: Path, oracle: Path, oracle_version: tuple[int, ...], empty_cwd: Path
+) -> None:
     name = _case_id(path)
     theirs = run_oracle(oracle, empty_cwd, path)
     ours = run_ours(path)
     both = f"{_listing('libsdformat', theirs)}\n{_listing('ours', ours)}"
 
-    if name in DEPARTURES:
-        substring, reason = DEPARTURES[name]
-        assert not theirs.accepted, f"{name}: listed in DEPARTURES but libsdformat accepts it"
+    departure = DEPARTURES.get(name)
+    if name in ACCEPTED_SINCE and oracle_version < ACCEPTED_SINCE[name][0]:
+        departure = ACCEPTED_SINCE[name][1:]
+    if departure is not None:
+        substring, reason = departure
+        assert not theirs.accepted, f"{name}: listed as a departure but libsdformat accepts it"
         assert substring in "\n".join([*theirs.errors, theirs.notes]), (
             f"{name}: libsdformat no longer reports '{substring}'\n{both}"
         )

@@ -5,11 +5,12 @@ which the parser normalises every version to:
 
 * a model's scope holds the model frame ``__model__``, its links, joints, frames and nested
   models; in a world, ``world``, its models and frames; ``a::b`` names frame ``b`` of nested
-  model (or world model) ``a``;
+  model (or world model) ``a``, and ``a::__model__`` is the same frame as ``a``;
 * *pose graph*: links and nested models are relative to ``__model__`` by default, a joint to
   its child frame, a frame to its ``attached_to`` frame; ``relative_to`` names any frame in
   scope. A model with ``placement_frame`` P has its pose give P's pose, so the model frame is
-  at ``pose · X_MP⁻¹``;
+  at ``pose · X_MP⁻¹``, X_MP resolved inside the model alone (so frames outside may be
+  relative to P, or to frames P is relative to, without a cycle);
 * *attached-to graph*: a frame is attached to its ``attached_to`` frame (default the scope's
   model frame), a joint to its child, a model frame to its canonical link (``canonical_link``,
   else the first link, else the first nested model's canonical link); everything must end on a
@@ -43,6 +44,13 @@ __all__ = [
 
 MODEL_FRAME = "__model__"
 WORLD_FRAME = "world"
+
+
+def _alias(key: str) -> str:
+    """The key of the frame a scoped name means: ``a::__model__`` is model ``a``'s own frame,
+    key ``a`` (the spec: "{name}::__model__ is also valid, but {name} is preferred")."""
+    suffix = "::" + MODEL_FRAME
+    return key[: -len(suffix)] if key.endswith(suffix) else key
 
 
 def is_reserved(name: str) -> bool:
@@ -80,10 +88,11 @@ class FrameGraph:
     _canonical: dict[str, str] = field(default_factory=dict)  # model frame key -> link key
     _joints: list[tuple[str, str, E.Joint, str]] = field(default_factory=list)
     _resolved: dict[str, Pose] = field(default_factory=dict)
+    _placing: set[str] = field(default_factory=set)  # models whose placement_frame is resolving
 
     # --- queries --------------------------------------------------------------------------
     def __contains__(self, name: str) -> bool:
-        return name == self.root or name in self._nodes
+        return name == self.root or _alias(name) in self._nodes
 
     def names(self) -> list[str]:
         """Every frame key, in the order the elements appear."""
@@ -95,7 +104,7 @@ class FrameGraph:
     def resolve(self, name: str) -> Pose:
         """The pose of frame ``name`` in the graph's root frame."""
         try:
-            return self._resolve(name, ())
+            return self._resolve(_alias(name), ())
         except _Problem as exc:
             raise SDFError(f"{self.scope}: {exc}") from None
 
@@ -105,7 +114,7 @@ class FrameGraph:
     def link_of(self, name: str) -> str:
         """The key of the link frame ``name`` is attached to (``world`` for the world)."""
         try:
-            return self._link_of(name, ())
+            return self._link_of(_alias(name), ())
         except _Problem as exc:
             raise SDFError(f"{self.scope}: {exc}") from None
 
@@ -148,7 +157,18 @@ class FrameGraph:
                     f"model '{node.name}': placement_frame "
                     f"'{node.placement.rpartition('::')[2]}' names no frame in the model"
                 )
-            local = local * self._chain(node.placement, name, stack).inverse()
+            # X_MP within the model alone, as libsdformat resolves it in the model's own scope:
+            # a fresh stack, since the chain that led here may pass through P itself
+            if name in self._placing:
+                members = frozenset(self._placing)
+                raise _Problem(
+                    f"relative_to cycle through placement_frame of model '{name}'", members
+                )
+            self._placing.add(name)
+            try:
+                local = local * self._chain(node.placement, name, ()).inverse()
+            finally:
+                self._placing.discard(name)
         if node.parent == stop:
             return local
         if stop != self.root:
@@ -181,12 +201,10 @@ class FrameGraph:
         """The key of a joint's parent or child name, seen from the joint's scope."""
         if name == WORLD_FRAME:
             return WORLD_FRAME
-        if prefix and name == MODEL_FRAME:
-            return prefix[:-2]
         for candidate in (prefix + name, name):  # pre-1.8 files may name links fully scoped
-            if candidate in self._nodes:
-                return candidate
-        return prefix + name
+            if _alias(candidate) in self._nodes:
+                return _alias(candidate)
+        return _alias(prefix + name)
 
     # --- validation -------------------------------------------------------------------------
     def check(self) -> list[str]:
@@ -284,7 +302,7 @@ class _GraphBuilder:
                 return ""
             if name == MODEL_FRAME:
                 return root
-            return prefix + name
+            return _alias(prefix + name)
 
         for nested in model.models:
             where = _where(nested, f"{scope_where}/model[{nested.name}]")
@@ -385,7 +403,7 @@ def _placement_key(model_key: str, placement_frame: str) -> str:
     """The key of a model's placement frame ("" for none: the model frame places itself)."""
     if not placement_frame or placement_frame == MODEL_FRAME:
         return ""
-    return f"{model_key}::{placement_frame}"
+    return _alias(f"{model_key}::{placement_frame}")
 
 
 def _unique_parts(
@@ -426,7 +444,7 @@ def world_frame_graph(world: E.World) -> FrameGraph:
             "model",
             model.name,
             model.pose,
-            rel or WORLD_FRAME,
+            _alias(rel) or WORLD_FRAME,
             None,
             where,
             placement=_placement_key(model.name, model.placement_frame),
@@ -439,13 +457,13 @@ def world_frame_graph(world: E.World) -> FrameGraph:
         where = _where(frame, f"{base}/frame[{frame.name}]")
         if not builder.names_ok(frame, "frame", frame.name, where):
             continue
-        attached = frame.attached_to or WORLD_FRAME
+        attached = _alias(frame.attached_to) or WORLD_FRAME
         builder.add(
             _Node(
                 "frame",
                 frame.name,
                 frame.pose,
-                frame.pose.relative_to or attached,
+                _alias(frame.pose.relative_to) or attached,
                 attached,
                 where,
                 relative_to_given=frame.pose.relative_to or frame.attached_to,
