@@ -14,6 +14,10 @@ exactly, so the resumed run continues as the uninterrupted one would have, on th
 software: ``software.json`` records the versions of the start and of every resume, and a resume
 on other versions warns (`ReproducibilityWarning`).
 
+``ExperimentManagement(settings, environments)`` (Revolve tag ``paper/frontiers2020_plasticoding``:
+the plasticoding paper's runs in several environments) is an `EnvironmentsExperimentManagement`
+instead, with that tag's folder layout and recovery.
+
 ``revolve evolve`` does not use this (it resumes from its database, one committed row per
 individual); this is the compatibility path for Revolve manager scripts.
 
@@ -28,21 +32,32 @@ records them as finished.
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
+import pickle
+import re
 import shutil
 import weakref
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
 from .errors import RevolveError
 from .evolution.individual import Individual
 from .experiment.names import check_plain_name
-from .experiment.revolve_layout import RevolveLayout, render_pictures
+from .experiment.revolve_layout import RevolveLayout, key_value_lines, render_pictures
+from .experiment.safe_io import atomic_path, remove_partials, write_text_atomically
 from .genotype.random_streams import call_with_rng, rng_for
 from .software import KEYS, software_versions, warn_on_resume
 
-__all__ = ["ExperimentManagement", "finish_experiments", "interrupt_experiments"]
+__all__ = [
+    "EnvironmentsExperimentManagement",
+    "ExperimentManagement",
+    "finish_experiments",
+    "interrupt_experiments",
+]
+
+logger = logging.getLogger("revolve")
 
 _LIVE: weakref.WeakSet[ExperimentManagement] = weakref.WeakSet()  # started or resumed
 
@@ -88,9 +103,15 @@ def _numeric_id(robot_id: int | str) -> int:
 
 class ExperimentManagement:
     """``ExperimentManagement(settings)``: reads ``settings.manager``, ``experiment_name`` and
-    ``run`` (the `pyrevolve.parser` options)."""
+    ``run`` (the `pyrevolve.parser` options). ``ExperimentManagement(settings, environments)``
+    makes an `EnvironmentsExperimentManagement`."""
 
-    def __init__(self, settings: Any):
+    def __new__(cls, settings: Any, environments: Mapping[str, Any] | None = None) -> Any:
+        if cls is ExperimentManagement and environments is not None:
+            cls = EnvironmentsExperimentManagement
+        return super().__new__(cls)
+
+    def __init__(self, settings: Any, environments: None = None):
         self.settings = settings
         manager = getattr(settings, "manager", None) or ""
         name = getattr(settings, "experiment_name", None) or "default_experiment"
@@ -220,7 +241,7 @@ class ExperimentManagement:
         current = software_versions()
         sessions = self.layout.read_software()
         recorded = {k: v for k, v in sessions[-1].items() if k in KEYS} if sessions else None
-        warn_on_resume(f"experiment {self._experiment_folder}", recorded, current)
+        warn_on_resume(f"experiment {self.experiment_folder}", recorded, current)
         self.layout.append_software(from_generation, current)
         self.last_generation = from_generation - 1 if from_generation > 0 else None
         self._started()
@@ -242,7 +263,7 @@ class ExperimentManagement:
             else f"after generation {self.last_generation}"
         )
         how = f"`{command}` resumes it" if command else "running it again resumes it"
-        return f"interrupted: experiment {self._experiment_folder} stopped {where}; {how}"
+        return f"interrupted: experiment {self.experiment_folder} stopped {where}; {how}"
 
     def _fitness(self) -> dict[int, float | None]:
         """fitness.csv, read again only when it changed (a recovery loads many individuals)."""
@@ -269,4 +290,265 @@ class ExperimentManagement:
         individual.develop_and_measure()
         individual.fitness = self._fitness().get(robot_id)
         individual.behavioural_measurements = self.layout.read_behaviour(robot_id)
+        return individual
+
+
+def _number_in(name: str) -> int | None:
+    """The id in one of the tag's file names, as it read them (the number after the last ``_``
+    of the name up to its first dot: ``individual_robot_12.pkl`` → 12); None for other files
+    (a hidden file, e.g. one being written)."""
+    if name.startswith("."):
+        return None
+    tail = name.split(".")[0].rpartition("_")[2]
+    return int(tail) if tail.isdigit() else None
+
+
+def _numbers_in(folder: Path) -> set[int]:
+    if not folder.is_dir():
+        return set()
+    return {n for path in folder.iterdir() if (n := _number_in(path.name)) is not None}
+
+
+_SNAPSHOT = re.compile(r"selectedpop_(\d+)")
+
+
+class EnvironmentsExperimentManagement(ExperimentManagement):
+    """``ExperimentManagement(settings, environments)``: the experiment folder of Revolve tag
+    ``paper/frontiers2020_plasticoding`` (the plasticoding paper's multi-environment runs),
+    ``experiments/{experiment_name}`` under the working folder (the name may have folders,
+    ``karines_experiments/data/baseline2_1``, as the tag's run scripts give it)::
+
+        data_fullevolution/genotypes/genotype_{id}.txt          the first environment's copy
+        data_fullevolution/consolidated_fitness/consolidated_fitness_{id}.txt
+        data_fullevolution/failed_eval_robots/
+        data_fullevolution/{env}/individuals/individual_{id}.pkl  the Individual, pickled
+        data_fullevolution/{env}/phenotypes/{id}.yaml
+        data_fullevolution/{env}/descriptors/phenotype_desc_{id}.txt, behavior_desc_{id}.txt
+        data_fullevolution/{env}/fitness/fitness_{id}.txt
+        data_fullevolution/{env}/phenotype_images/body_{id}.png, brain_{id}.png
+        selectedpop_{env}/selectedpop_{gen}/body_{id}.png, brain_{id}.png
+        software.json, status.txt                                ours, as in the master layout
+
+    ``{id}`` is the robot's id (``robot_7``: `Individual.phenotype_id`). ``environments`` maps
+    each environment's name to its robots' insertion height (the scripts' ``{'plane': 0.03,
+    'tilted5': 0.1}``); the last one is the reference for recovery and selection, as in the
+    tag. A resume reads the pickles (so only resume folders you trust). Every file is written
+    whole or not at all; a robot's pictures are drawn once and copied where they are needed
+    again (the same robot developed in the next environment, the snapshots).
+    """
+
+    def __init__(self, settings: Any, environments: Mapping[str, Any]):  # type: ignore[override]
+        if not isinstance(environments, Mapping) or not environments:
+            raise TypeError(f"environments must be a non-empty mapping, got {environments!r}")
+        self.settings = settings
+        self.environments = environments
+        name = str(getattr(settings, "experiment_name", None) or "default_experiment")
+        for part in name.split("/"):
+            check_plain_name(part, "--experiment-name")  # experiments/NAME stays inside
+        self.dirpath = os.path.join("experiments", name)  # the tag's attribute
+        self._root = Path(self.dirpath).absolute()
+        self.layout = RevolveLayout(self._root)  # software.json, status.txt, failed robots
+        self._fitness_cache = None
+        self.last_generation = None
+        self._drawn: tuple[Any, Path] | None = None  # the robot drawn last, and where
+
+    # --- folders ---------------------------------------------------------------------------
+    @property
+    def experiment_folder(self) -> Path:
+        return self._root
+
+    @property
+    def data_folder(self) -> Path:
+        return self._root / "data_fullevolution"
+
+    def _experiment_folder(self) -> str:  # type: ignore[override]
+        """The tag's name for the experiment folder (relative to the working folder)."""
+        return self.dirpath
+
+    def _data_folder(self) -> str:
+        return os.path.join(self.dirpath, "data_fullevolution")
+
+    @property
+    def last_environment(self) -> str:
+        """The reference environment: the last one (the tag's ``list(environments)[-1]``)."""
+        return list(self.environments)[-1]
+
+    def environment_folder(self, environment: str) -> Path:
+        return self.data_folder / environment
+
+    def snapshot_folder(self, environment: str, gen_num: int) -> Path:
+        return self._root / f"selectedpop_{environment}" / f"selectedpop_{gen_num}"
+
+    def generation_folder(self, gen_num: int) -> Path:
+        return self.snapshot_folder(self.last_environment, gen_num)
+
+    def _recovery_enabled(self) -> bool:
+        return bool(getattr(self.settings, "recovery_enabled", True))
+
+    # --- starting ----------------------------------------------------------------------------
+    def create_exp_folders(self) -> None:
+        """Start afresh: the experiment folder is deleted, then made with its empty folders."""
+        if self._root.exists():
+            shutil.rmtree(self._root)
+        for sub in ("genotypes", "consolidated_fitness", "failed_eval_robots"):
+            (self.data_folder / sub).mkdir(parents=True)
+        for environment in self.environments:
+            (self._root / f"selectedpop_{environment}").mkdir()
+            for sub in ("individuals", "phenotypes", "descriptors", "fitness", "phenotype_images"):
+                (self.environment_folder(environment) / sub).mkdir(parents=True)
+        self._drawn = None
+        self.layout.append_software(0, software_versions())
+        self._started()
+
+    def experiment_is_new(self) -> bool:
+        """True when there is nothing to resume: no folder, or no individual in any
+        environment yet."""
+        if not self._root.exists():
+            return True
+        return not any(
+            _numbers_in(self.environment_folder(e) / "individuals") for e in self.environments
+        )
+
+    # --- the population's hooks (the tag's names and arguments) --------------------------------
+    def export_genotype(self, individual: Individual) -> None:
+        if self._recovery_enabled():
+            path = self.data_folder / "genotypes" / f"genotype_{individual.phenotype_id}.txt"
+            with atomic_path(path) as partial:
+                individual.genotype.export_genotype(partial)
+
+    def export_phenotype(self, individual: Individual, environment: str) -> None:  # type: ignore[override]
+        if getattr(self.settings, "export_phenotype", True):
+            path = self.environment_folder(environment) / "phenotypes"
+            write_text_atomically(
+                path / f"{individual.phenotype_id}.yaml", individual.phenotype.to_yaml()
+            )
+
+    def export_phenotype_measurements(self, individual: Individual, environment: str) -> None:
+        """``{env}/descriptors/phenotype_desc_{id}.txt`` (the tag's
+        ``RevolveBot.export_phenotype_measurements(experiment_name, environment)``)."""
+        individual.phenotype.export_phenotype_measurements(self.environment_folder(environment))
+
+    def export_fitness(self, individual: Individual, environment: str) -> None:  # type: ignore[override]
+        path = self.environment_folder(environment) / "fitness"
+        write_text_atomically(
+            path / f"fitness_{individual.phenotype_id}.txt", str(individual.fitness)
+        )
+
+    def export_consolidated_fitness(self, individual: Individual) -> None:
+        individual.export_consolidated_fitness(self.data_folder / "consolidated_fitness")
+
+    def export_individual(self, individual: Individual, environment: str) -> None:
+        individual.export_individual(self.environment_folder(environment))
+
+    def export_behavior_measures(self, robot_id: Any, measures: Any, environment: str) -> None:  # type: ignore[override]
+        # the tag wrote ``measures.items()``: the scalar measures (no displacement vector)
+        values = dict(measures.items()) if hasattr(measures, "items") else _as_dict(measures)
+        text = str(None) if values is None else key_value_lines(values)
+        path = self.environment_folder(environment) / "descriptors"
+        write_text_atomically(path / f"behavior_desc_{robot_id}.txt", text)
+
+    def export_phenotype_images(self, dirpath: str, individual: Individual) -> None:
+        """``body_{id}.png`` and ``brain_{id}.png`` in ``experiment_folder/dirpath``."""
+        self._pictures(individual.phenotype, self._root / dirpath)
+
+    def export_snapshots(
+        self, individuals: Iterable[Mapping[str, Individual]], gen_num: int
+    ) -> None:  # type: ignore[override]
+        """``selectedpop_{env}/selectedpop_{gen_num}``: each survivor's pictures, per
+        environment (the last environment's folder is written last: complete, it means the
+        snapshot is)."""
+        if not self._recovery_enabled():
+            return
+        individuals = list(individuals)
+        for environment in self.environments:
+            folder = self.snapshot_folder(environment, gen_num)
+            if folder.exists():
+                shutil.rmtree(folder)  # a snapshot half-written before a crash
+            folder.mkdir(parents=True)
+            drawn = self.environment_folder(environment) / "phenotype_images"
+            for individual in individuals:
+                self._pictures(individual[environment].phenotype, folder, drawn)
+            logger.info(f"Exported snapshot {gen_num} with {len(individuals)} individuals")
+        self.last_generation = gen_num
+
+    def _pictures(self, robot: Any, folder: Path, *drawn: Path) -> None:
+        """The robot's pictures in ``folder``: copied from one of ``drawn`` (folders with this
+        robot's pictures), or from where they were drawn last if the robot is the same (one
+        genotype developed alike in two environments), else drawn."""
+        folder.mkdir(parents=True, exist_ok=True)
+        names = RevolveLayout.picture_names(robot.id)
+        sources = list(drawn)
+        if self._drawn is not None:
+            last, where = self._drawn
+            if last is robot or (getattr(last, "id", None) == robot.id and last == robot):
+                sources.insert(0, where)
+        for source in sources:
+            if source != folder and all((source / name).is_file() for name in names):
+                for name in names:
+                    with atomic_path(folder / name) as partial:
+                        shutil.copyfile(source / name, partial)
+                return
+        render_pictures(robot, folder / names[0], folder / names[1])
+        self._drawn = (robot, folder)
+
+    # --- resuming ------------------------------------------------------------------------------
+    def read_recovery_state(  # type: ignore[override]
+        self, population_size: int, offspring_size: int
+    ) -> tuple[int, bool, int]:
+        """``(gen_num, has_offspring, next_robot_id)`` as the tag finds them: the last
+        generation whose snapshot of the last environment holds ``2·population_size`` pictures
+        (-1: none), whether individuals were made after it (ids above ``population_size +
+        gen_num·offspring_size``; made, not necessarily evaluated: the resume evaluates what is
+        left) and the id after the last individual of the last environment."""
+        base = self._root / f"selectedpop_{self.last_environment}"
+        complete = []
+        if base.is_dir():
+            for folder in base.iterdir():
+                match = _SNAPSHOT.fullmatch(folder.name)
+                if match is None or not folder.is_dir():
+                    continue
+                remove_partials(folder)
+                pictures = [f for f in folder.iterdir() if f.is_file()]
+                if len(pictures) == population_size * 2:
+                    complete.append(int(match.group(1)))
+        gen_num = max(complete, default=-1)
+        expected = population_size + gen_num * offspring_size if gen_num >= 0 else 0
+        for environment in self.environments:
+            remove_partials(self.environment_folder(environment) / "individuals")
+        ids = _numbers_in(self.environment_folder(self.last_environment) / "individuals")
+        last_id = max(ids, default=0)
+        self._record_resume(gen_num + 1)
+        return gen_num, last_id > expected, last_id + 1
+
+    def snapshot_ids(self, gen_num: int) -> list[int]:
+        """The ids whose body picture is in the last environment's snapshot ``gen_num``."""
+        folder = self.generation_folder(gen_num)
+        if not folder.is_dir():
+            return []
+        return sorted(
+            n for path in folder.glob("body_*.png") if (n := _number_in(path.name)) is not None
+        )
+
+    def load_individual(  # type: ignore[override]
+        self, robot_id: int | str, conf: Any = None
+    ) -> dict[str, Individual] | None:
+        """Individual ``robot_id`` (or ``"robot_{id}"``) in every environment, unpickled; None
+        when a pickle is cut off or unreadable (the tag then makes a new individual with that
+        id). ``conf`` is not used."""
+        number = _numeric_id(robot_id)
+        individual: dict[str, Individual] = {}
+        for environment in self.environments:
+            folder = self.environment_folder(environment) / "individuals"
+            paths = [folder / f"individual_robot_{number}.pkl", folder / f"individual_{number}.pkl"]
+            path = next((p for p in paths if p.is_file()), None)
+            if path is None:
+                raise FileNotFoundError(f"{folder}: no individual {robot_id} to recover")
+            try:
+                with open(path, "rb") as file:
+                    individual[environment] = pickle.load(file)
+            except (EOFError, pickle.UnpicklingError, AttributeError, ImportError) as exc:
+                logger.warning(
+                    "bad pickle for robot %s (%s: %s)", robot_id, type(exc).__name__, exc
+                )
+                return None
         return individual

@@ -38,6 +38,7 @@ __all__ = [
     "rotation",
     "rotation_with_gait",
     "seed",
+    "size_penalty",
     "stupid",
 ]
 
@@ -107,24 +108,56 @@ def online_old_revolve(robot_manager: RobotManager, robot: Any = None) -> float:
     return v if v <= fitness_limit else 0.0
 
 
-def displacement_velocity_hill(robot_manager: RobotManager, robot: Any) -> float:
-    """Climbing speed along +y; going down is scaled by 1/10 and not moving scores −0.1."""
+def _morphology(robot: Any) -> dict[str, Any]:
+    """The body measures of ``robot`` (an `Individual` or its phenotype), measured if need be."""
+    phenotype = getattr(robot, "phenotype", robot)
+    measured = getattr(phenotype, "_morphological_measurements", None)
+    if measured is None:
+        measured = phenotype.measure_body()
+    return dict(measured.measurements_to_dict())
+
+
+def size_penalty(robot_manager: RobotManager, robot: Any) -> float:
+    """``1 / absolute_size`` of the body (tag frontiers2020's cost of being big)."""
+    return 1 / _morphology(robot)["absolute_size"]
+
+
+def displacement_velocity_hill(
+    robot_manager: RobotManager, robot: Any, cost: bool | None = None
+) -> float:
+    """Climbing speed along +y; going down is scaled by 1/10 and not moving scores −0.1.
+
+    Given ``cost`` (tag frontiers2020's form, which its scripts call with ``cost=False``), a
+    body without hinges also scores −0.1 and, with ``cost`` true, the value is multiplied
+    (or, if negative, divided) by `size_penalty` squared. Without it, Revolve master's."""
     h = measures.displacement_velocity_hill(robot_manager)
-    if h < 0:
-        return h / 10.0
-    if h == 0:
-        return -0.1
+    if cost is None:
+        if h < 0:
+            return h / 10.0
+        return -0.1 if h == 0 else h
+    if h == 0 or _morphology(robot)["hinge_count"] == 0:
+        h = -0.1
+    elif h < 0:
+        h /= 10
+    if cost:
+        penalty = size_penalty(robot_manager, robot) ** 2
+        h = h * penalty if h >= 0 else h / penalty
     return h
 
 
-def floor_is_lava(robot_manager: RobotManager, robot: Any) -> float:
+def floor_is_lava(robot_manager: RobotManager, robot: Any, cost: bool | None = None) -> float:
     """Speed along +y rewarded for touching the floor little: ``h/c`` if h ≥ 0, else ``h·c``.
 
-    ``h`` is `measures.displacement_velocity_hill` and ``c`` is `measures.contacts` (ground
-    contact points per module, summed over the window's pose samples), floored at 0.0001.
+    ``c`` is `measures.contacts` (ground contact points per module, summed over the window's
+    pose samples), floored at 0.0001. ``h`` is `measures.displacement_velocity_hill` (Revolve
+    master) or, given ``cost`` (tag frontiers2020), the fitness `displacement_velocity_hill`
+    with that ``cost``.
     """
-    h = measures.displacement_velocity_hill(robot_manager)
-    c = max(measures.contacts(robot_manager, robot), 0.0001)
+    if cost is None:
+        h = measures.displacement_velocity_hill(robot_manager)
+    else:
+        h = displacement_velocity_hill(robot_manager, robot, cost)
+    c = max(measures.contacts(robot_manager, getattr(robot, "phenotype", robot)), 0.0001)
     return h / c if h >= 0 else h * c
 
 

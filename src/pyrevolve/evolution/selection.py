@@ -5,18 +5,25 @@ stream (`pyrevolve.genotype.random_streams.using_rng`, which the population sets
 draw, so Revolve-style ``lambda individuals: ...`` selectors stay reproducible), and outside
 one a fresh ``random.Random(0)``: deterministic, but then every call makes the same choice, so
 pass ``rng`` when calling these yourself.
+
+The plasticoding paper's multi-environment forms (Revolve tag ``paper/frontiers2020_plasticoding``)
+are the same functions given the environments: ``tournament_selection(population, environments,
+k)`` and ``multiple_selection(population, size, selector, environments)``, where each individual
+is a mapping environment → `Individual` and is judged by the ``consolidated_fitness`` of the
+*last* environment (`pyrevolve.evolution.fronts`).
 """
 
 from __future__ import annotations
 
 import math
 import random
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any, TypeVar
 
 from ..genotype.random_streams import call_with_rng, current_rng
 
 __all__ = [
+    "consolidated_key",
     "fitness_key",
     "multiple_selection",
     "random_parents",
@@ -46,20 +53,50 @@ def fitness_key(individual: Any) -> float:
     return -math.inf if math.isnan(value) else value
 
 
+def consolidated_key(individual: Mapping[str, Any], environments: Mapping[str, Any]) -> Any:
+    """A multi-environment individual's ``consolidated_fitness`` in the last environment, None
+    counting as −∞ (Revolve tag frontiers2020's ``_compare_maj_fitness``)."""
+    value = getattr(individual[_last(environments)], "consolidated_fitness", None)
+    return -math.inf if value is None else value
+
+
+def _last(environments: Mapping[str, Any]) -> str:
+    if not environments:
+        raise ValueError("environments is empty")
+    return list(environments)[-1]
+
+
 def tournament_selection(
-    population: Sequence[T], k: int = 2, rng: random.Random | None = None
+    population: Sequence[T],
+    environments: Mapping[str, Any] | int | None = None,
+    k: int = 2,
+    rng: random.Random | None = None,
 ) -> T:
     """The best of ``k`` individuals drawn uniformly *with replacement* (ties: the first
-    drawn); a fitness of None counts as −∞."""
+    drawn); a fitness of None counts as −∞.
+
+    ``tournament_selection(population, k)`` (Revolve master) compares ``fitness``;
+    ``tournament_selection(population, environments, k)`` (tag frontiers2020: ``environments``
+    a mapping) compares the last environment's ``consolidated_fitness``."""
+    envs = environments
+    if envs is not None and not isinstance(envs, Mapping):  # master's (population, k, rng)
+        if isinstance(k, random.Random):
+            rng = k
+        elif k != 2:
+            raise TypeError(f"tournament_selection: k given twice ({envs} and {k})")
+        envs, k = None, envs
     if not population:
         raise ValueError("tournament_selection: the population is empty")
     if k < 1:
         raise ValueError(f"tournament_selection: k must be at least 1, got {k}")
     rng = default_rng(rng)
+    key: Callable[[Any], Any] = (
+        fitness_key if envs is None else lambda individual: consolidated_key(individual, envs)
+    )
     best = population[rng.randrange(len(population))]
     for _ in range(k - 1):
         candidate = population[rng.randrange(len(population))]
-        if fitness_key(candidate) > fitness_key(best):
+        if key(candidate) > key(best):
             best = candidate
     return best
 
@@ -125,6 +162,7 @@ def multiple_selection(
     population: Sequence[T],
     selection_size: int,
     selection_function: Callable[..., T],
+    environments: Mapping[str, Any] | random.Random | None = None,
     rng: random.Random | None = None,
 ) -> list[T]:
     """``selection_size`` *distinct* individuals, in the order chosen, as Revolve chose them:
@@ -133,7 +171,11 @@ def multiple_selection(
     selector, which returns the same individual every time, cannot be used: after
     `MAX_REDRAWS` fruitless draws this raises ValueError, where Revolve looped for ever.)
     ``rng`` is passed to the selector when it takes one and is the ambient stream while it
-    runs."""
+    runs. Given ``environments`` (a mapping: tag frontiers2020's form), the selector is called
+    as ``selection_function(population, environments)``."""
+    if isinstance(environments, random.Random):  # Revolve master's form with rng positional
+        environments, rng = None, environments
+    extra = () if environments is None else (environments,)
     if selection_size < 0:
         raise ValueError(f"multiple_selection: selection_size must be >= 0, got {selection_size}")
     if selection_size > len(population):
@@ -146,7 +188,7 @@ def multiple_selection(
     chosen: list[T] = []
     redraws = 0
     while len(chosen) < selection_size:
-        candidate = call_with_rng(selection_function, members, rng=rng)
+        candidate = call_with_rng(selection_function, members, *extra, rng=rng)
         if not any(candidate is m for m in members):
             raise ValueError(
                 f"multiple_selection: the selector returned {candidate!r}, which is not one of "

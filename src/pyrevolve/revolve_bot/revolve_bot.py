@@ -216,11 +216,35 @@ class RevolveBot:
         self._brain_measurements = measure_brain(self)
         return self._brain_measurements
 
-    def measure_phenotype(self) -> Any:
-        """Revolve's morphological and brain measures (stored on the robot, as in Revolve)."""
+    def measure_phenotype(self, experiment_name: str | None = None) -> Any:
+        """Revolve's morphological and brain measures (stored on the robot, as in Revolve).
+        ``experiment_name`` (tag frontiers2020's argument) is not used."""
         self.measure_body()
         self.measure_brain()
         return self._morphological_measurements, self._brain_measurements
+
+    def export_phenotype_measurements(
+        self, data_path: str | os.PathLike[str], environment: str | None = None
+    ) -> Path:
+        """Write the body and brain measures, ``key value`` lines, to
+        ``{data_path}/descriptors/phenotype_desc_{id}.txt`` (Revolve master) or, given an
+        ``environment`` (tag frontiers2020: ``data_path`` is then the experiment name), to
+        ``experiments/{data_path}/data_fullevolution/{environment}/descriptors/...``; the
+        robot is measured first if it was not. Returns the file."""
+        if environment is not None:
+            data_path = Path("experiments", data_path, "data_fullevolution", environment)
+        if self._morphological_measurements is None or self._brain_measurements is None:
+            self.measure_phenotype()
+        lines = [
+            f"{key} {value}\n"
+            for measured in (self._morphological_measurements, self._brain_measurements)
+            for key, value in measured.measurements_to_dict().items()
+        ]
+        path = Path(data_path, "descriptors", f"phenotype_desc_{self.id}.txt")
+        from ..experiment.safe_io import write_text_atomically
+
+        write_text_atomically(path, "".join(lines))
+        return path
 
     def render_body(self, path: str | os.PathLike[str]) -> None:
         """A picture of the body layout seen from above (PNG, or PDF/SVG by the extension)."""

@@ -28,6 +28,11 @@ is stored in ``individual.objectives`` (fitness stays None).
 When ``conf.experiment_management`` is set, its Revolve hooks are called if it has them:
 ``export_genotype(individual)``, ``export_phenotype(individual)`` (when an individual is made),
 ``export_behavior_measures(id, measures)`` and ``export_fitness(individual)`` (when evaluated).
+
+With ``conf.environments`` set (the plasticoding paper's runs, Revolve tag
+``paper/frontiers2020_plasticoding``), ``Population(...)`` is an
+`pyrevolve.evolution.population.environments.EnvironmentsPopulation`: one individual per
+environment for each genotype, one simulator queue per environment.
 """
 
 from __future__ import annotations
@@ -37,7 +42,7 @@ import copy
 import inspect
 import logging
 import numbers
-from collections.abc import Callable, Generator, Sequence
+from collections.abc import AsyncIterator, Awaitable, Callable, Generator, Mapping, Sequence
 from typing import Any, Protocol, runtime_checkable
 
 from ...genotype.random_streams import accepts_keyword, call_with_rng, rng_for
@@ -81,9 +86,48 @@ def _id_key(individual: Any) -> tuple[int, int, str]:
     return (1, 0, str(value))
 
 
-def canonical_order(individuals: Sequence[Individual]) -> list[Individual]:
-    """The individuals sorted by id (integers first, then the rest as text)."""
-    return sorted(individuals, key=_id_key)
+def canonical_order(
+    individuals: Sequence[Any], reference: Callable[[Any], Individual] | None = None
+) -> list[Any]:
+    """The individuals sorted by id (integers first, then the rest as text); ``reference``
+    gives the `Individual` whose id counts (a multi-environment individual's)."""
+    if reference is None:
+        return sorted(individuals, key=_id_key)
+    return sorted(individuals, key=lambda i: _id_key(reference(i)))
+
+
+def _analyzer_and_next_id(analyzer_queue: Any, next_robot_id: int | None) -> tuple[Any, Any]:
+    """Revolve's later ``Population(conf, simulator_queue, next_robot_id)``: an integer in the
+    analyzer queue's place is the next robot id."""
+    if isinstance(analyzer_queue, numbers.Integral) and not isinstance(analyzer_queue, bool):
+        if next_robot_id is not None:
+            raise TypeError(
+                f"Population got next_robot_id twice ({analyzer_queue} in the analyzer "
+                f"queue's place and {next_robot_id})"
+            )
+        return None, int(analyzer_queue)
+    return analyzer_queue, next_robot_id
+
+
+def _evaluation_backend(simulator_queue: Any, evaluator: Any) -> tuple[Any, BatchEvaluator | None]:
+    """``(simulator_queue, evaluator)`` checked: a queue with ``test_robot``, or a
+    `BatchEvaluator` (given as either)."""
+    if (
+        evaluator is None
+        and not hasattr(simulator_queue, "test_robot")
+        and isinstance(simulator_queue, BatchEvaluator)
+    ):
+        evaluator, simulator_queue = simulator_queue, None
+    if evaluator is not None and not isinstance(evaluator, BatchEvaluator):
+        raise TypeError(f"evaluator {evaluator!r} has no evaluate_many(jobs) method")
+    if simulator_queue is not None and not hasattr(simulator_queue, "test_robot"):
+        raise TypeError(f"simulator_queue {simulator_queue!r} has no test_robot method")
+    if evaluator is None and simulator_queue is None:
+        raise TypeError(
+            "a Population needs a way to evaluate robots: a simulator_queue (with "
+            "test_robot) or an evaluator (with evaluate_many)"
+        )
+    return simulator_queue, evaluator
 
 
 class Population:
@@ -92,8 +136,16 @@ class Population:
 
     Revolve's later form ``Population(conf, simulator_queue, next_robot_id)`` works too: an
     integer in the analyzer queue's place is the next robot id (an analyzer queue is never an
-    integer, so the two forms cannot be confused).
+    integer, so the two forms cannot be confused). With ``conf.environments`` set this makes
+    an `EnvironmentsPopulation` (``simulator_queue``: one queue per environment).
     """
+
+    def __new__(cls, conf: PopulationConfig, *args: Any, **kwargs: Any) -> Any:
+        if cls is Population and getattr(conf, "environments", None) is not None:
+            from .environments import EnvironmentsPopulation
+
+            cls = EnvironmentsPopulation
+        return super().__new__(cls)
 
     def __init__(
         self,
@@ -104,33 +156,16 @@ class Population:
         *,
         evaluator: BatchEvaluator | None = None,
     ):
-        if isinstance(analyzer_queue, numbers.Integral) and not isinstance(analyzer_queue, bool):
-            if next_robot_id is not None:
-                raise TypeError(
-                    f"Population got next_robot_id twice ({analyzer_queue} in the analyzer "
-                    f"queue's place and {next_robot_id})"
-                )
-            analyzer_queue, next_robot_id = None, int(analyzer_queue)
-        if (
-            evaluator is None
-            and not hasattr(simulator_queue, "test_robot")
-            and isinstance(simulator_queue, BatchEvaluator)
-        ):
-            evaluator, simulator_queue = simulator_queue, None
-        if evaluator is not None and not isinstance(evaluator, BatchEvaluator):
-            raise TypeError(f"evaluator {evaluator!r} has no evaluate_many(jobs) method")
-        if simulator_queue is not None and not hasattr(simulator_queue, "test_robot"):
-            raise TypeError(f"simulator_queue {simulator_queue!r} has no test_robot method")
-        if evaluator is None and simulator_queue is None:
-            raise TypeError(
-                "a Population needs a way to evaluate robots: a simulator_queue (with "
-                "test_robot) or an evaluator (with evaluate_many)"
-            )
+        analyzer_queue, next_robot_id = _analyzer_and_next_id(analyzer_queue, next_robot_id)
+        self.simulator_queue, self.evaluator = _evaluation_backend(simulator_queue, evaluator)
+        self._setup(conf, analyzer_queue, next_robot_id)
+
+    def _setup(
+        self, conf: PopulationConfig, analyzer_queue: Any, next_robot_id: int | None
+    ) -> None:
         self.conf = conf
-        self.simulator_queue = simulator_queue
         self.analyzer_queue = analyzer_queue
-        self.evaluator = evaluator
-        self.individuals: list[Individual] = []
+        self.individuals: list[Any] = []
         self.next_robot_id = conf.next_robot_id if next_robot_id is None else next_robot_id
 
     def __repr__(self) -> str:
@@ -163,7 +198,14 @@ class Population:
         rng = rng_for(conf.seed, "genotype", robot_id)
         return call_with_rng(conf.genotype_constructor, conf.genotype_conf, robot_id, rng=rng)
 
-    def _offspring(self, pool: list[Individual], child_id: int) -> Individual:
+    def _reference(self, member: Any) -> Individual:
+        """The `Individual` that stands for a population member (itself here)."""
+        return member
+
+    def _crossover_arguments(self, parents: list[Any]) -> tuple[Any, ...]:
+        return (parents, self.conf.genotype_conf, self.conf.crossover_conf)
+
+    def _offspring(self, pool: list[Any], child_id: int) -> Any:
         conf, seed = self.conf, self.conf.seed
         if conf.crossover_operator is not None:
             assert conf.parent_selection is not None
@@ -176,16 +218,15 @@ class Population:
             )
             genotype = call_with_rng(
                 conf.crossover_operator,
-                parents,
-                conf.genotype_conf,
-                conf.crossover_conf,
+                *self._crossover_arguments(parents),
                 rng=rng_for(seed, "crossover", child_id),
                 **extra,
             )
+            parents = [self._reference(p) for p in parents]
         else:
             assert conf.selection is not None
             rng = rng_for(seed, "selection", child_id)
-            parent = call_with_rng(conf.selection, pool, rng=rng)
+            parent = self._reference(call_with_rng(conf.selection, pool, rng=rng))
             parents, genotype = [parent], parent.genotype
         genotype = as_child(genotype, child_id, [p.genotype for p in parents])
         mutated = call_with_rng(
@@ -211,8 +252,31 @@ class Population:
                 f"{self.conf.population_size}"
             )
         new = [self._new_individual(self._new_genotype(self._take_id())) for _ in range(missing)]
-        await self.evaluate(new, 0)
+        await self._evaluate_new(recovered, new, 0)
         self.individuals = recovered + new
+        await self._evaluated_population()
+
+    async def _evaluate_new(self, recovered: list[Any], new: list[Any], gen_num: int) -> None:
+        """Evaluate a generation's new members (those recovered were evaluated)."""
+        await self.evaluate(new, gen_num)
+
+    async def _evaluated_population(self) -> None:
+        """Called once the initial population is evaluated (nothing to do here)."""
+
+    def _canonical(self, individuals: Sequence[Any]) -> list[Any]:
+        return canonical_order(individuals)
+
+    async def _survivors(self, pool: list[Any], offspring: list[Any], gen_num: int) -> Any:
+        """``population_management(pool, offspring, selector)``, drawing from the
+        generation's stream."""
+        conf = self.conf
+        return call_with_rng(
+            conf.population_management,
+            pool,
+            offspring,
+            conf.population_management_selector,
+            rng=rng_for(conf.seed, "survivors", gen_num),
+        )
 
     async def next_gen(
         self, gen_num: int, recovered_individuals: Sequence[Individual] = ()
@@ -229,22 +293,15 @@ class Population:
             raise ValueError(
                 f"{len(recovered)} recovered offspring, but offspring_size is {conf.offspring_size}"
             )
-        pool = canonical_order(self.individuals)
+        pool = self._canonical(self.individuals)
         if conf.random_offspring:  # random search: new robots, no parents
             new = [
                 self._new_individual(self._new_genotype(self._take_id())) for _ in range(missing)
             ]
         else:
             new = [self._offspring(pool, self._take_id()) for _ in range(missing)]
-        await self.evaluate(new, gen_num)
-        offspring = canonical_order(recovered + new)
-        survivors = call_with_rng(
-            conf.population_management,
-            pool,
-            offspring,
-            conf.population_management_selector,
-            rng=rng_for(conf.seed, "survivors", gen_num),
-        )
+        await self._evaluate_new(recovered, new, gen_num)
+        survivors = await self._survivors(pool, self._canonical(recovered + new), gen_num)
         population = Population(
             conf,
             self.simulator_queue,
@@ -294,11 +351,14 @@ class Population:
         return Loaded(individuals)
 
     # --- evaluation ---------------------------------------------------------------------------
-    def _fitness_function(self) -> Callable[..., Any]:
+    def _fitness_function(self, environment: str | None = None) -> Callable[..., Any]:
+        """The fitness function (``conf.fitness_function[environment]`` when it is a
+        mapping, as the tag frontiers2020 gave one per environment)."""
         if self.conf.objective_functions is not None:
             return _Objectives(self.conf.objective_functions)
-        assert self.conf.fitness_function is not None
-        return self.conf.fitness_function
+        function = self.conf.fitness_function
+        assert function is not None
+        return function[environment] if isinstance(function, Mapping) else function
 
     async def _body_rejected(self, individual: Individual) -> bool:
         """True (and logged) when the body intersects itself; else store its bounding box."""
@@ -318,41 +378,68 @@ class Population:
 
     async def evaluate_single_robot(self, individual: Individual) -> EvaluationResult:
         """``(fitness, behavioural_measurements)``, or ``(None, None)`` for a rejected body."""
+        return await self._evaluate_one(
+            individual, self.simulator_queue, self.evaluator, self._fitness_function()
+        )
+
+    async def _evaluate_one(
+        self,
+        individual: Individual,
+        simulator_queue: Any,
+        evaluator: BatchEvaluator | None,
+        fitness_function: Callable[..., Any],
+    ) -> EvaluationResult:
+        if evaluator is not None:
+            return (await self._evaluate_batch([individual], evaluator))[0]
         if await self._body_rejected(individual):
             return None, None
-        if self.evaluator is not None:
-            results = await self.evaluator.evaluate_many([(individual, individual.phenotype)])
-            return _one_result(results, 1)[0]
-        return await self.simulator_queue.test_robot(
-            individual, individual.phenotype, self.conf, self._fitness_function()
+        return await simulator_queue.test_robot(
+            individual, individual.phenotype, self.conf, fitness_function
         )
+
+    async def _evaluate_batch(
+        self, individuals: list[Individual], evaluator: BatchEvaluator
+    ) -> list[EvaluationResult]:
+        results: list[EvaluationResult] = [(None, None)] * len(individuals)
+        accepted = [i for i, ind in enumerate(individuals) if not await self._body_rejected(ind)]
+        if accepted:
+            jobs = [(individuals[i], individuals[i].phenotype) for i in accepted]
+            outputs = _one_result(await evaluator.evaluate_many(jobs), len(jobs))
+            for i, output in zip(accepted, outputs, strict=True):
+                results[i] = output
+        return results
+
+    def _evaluations(
+        self,
+        individuals: list[Individual],
+        simulator_queue: Any,
+        evaluator: BatchEvaluator | None,
+        fitness_function: Callable[..., Any],
+    ) -> list[Awaitable[EvaluationResult]]:
+        """All the evaluations started at once; one awaitable result per individual, in order
+        (awaited in turn, each result can be recorded as soon as it is there)."""
+        if evaluator is not None:
+            batch = asyncio.ensure_future(self._evaluate_batch(individuals, evaluator))
+            return [asyncio.ensure_future(_nth(batch, i)) for i in range(len(individuals))]
+        return [
+            asyncio.ensure_future(
+                self._evaluate_one(individual, simulator_queue, None, fitness_function)
+            )
+            for individual in individuals
+        ]
 
     async def evaluate(self, new_individuals: Sequence[Individual], gen_num: int) -> None:
         """Evaluate ``new_individuals`` (all queued at once) and record the results."""
         individuals = list(new_individuals)
-        if self.evaluator is not None:
-            results: list[EvaluationResult] = [(None, None)] * len(individuals)
-            accepted = [
-                i for i, ind in enumerate(individuals) if not await self._body_rejected(ind)
-            ]
-            if accepted:
-                jobs = [(individuals[i], individuals[i].phenotype) for i in accepted]
-                outputs = _one_result(await self.evaluator.evaluate_many(jobs), len(jobs))
-                for i, output in zip(accepted, outputs, strict=True):
-                    results[i] = output
-        else:
-            futures = [asyncio.ensure_future(self.evaluate_single_robot(i)) for i in individuals]
-            results = list(await asyncio.gather(*futures))
-        for individual, (fitness, measures) in zip(individuals, results, strict=True):
-            self._record(individual, fitness, measures)
-            logger.info(
-                "generation %d: individual %s has a fitness of %s",
-                gen_num,
-                individual.id,
-                individual.fitness,
-            )
+        pending = self._evaluations(
+            individuals, self.simulator_queue, self.evaluator, self._fitness_function()
+        )
+        async for individual, (fitness, measures) in _in_order(individuals, pending):
+            self._record(individual, fitness, measures, gen_num)
+            self._hook("export_behavior_measures", individual.id, measures)
+            self._hook("export_fitness", individual)
 
-    def _record(self, individual: Individual, fitness: Any, measures: Any) -> None:
+    def _record(self, individual: Individual, fitness: Any, measures: Any, gen_num: int) -> None:
         if isinstance(fitness, list | tuple):
             individual.objectives = list(fitness)
             individual.fitness = None
@@ -363,8 +450,12 @@ class Population:
             individual.phenotype, "_behavioural_measurements"
         ):
             individual.phenotype._behavioural_measurements = measures
-        self._hook("export_behavior_measures", individual.id, measures)
-        self._hook("export_fitness", individual)
+        logger.info(
+            "generation %d: individual %s has a fitness of %s",
+            gen_num,
+            individual.id,
+            individual.fitness,
+        )
 
 
 class Loaded(list[Individual]):
@@ -374,6 +465,28 @@ class Loaded(list[Individual]):
     def __await__(self) -> Generator[Any, None, Loaded]:
         yield from ()
         return self
+
+
+async def _nth(batch: Awaitable[list[EvaluationResult]], i: int) -> EvaluationResult:
+    return (await batch)[i]
+
+
+async def _in_order(
+    individuals: list[Individual], pending: list[Awaitable[EvaluationResult]]
+) -> AsyncIterator[tuple[Individual, EvaluationResult]]:
+    """``(individual, result)`` as each result in turn is there; if one fails, the others are
+    cancelled (or, done already, their outcome dropped)."""
+    try:
+        for individual, result in zip(individuals, pending, strict=True):
+            yield individual, await result
+    finally:
+        for result in pending:
+            if not isinstance(result, asyncio.Future):
+                continue
+            if not result.done():
+                result.cancel()
+            elif not result.cancelled():
+                result.exception()  # retrieved: no "exception was never retrieved" later
 
 
 def _one_result(results: Any, expected: int) -> list[EvaluationResult]:

@@ -6,10 +6,11 @@ from __future__ import annotations
 import math
 import numbers
 import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from ..fronts import check_front
 from ..pop_management.generational import generational_population_management
 
 __all__ = ["PopulationConfig", "is_generational"]
@@ -44,12 +45,18 @@ class PopulationConfig:
     individuals. ``random_offspring`` makes each generation's offspring new random genotypes
     instead of children (the thesis's random search baseline); survivors are still chosen by
     ``population_management``.
+
+    ``environments`` (Revolve tag frontiers2020: a mapping of environment names to insertion
+    heights) makes a multi-environment population (`EnvironmentsPopulation`); then
+    ``fitness_function`` may be a mapping environment → function, and ``front`` (one of
+    `pyrevolve.evolution.fronts.FRONTS`, or None) says how the environments' fitnesses are
+    consolidated.
     """
 
     population_size: int
     genotype_constructor: Callable[..., Any]
     genotype_conf: Any
-    fitness_function: Callable[..., Any] | None
+    fitness_function: Callable[..., Any] | Mapping[str, Callable[..., Any]] | None
     mutation_operator: Callable[..., Any]
     mutation_conf: Any
     crossover_operator: Callable[..., Any] | None
@@ -68,6 +75,8 @@ class PopulationConfig:
     seed: int = 0
     measure_individuals: bool = True
     random_offspring: bool = False  # tol-revolve's --disable-evolution: random search
+    environments: Mapping[str, Any] | None = None
+    front: str | None = None
 
     def __post_init__(self) -> None:
         self.population_size = _count("population_size", self.population_size)
@@ -99,7 +108,10 @@ class PopulationConfig:
                 f"(fitness_function={self.fitness_function!r}, "
                 f"objective_functions={self.objective_functions!r})"
             )
-        if self.fitness_function is not None:
+        check_front(self.front)
+        if self.environments is not None:
+            self._check_environments()
+        elif self.fitness_function is not None:
             _callable("fitness_function", self.fitness_function)
         if self.objective_functions is not None:
             self.objective_functions = list(self.objective_functions)
@@ -123,6 +135,22 @@ class PopulationConfig:
                 UserWarning,
                 stacklevel=3,
             )
+
+    def _check_environments(self) -> None:
+        environments = self.environments
+        if not isinstance(environments, Mapping) or not environments:
+            raise TypeError(f"environments must be a non-empty mapping, got {environments!r}")
+        if self.objective_functions is not None:
+            raise ValueError("objective_functions and environments cannot be combined")
+        function = self.fitness_function
+        if isinstance(function, Mapping):
+            missing = [e for e in environments if e not in function]
+            if missing:
+                raise ValueError(f"fitness_function has no function for {', '.join(missing)}")
+            for environment in environments:
+                _callable(f"fitness_function[{environment!r}]", function[environment])
+        else:
+            _callable("fitness_function", function)
 
     @property
     def total_evaluation_time(self) -> float:

@@ -42,6 +42,7 @@ __all__ = [
     "STOP_TIMEOUT",
     "DynamicSimSupervisor",
     "ProcessTerminatedCallback",
+    "resolve_world",
     "stop_all",
     "stop_all_sync",
 ]
@@ -59,11 +60,28 @@ _LAST_LINES = 10  # lines of output quoted when a simulator dies before it is re
 _LINE_LIMIT = 1 << 20  # longest output line read whole (longer ones are dropped)
 _DRAIN_TIMEOUT = 1.0  # seconds to read what an exited simulator left in its pipes
 _PACKAGE_ROOT = str(Path(__file__).resolve().parents[3])  # the folder holding `pyrevolve`
+_CHECKOUT_WORLDS = Path(__file__).resolve().parents[4] / "worlds"  # a checkout's worlds/
 
 #: ``process_terminated_callback(process, returncode)``
 ProcessTerminatedCallback = Callable[[asyncio.subprocess.Process, int], object]
 
 _running: set[DynamicSimSupervisor] = set()
+
+
+def resolve_world(world_file: str | os.PathLike[str]) -> str:
+    """The world a supervisor loads. A bare name (no folder, no extension) that is not a file,
+    such as the plasticoding paper's ``settings.world = 'tilted5'``, is ``worlds/NAME.world``
+    (Revolve's tag frontiers2020 passed ``'worlds/' + settings.world + '.world'``), in the
+    working folder or else in this checkout; anything else, and a name with no such world
+    (e.g. the simulator's built-in ``default``), is passed as is."""
+    world = os.fspath(world_file)
+    if os.path.exists(world) or os.path.dirname(world) or os.path.splitext(world)[1] or not world:
+        return world
+    for folder in (Path("worlds"), _CHECKOUT_WORLDS):
+        candidate = folder / f"{world}.world"
+        if candidate.is_file():
+            return str(candidate)
+    return world
 
 
 @dataclass(eq=False)
@@ -85,7 +103,7 @@ class _Run:
 class DynamicSimSupervisor:
     """Launches and supervises one simulator process (Revolve's ``DynamicSimSupervisor``).
 
-    ``world_file`` is the world to load; a snapshot
+    ``world_file`` is the world to load (a bare name: see `resolve_world`); a snapshot
     ``output_directory/restore_directory/snapshot_world_file`` is loaded instead when it
     exists. ``simulator_cmd`` is a name (see the module docstring), a list of a name and extra
     simulator arguments (``["gazebo", "--realtime"]``), or any other command line, which gets
@@ -129,8 +147,7 @@ class DynamicSimSupervisor:
         )
         if not self.simulator_cmd:
             raise ValueError("simulator_cmd is empty")
-        # a world that is not a file (e.g. the simulator's built-in "default") is passed as is
-        world = os.fspath(world_file)
+        world = resolve_world(world_file)
         self.world_file = os.path.abspath(world) if os.path.exists(world) else world
         self.plugins_dir_path = _absolute(plugins_dir_path)
         self.models_dir_path = _absolute(models_dir_path)
