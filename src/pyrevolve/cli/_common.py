@@ -9,7 +9,7 @@ import sys
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 if TYPE_CHECKING:
     import mujoco
@@ -194,13 +194,56 @@ def is_default_world(world: str) -> bool:
     return world.lower() in DEFAULT_WORLDS and not Path(world).is_file()
 
 
+TERRAIN_HELP = (
+    "a generated ground in place of the world's ground plane: TYPE[,KEY=VALUE...] "
+    "(flat, crater, rugged, bowl, steps, tilted; e.g. crater,seed=3,size=10x10,ruggedness=0.2) "
+    "or a YAML/JSON mapping ('{type: crater, seed: 3}'); the keys of an experiment's "
+    "simulation.terrain"
+)
+
+
+def parse_terrain_argument(text: str) -> Any:
+    """``--terrain``'s value as a `TerrainSpec` (argparse reports a bad one)."""
+    from ..simulation.terrains import TerrainError, parse_terrain
+
+    try:
+        return parse_terrain(text, "--terrain")
+    except TerrainError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def add_terrain_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--terrain", metavar="SPEC", type=parse_terrain_argument, help=TERRAIN_HELP)
+
+
 def build_world(
-    world: str, inserts: Sequence[Insert], model_path: Sequence[str], timestep: float | None = None
+    world: str,
+    inserts: Sequence[Insert],
+    model_path: Sequence[str],
+    timestep: float | None = None,
+    terrain: Any = None,
 ) -> World:
-    """The `World` named by a WORLD argument with the ``--insert`` models added."""
+    """The `World` named by a WORLD argument with the ``--insert`` models added, on
+    ``terrain`` (a `TerrainSpec`) when given."""
     from ..simulation.world import World
 
-    if is_default_world(world):
+    if terrain is not None and terrain.type != "flat":
+        from ..SDF.parser import load_world, parse_string
+        from ..SDF.resolver import ModelPath
+        from ..simulation.terrains import with_terrain
+        from ..simulation.world import DEFAULT_WORLD_SDF
+
+        if is_default_world(world):
+            paths = model_path_for(model_path)
+            sdf = parse_string(DEFAULT_WORLD_SDF).worlds[0]
+        else:
+            path = Path(world)
+            if not path.exists():
+                raise FileNotFoundError(2, "no such world file", str(path))
+            paths = [path.parent, *model_path_for(model_path, path)]
+            sdf = load_world(path, model_path=ModelPath(paths))
+        sim = World(with_terrain(sdf, terrain), model_path=paths, timestep=timestep)
+    elif is_default_world(world):
         sim = World(model_path=model_path_for(model_path), timestep=timestep)
     else:
         path = Path(world)

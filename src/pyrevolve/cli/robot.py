@@ -17,6 +17,7 @@ from ._common import (
     EXIT_OK,
     EXIT_UNSTABLE,
     add_model_path_argument,
+    add_terrain_argument,
     add_viewer_arguments,
     build_world,
     error,
@@ -141,6 +142,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         help="simulated seconds to run, also the evaluation time (default: 30)",
     )
     _placement_arguments(simulate)
+    add_terrain_argument(simulate)
     simulate.add_argument(
         "--fitness",
         metavar="NAME",
@@ -406,8 +408,13 @@ def run_simulate(args: argparse.Namespace) -> int:
     world_name = _world_name(args)
 
     robot = load_robot(args.robot)
-    model = robot.to_sdf_model(Vector3(0.0, 0.0, args.z), update_rate=args.update_rate)
-    world = build_world(world_name, [], args.model_path, args.timestep)
+    z = args.z
+    if args.terrain is not None:  # --z above the terrain's top within 0.25 m of the origin
+        from ..simulation.terrains import ground_height
+
+        z += ground_height(args.terrain, -0.25, 0.25, -0.25, 0.25)
+    model = robot.to_sdf_model(Vector3(0.0, 0.0, z), update_rate=args.update_rate)
+    world = build_world(world_name, [], args.model_path, args.timestep, args.terrain)
     try:
         name = world.insert_model(model)
         conf = SimpleNamespace(

@@ -13,6 +13,7 @@ from ._common import (
     EXIT_INTERRUPTED,
     EXIT_OK,
     EXIT_UNSTABLE,
+    add_terrain_argument,
     add_world_arguments,
     build_world,
     fmt,
@@ -53,6 +54,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     add_world_arguments(parser)
+    add_terrain_argument(parser)
     parser.add_argument(
         "--duration",
         metavar="S",
@@ -91,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
         folder = args.video.parent
         if not folder.is_dir():
             raise FileNotFoundError(2, "no such folder for the video", str(folder))
-    world = build_world(args.world, [], args.model_path, args.timestep)
+    world = build_world(args.world, [], args.model_path, args.timestep, args.terrain)
     try:
         for item in args.insert:
             name = insert(world, item)

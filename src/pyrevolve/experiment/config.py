@@ -120,6 +120,8 @@ class ExperimentConfig:
             data.pop(key, None)
         if data["learning"].get("device") == "cpu":  # as runs stored before it existed
             del data["learning"]["device"]
+        if data["simulation"].get("terrain") is None:  # as runs stored before it existed
+            data["simulation"].pop("terrain", None)
         if self.online is None:  # as offline runs stored before it existed
             del data["online"]
         else:
@@ -167,6 +169,13 @@ def _typed(value: Any, annotation: Any, where: str) -> Any:
         if not isinstance(value, str):
             raise ExperimentError(f"{where}: expected text, got {value!r}")
         return value
+    if text.startswith("TerrainSpec"):  # simulation.terrain
+        from ..simulation.terrains import TerrainError, parse_terrain
+
+        try:
+            return parse_terrain(value, where)
+        except TerrainError as exc:
+            raise ExperimentError(str(exc)) from None
     if text.startswith("tuple"):
         if isinstance(value, str):
             value = [value]

@@ -27,6 +27,7 @@ from ..SDF.math import Vector3
 if TYPE_CHECKING:
     from ..revolve_bot import RevolveBot
     from ..revolve_bot.analyzer import BodyAnalysis
+    from ..simulation.terrains import TerrainSpec
     from ..simulation.world import World
 
 __all__ = [
@@ -53,6 +54,7 @@ class SimulationSettings:
     z_start: float = 0.03  # height of the robot's lowest point when it is inserted
     fitness: str = "displacement_velocity"
     seed: int = 0  # for fitness functions that draw random numbers
+    terrain: TerrainSpec | None = None  # a generated ground (simulation/terrains); None: world's
 
     @property
     def warmup_time(self) -> float:  # what RobotManager reads
@@ -140,7 +142,11 @@ def evaluation_world(
     analysis = analyze(robot, layout=layout)
     if analysis.has_intersections:
         return analysis, None, None
-    z = settings.z_start - float(analysis.bounding_box.min.z)
+    from ..simulation.terrains import ground_height, with_terrain
+
+    box = analysis.bounding_box
+    z = settings.z_start - float(box.min.z)
+    z += ground_height(settings.terrain, box.min.x, box.max.x, box.min.y, box.max.y)
     model = replace(
         robot.to_sdf_model(
             Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate, layout=layout
@@ -150,6 +156,7 @@ def evaluation_world(
     if not visuals:
         model = _without_visuals(model)
     sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
+    sdf_world = with_terrain(sdf_world, settings.terrain)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
         world = World(

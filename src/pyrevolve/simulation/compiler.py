@@ -814,12 +814,18 @@ class _Builder:
         return geom
 
     def _heightmap_image(self, geometry: E.Heightmap, where: str) -> np.ndarray:
-        """The heightmap image as heights in [0, 1] (black 0, white 1)."""
+        """The heightmap image as heights in [0, 1] (black 0, white 1). A ``.npy`` file holds
+        such heights as floats, laid out as an image (generated terrains use it: exact)."""
         import imageio.v3 as iio
 
         base = Path(self.model.source_dir) if self.model.source_dir else None
         try:
             path = self.model_path.resolve(geometry.uri, base)
+            if path.suffix.lower() == ".npy":
+                heights = np.load(path, allow_pickle=False).astype(float)
+                if heights.ndim != 2 or min(heights.shape) < 2:
+                    raise ValueError("not a 2-D array of heights")
+                return np.clip(heights, 0.0, 1.0)
             image = np.asarray(iio.imread(path), dtype=float)
         except (SDFError, OSError, ValueError) as exc:
             raise SDFError(f"{where}: heightmap {geometry.uri}: {exc}") from None
