@@ -43,6 +43,8 @@ class _Snapshot:
     individuals: dict[int, StoredIndividual]
     members: dict[int, list[int]]
     generations: list[Any]  # the reader's GenerationStats, oldest first
+    environments: list[str]  # a run with environments: their names, in order
+    fitnesses: dict[int, dict[str, float | None]]  # and each individual's fitness in each
 
 
 class DashboardData:
@@ -77,6 +79,8 @@ class DashboardData:
         reader = self.reader
         generations = reader.generations()
         individuals = {i.id: i for i in reader.individuals()}
+        environments = reader.environments  # a run with environments: a fitness in each
+        fitnesses = reader.environment_fitnesses() if environments else {}
         population = reader.config.get("population", {})
         counts: dict[str, int] = {}
         for individual in individuals.values():
@@ -108,15 +112,27 @@ class DashboardData:
             ],
             "measures": {name: MEASURE_LABELS[name] for name in MEASURE_LABELS},
             "default_measures": list(DEFAULT_MEASURES),
+            "environments": environments,
+            "front": reader.config.get("front"),
         }
-        rows = [self._row(i) for i in individuals.values()]
+        rows = [self._row(i, fitnesses.get(i.id)) for i in individuals.values()]
         members = {g.number: list(g.members) for g in generations}
-        return _Snapshot(version, summary, rows, individuals, members, generations)
+        return _Snapshot(
+            version, summary, rows, individuals, members, generations, environments, fitnesses
+        )
 
     @staticmethod
-    def _row(individual: StoredIndividual) -> dict[str, Any]:
+    def _row(
+        individual: StoredIndividual, environments: dict[str, float | None] | None = None
+    ) -> dict[str, Any]:
+        """A table row; a run with environments adds ``environments``: the fitness in each
+        (the row's ``fitness`` is then the consolidated one)."""
         morphology = individual.morphology
+        extra = {} if environments is None else {
+            "environments": {e: _number(f) for e, f in environments.items()}
+        }  # fmt: skip
         return {
+            **extra,
             "id": individual.id,
             "generation": individual.generation,
             "fitness": _number(individual.fitness),
@@ -157,7 +173,12 @@ class DashboardData:
             return None
         survived = [n for n, ids in sorted(snapshot.members.items()) if individual_id in ids]
         children = sorted(i.id for i in snapshot.individuals.values() if individual_id in i.parents)
-        return self._page(individual, survived, children)
+        page = self._page(individual, survived, children)
+        if individual_id in snapshot.fitnesses:
+            page["environments"] = {
+                e: _number(f) for e, f in snapshot.fitnesses[individual_id].items()
+            }
+        return page
 
     def _page(
         self, individual: StoredIndividual, survived: list[int], children: list[int]
@@ -204,6 +225,19 @@ class DashboardData:
         return self._figure(
             (snapshot.version, "fitness"),
             lambda: fitness_figure(self.reader.name, snapshot.generations),
+        )
+
+    def environments_svg(self) -> bytes:
+        """A run with environments: each environment's best and mean fitness of the survivors
+        over the generations (an empty plot for a one-world run)."""
+        from ..experiment.plots import environments_figure
+
+        snapshot = self.snapshot()
+        return self._figure(
+            (snapshot.version, "environments"),
+            lambda: environments_figure(
+                self.reader.name, snapshot.generations, snapshot.environments, snapshot.fitnesses
+            ),
         )
 
     def measures_svg(self, measures: Sequence[str]) -> bytes:

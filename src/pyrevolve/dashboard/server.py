@@ -7,7 +7,8 @@ Routes:
   the online page (``online.html``) for an experiment with ``online:``;
 * ``/api/summary``, ``/api/individuals[?limit=N]``, ``/api/individual/ID``: JSON;
   ``POST /api/replay/ID`` starts a replay, ``GET /api/replay`` says how it is going;
-* ``/plot/fitness.svg``, ``/plot/measures.svg?m=NAME,...``, ``/body/ID.png``, ``/brain/ID.png``;
+* ``/plot/fitness.svg``, ``/plot/environments.svg`` (a run with environments),
+  ``/plot/measures.svg?m=NAME,...``, ``/body/ID.png``, ``/brain/ID.png``;
 * an online run's: ``/plot/fitness_births.svg``, ``/plot/population.svg``;
   ``/api/online/map[?run=R][&t=T][&trail=S]``: run R's arena (default 0) at the last log at or
   before T s (default: the latest), each robot with its trail of the S s before (default 60);
@@ -223,6 +224,8 @@ class _Plot(_Base):
             svg = await self.off_loop(self.online().population_svg, drawing=True)
         elif name == "fitness":
             svg = await self.off_loop(data.fitness_svg, drawing=True)
+        elif name == "environments":
+            svg = await self.off_loop(data.environments_svg, drawing=True)
         else:
             chosen = [m for m in self.get_argument("m", "").split(",") if m]
             svg = await self.off_loop(lambda: data.measures_svg(chosen), drawing=True)
@@ -411,7 +414,7 @@ def make_app(
             (r"/api/individual/(\d+)", _Individual, args),
             (r"/api/replay", _Replay, args),
             (r"/api/replay/(\d+)", _Replay, args),
-            (r"/plot/(fitness|measures|fitness_births|population)\.svg", _Plot, args),
+            (r"/plot/(fitness|environments|measures|fitness_births|population)\.svg", _Plot, args),
             (r"/(body|brain)/(\d+)\.png", _Picture, args),
             (r"/replay/(\d+)\.mp4", _Video, args),
             (r"/replay/arena\.mp4", _ArenaVideo, args),

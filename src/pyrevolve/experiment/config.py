@@ -7,6 +7,7 @@ the key, before anything runs. See ``experiments/demo.yaml`` for a complete exam
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
 from pathlib import Path
@@ -77,6 +78,15 @@ class EvaluatorSection:
 
 
 @dataclass(frozen=True)
+class EnvironmentSection:
+    """One entry of ``simulation.environments``: the world an individual is evaluated in
+    there, and the height it is inserted at (default: ``simulation.z_start``)."""
+
+    world: str
+    z_start: float
+
+
+@dataclass(frozen=True)
 class ExperimentConfig:
     name: str = "experiment"
     seed: int = 0
@@ -89,6 +99,10 @@ class ExperimentConfig:
     evaluator: EvaluatorSection = field(default_factory=EvaluatorSection)
     learning: LearningSettings = field(default_factory=LearningSettings)
     online: OnlineSection | None = None  # online evolution (`pyrevolve.online.settings`)
+    # simulation.environments / simulation.front: name -> world; how their fitnesses
+    # consolidate (`pyrevolve.evolution.fronts`); empty: one environment, simulation.world
+    environments: Mapping[str, EnvironmentSection] = field(default_factory=dict)
+    front: str | None = None
     source: str = ""  # the file it was read from
 
     @property
@@ -116,8 +130,16 @@ class ExperimentConfig:
             return obj
 
         data = plain(self)
-        for key in ("source", "output", "database"):
+        for key in ("source", "output", "database", "environments", "front"):
             data.pop(key, None)
+        if self.environments:  # in order; absent: one world (as runs stored before it)
+            data["environments"] = [
+                {"name": name, "world": e.world, "z_start": e.z_start}
+                for name, e in self.environments.items()
+            ]
+            data["front"] = self.front
+            last = list(self.environments.values())[-1]  # the reference: what a replay shows
+            data["simulation"].update(world=last.world, z_start=last.z_start)
         if data["learning"].get("device") == "cpu":  # as runs stored before it existed
             del data["learning"]["device"]
         if data["simulation"].get("terrain") is None:  # as runs stored before it existed
@@ -293,15 +315,86 @@ def _validate(config: ExperimentConfig) -> None:
         )
     from .genotypes import genotype_operators
 
-    genotype_operators(
+    operators = genotype_operators(
         config.genotype,
         config.genotype_config,
         seed=config.seed,
         crossover_probability=p.crossover_probability,
         mutation_probability=p.mutation_probability,
     )  # checks genotype_config
-    if not Path(s.world).is_file():
+    if config.environments and getattr(operators.conf, "plastic", False):
+        from ..genotype.plasticoding.plastic import ENVIRONMENTS
+
+        unknown = [name for name in config.environments if name not in ENVIRONMENTS]
+        if unknown:
+            raise ExperimentError(
+                f"simulation.environments.{unknown[0]}: a plastic genotype develops only in "
+                f"the environments whose conditions Revolve's tag knows ({', '.join(ENVIRONMENTS)})"
+            )
+    if not config.environments and not Path(s.world).is_file():
         raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
+
+
+_ENVIRONMENT_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
+
+
+def _environments(
+    data: Any,
+) -> tuple[Any, dict[str, EnvironmentSection], str | None]:
+    """``simulation:`` without its ``environments`` and ``front`` keys, and those checked:
+    each environment a world file (and ``z_start``), a front (`pyrevolve.evolution.fronts`)
+    required with two or more environments and refused with one."""
+    from ..evolution.fronts import FRONTS
+
+    if not isinstance(data, Mapping) or ("environments" not in data and "front" not in data):
+        return data, {}, None
+    rest = {k: v for k, v in data.items() if k not in ("environments", "front")}
+    given = data.get("environments")
+    front = data.get("front")
+    where = "simulation.environments"
+    if "environments" in data and "world" in data:
+        raise ExperimentError(
+            f"{where}: give simulation.world (one environment) or simulation.environments, not both"
+        )
+    if not isinstance(given, Mapping) or not given:
+        raise ExperimentError(
+            f"{where}: expected a mapping of environment names to {{world: FILE, z_start: "
+            f"HEIGHT}}, got {given!r}"
+        )
+    default_z = _typed(rest.get("z_start", 0.03), "float", "simulation.z_start")
+    environments: dict[str, EnvironmentSection] = {}
+    for name, entry in given.items():
+        if not isinstance(name, str) or not _ENVIRONMENT_NAME.fullmatch(name):
+            raise ExperimentError(
+                f"{where}: environment name {name!r} must be letters, digits, _ or -"
+            )
+        if isinstance(entry, str):
+            entry = {"world": entry}
+        if not isinstance(entry, Mapping) or "world" not in entry:
+            raise ExperimentError(f"{where}.{name}: expected {{world: FILE, z_start: HEIGHT}}")
+        unknown = [k for k in entry if k not in ("world", "z_start")]
+        if unknown:
+            raise ExperimentError(
+                f"{where}.{name}.{unknown[0]}: unknown key (known: world, z_start)"
+            )
+        world = _typed(entry["world"], "str", f"{where}.{name}.world")
+        if not Path(world).is_file():
+            raise ExperimentError(f"{where}.{name}.world: no such world file {world!r}")
+        z_start = _typed(entry.get("z_start", default_z), "float", f"{where}.{name}.z_start")
+        environments[name] = EnvironmentSection(world, z_start)
+    if front is not None and (not isinstance(front, str) or front not in FRONTS):
+        raise ExperimentError(f"simulation.front: unknown {front!r} (one of {', '.join(FRONTS)})")
+    if len(environments) >= 2 and front is None:
+        raise ExperimentError(
+            f"simulation.front: required with {len(environments)} environments: how their "
+            f"fitnesses consolidate (one of {', '.join(FRONTS)})"
+        )
+    if len(environments) < 2 and front is not None:
+        raise ExperimentError(
+            "simulation.front: only with 2 or more environments (one environment's fitness is "
+            "the fitness)"
+        )
+    return rest, environments, front
 
 
 def _online_section(data: Any) -> OnlineSection:
@@ -388,7 +481,8 @@ def parse_experiment(data: Mapping[str, Any], source: str = "") -> ExperimentCon
             raise ExperimentError("genotype_config: expected a mapping")
         values["genotype_config"] = dict(data["genotype_config"])
     values["population"] = _section(PopulationSection, data.get("population"), "population")
-    values["simulation"] = _section(SimulationSettings, data.get("simulation"), "simulation")
+    simulation, values["environments"], values["front"] = _environments(data.get("simulation"))
+    values["simulation"] = _section(SimulationSettings, simulation, "simulation")
     values["evaluator"] = _section(EvaluatorSection, data.get("evaluator"), "evaluator")
     values["learning"] = _section(LearningSettings, data.get("learning"), "learning")
     if "online" in data:

@@ -4,7 +4,9 @@
 `pyrevolve.experiment.revolve_layout`.
 
 ``csv`` format: one row per individual with its id, generation, parents, fitness, status,
-timing, flattened behaviour (``displacement.x``) and morphology, and ``survived_generations``.
+timing, flattened behaviour (``displacement.x``) and morphology, and ``survived_generations``;
+a run with ``simulation.environments`` adds ``fitness.ENV`` after ``fitness`` (the consolidated
+fitness), its fitness in each environment.
 """
 
 from __future__ import annotations
@@ -110,8 +112,13 @@ def csv_rows(store: ExperimentStore) -> tuple[list[str], list[dict[str, Any]]]:
     behaviour_columns = _columns(behaviour)
     taken = {*BASE_COLUMNS, *online_columns, *behaviour_columns, "survived_generations"}
     renamed = {k: (f"morphology.{k}" if k in taken else k) for k in _columns(morphology)}
+    environments = store.environments  # a run with environments: fitness.ENV after fitness
+    results = store.environment_results() if environments else {}
+    environment_columns = [f"fitness.{e}" for e in environments]
+    base = list(BASE_COLUMNS)
+    base[base.index("fitness") + 1 : base.index("fitness") + 1] = environment_columns
     header = [
-        *BASE_COLUMNS, *online_columns, *behaviour_columns, *renamed.values(),
+        *base, *online_columns, *behaviour_columns, *renamed.values(),
         "survived_generations",
     ]  # fmt: skip
     rows = []
@@ -121,6 +128,10 @@ def csv_rows(store: ExperimentStore) -> tuple[list[str], list[dict[str, Any]]]:
             "generation": ind.generation,
             "parents": ";".join(map(str, ind.parents)),
             "fitness": ind.fitness,
+            **{
+                f"fitness.{e}": getattr(results.get(ind.id, {}).get(e), "fitness", None)
+                for e in environments
+            },
             "status": ind.status,
             "message": ind.message,
             "seconds": ind.seconds,

@@ -18,6 +18,7 @@ from matplotlib.figure import Figure
 
 __all__ = [
     "MEASURE_LABELS",
+    "environments_figure",
     "fitness_figure",
     "measures_figure",
     "svg_bytes",
@@ -83,6 +84,51 @@ def fitness_figure(name: str, generations: Sequence[GenerationLike]) -> Figure:
     ax.grid(alpha=0.3)
     if numbers:
         ax.legend()
+        ax.set_xticks(_ticks(numbers))
+    figure.tight_layout()
+    return figure
+
+
+class MembersLike(Protocol):
+    """A generation with its survivors' ids (a storage row or the reader's record)."""
+
+    @property
+    def number(self) -> int: ...
+    @property
+    def members(self) -> Sequence[int]: ...
+
+
+def environments_figure(
+    name: str,
+    generations: Sequence[MembersLike],
+    environments: Sequence[str],
+    fitnesses: Mapping[int, Mapping[str, float | None]],
+) -> Figure:
+    """A run with environments: the best (solid) and mean (dashed) fitness in each environment
+    of each generation's survivors (``fitnesses``: id → environment → fitness)."""
+    numbers = [g.number for g in generations]
+    figure = Figure(figsize=(7, 4.2), dpi=120)
+    FigureCanvasAgg(figure)
+    ax = figure.add_subplot()
+    for index, environment in enumerate(environments):
+        color = f"C{index % 10}"
+        best, mean = [], []
+        for generation in generations:
+            values = [
+                float(f)
+                for i in generation.members
+                if (f := fitnesses.get(i, {}).get(environment)) is not None
+            ]
+            best.append(max(values) if values else math.nan)
+            mean.append(sum(values) / len(values) if values else math.nan)
+        ax.plot(numbers, best, "o-", color=color, label=f"{environment}: best")
+        ax.plot(numbers, mean, "s--", color=color, alpha=0.7, label=f"{environment}: mean")
+    ax.set_xlabel("generation")
+    ax.set_ylabel("fitness in the environment")
+    ax.set_title(f"{name}: fitness of the survivors per environment")
+    ax.grid(alpha=0.3)
+    if numbers:
+        ax.legend(fontsize=8)
         ax.set_xticks(_ticks(numbers))
     figure.tight_layout()
     return figure

@@ -35,6 +35,7 @@ from sqlalchemy.pool import NullPool
 
 from ..errors import RevolveError
 from .storage import (
+    EnvironmentRow,
     ExperimentRow,
     GenerationRow,
     IndividualRow,
@@ -47,6 +48,7 @@ from .storage import (
     _individual_of,
     _individuals_of,
     _stored,
+    environment_results_of,
     online_log_columns,
 )
 
@@ -464,6 +466,27 @@ class ExperimentReader:
                 )
                 for r in rows
             ]
+
+        return self._read(read)
+
+    # --- runs with environments (``simulation.environments``) -------------------------------
+
+    @property
+    def environments(self) -> list[str]:
+        """The environments of a run with ``simulation.environments``, in order; empty for a
+        one-world run."""
+        return [e["name"] for e in self.config.get("environments") or []]
+
+    def environment_fitnesses(self) -> dict[int, dict[str, float | None]]:
+        """Each individual's fitness in each environment, by id (empty for a one-world run and
+        for a database older than the ``individual_environment`` table)."""
+
+        def read(session: Session) -> dict[int, dict[str, float | None]]:
+            if not inspect(session.connection()).has_table(EnvironmentRow.__tablename__):
+                return {}
+            results = environment_results_of(session, self._id)
+            names = self.environments
+            return {i: {e: by[e].fitness for e in names if e in by} for i, by in results.items()}
 
         return self._read(read)
 

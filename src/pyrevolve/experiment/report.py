@@ -66,6 +66,57 @@ def software_lines(sessions: list[SoftwareSession]) -> list[str]:
     return lines
 
 
+def _best_per_environment(store: ExperimentStore) -> dict[str, dict[str, Any] | None]:
+    """Each environment's fittest individual there (ties: the lower id), or None."""
+    results = store.environment_results()
+    best: dict[str, dict[str, Any] | None] = {}
+    for environment in store.environments:
+        scored = [
+            (r.fitness, i) for i, by in results.items()
+            if (r := by.get(environment)) is not None and r.fitness is not None
+        ]  # fmt: skip
+        top = min(scored, key=lambda p: (-p[0], p[1]), default=None)
+        best[environment] = None if top is None else {"id": top[1], "fitness": top[0]}
+    return best
+
+
+def _environment_lines(
+    store: ExperimentStore, folder: Path, files: dict[str, Path], ranked: list[Any], lines: list
+) -> list[str]:
+    """A run with environments: ``environments.png`` (fitness per environment over the
+    generations), the table's lines with each one's fitness there, and the best per
+    environment."""
+    from .plots import environments_figure
+
+    environments = store.environments
+    results = store.environment_results()
+    fitnesses = {i: {e: r.fitness for e, r in by.items()} for i, by in results.items()}
+    files["environments"] = folder / "environments.png"
+    figure = environments_figure(store.name, store.generations(), environments, fitnesses)
+    with atomic_path(files["environments"]) as partial:
+        figure.savefig(partial, format="png")
+
+    def value(individual_id: int, environment: str) -> str:
+        fitness = fitnesses.get(individual_id, {}).get(environment)
+        return f"{'-' if fitness is None else f'{fitness:.5f}':>12}"
+
+    front = store.config.get("front")
+    out = [f"# fitness: consolidated over the environments (front {front})"]
+    head, parents = lines[0].rsplit("  ", 1)  # the columns go before the parents
+    out.append(head + "".join(f" {e[:12]:>12}" for e in environments) + "  " + parents)
+    for line, individual in zip(lines[1:], ranked, strict=False):
+        head, parents = line.rsplit("  ", 1)
+        out.append(
+            head + "".join(f" {value(individual.id, e)}" for e in environments) + "  " + parents
+        )
+    out.append("")
+    out.append("# best per environment")
+    for environment, best in _best_per_environment(store).items():
+        shown = "-" if best is None else f"id {best['id']}  fitness {best['fitness']:.5f}"
+        out.append(f"{environment:>12}: {shown}")
+    return out
+
+
 def write_report(
     output_dir: str | Path,
     *,
@@ -141,6 +192,9 @@ def _write_report(
             f"{morphology.get('absolute_size', '?'):>7} {morphology.get('hinge_count', '?'):>6}  "
             f"{','.join(map(str, ind.parents)) or '-'}"
         )
+    environments = store.environments
+    if environments:  # a run with environments: its fitnesses there, and the best in each
+        lines = _environment_lines(store, folder, files, ranked, lines)
     sessions = store.software_sessions()
     write_best_table(folder, sessions, lines, files)
     best = ranked[0]
@@ -153,6 +207,9 @@ def _write_report(
         "individuals": len(store.individuals()),
         "software": [s.to_dict() for s in sessions],
     }
+    if environments:
+        summary["front"] = store.config.get("front")
+        summary["best_per_environment"] = _best_per_environment(store)
     files["summary"] = folder / "summary.json"
     write_text_atomically(files["summary"], json.dumps(summary, indent=2))
     if video:

@@ -27,6 +27,7 @@ from sqlalchemy.exc import OperationalError
 
 from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
+from ..genotype.random_streams import call_with_rng
 from ..software import software_versions, warn_on_resume
 from .config import ExperimentConfig
 from .evaluation import Evaluation, SimulationSettings
@@ -35,7 +36,7 @@ from .genotypes import genotype_operators
 from .interrupts import Interrupts, RunInterrupted
 from .run_lock import ExperimentLocked, RunLock
 from .safe_io import StorageError, storage_errors
-from .storage import ExperimentStore, StoredIndividual
+from .storage import EnvironmentResult, ExperimentStore, StoredIndividual
 
 __all__ = [
     "ExperimentLocked",
@@ -92,17 +93,24 @@ def _abandon(evaluator: Evaluator) -> None:
 
 class StoredEvaluator:
     """The population's batch evaluator: results come from the database when the individual
-    was evaluated before (a resumed run), otherwise from the evaluator, and are stored at once."""
+    was evaluated before (a resumed run), otherwise from the evaluator, and are stored at once.
+
+    With ``environment`` (a run with ``simulation.environments``: one of these per
+    environment, all on the same evaluator, ``settings`` with that environment's world) each
+    result is the individual's evaluation there, stored as an `EnvironmentResult`; the
+    individual's own row follows with its generation (`ExperimentRun._finish_generation`)."""
 
     def __init__(
         self,
         store: ExperimentStore,
         evaluator: Evaluator,
         settings: SimulationSettings,
-        on_result: Callable[[StoredIndividual, bool], None] | None = None,
+        on_result: Callable[[Any, bool], None] | None = None,
         interrupts: Interrupts | None = None,
+        environment: str | None = None,
     ):
         self.store = store
+        self.environment = environment
         self.interrupts = interrupts or Interrupts()
         self.evaluator = evaluator
         self.settings = settings
@@ -117,7 +125,7 @@ class StoredEvaluator:
         results: list[tuple[float | None, Any] | None] = [None] * len(pairs)
         todo = []
         for i, (individual, _robot) in enumerate(pairs):
-            stored = self.store.individual(individual.id)
+            stored = self._stored(individual.id)
             if stored is not None:
                 self.reused += 1
                 results[i] = (stored.fitness, _measures(stored.behaviour))
@@ -131,6 +139,9 @@ class StoredEvaluator:
             i = todo[k]
             individual, robot = pairs[i]
             robot.measure_body()
+            if self.environment is not None:
+                self._store_environment_result(k, individual.id, evaluation, robot, jobs[k])
+                return
             row = StoredIndividual(
                 id=individual.id,
                 generation=self.generation,
@@ -151,9 +162,71 @@ class StoredEvaluator:
             if self.on_result is not None:
                 self.on_result(row, False)
 
+        self._results, self._todo = results, todo
         # blocking is fine here: the population awaits this batch and nothing else runs
         self.evaluator.evaluate_many(jobs, self.settings, store_result)
         return [r for r in results if r is not None]
+
+    def _stored(self, individual_id: int) -> Any:
+        if self.environment is None:
+            return self.store.individual(individual_id)
+        return self.store.environment_result(individual_id, self.environment)
+
+    def _store_environment_result(
+        self, k: int, individual_id: int, evaluation: Evaluation, robot: Any, job: str
+    ) -> None:
+        assert self.environment is not None
+        row = environment_result(individual_id, robot, self.environment, job, evaluation)
+        with self.interrupts.deferred():
+            self.store.save_environment_result(row)
+        self.evaluated += 1
+        self._results[self._todo[k]] = (evaluation.fitness, _measures(evaluation.behaviour))
+        if self.on_result is not None:
+            self.on_result(row, False)
+
+
+def environment_result(
+    individual_id: int,
+    robot: Any,
+    environment: str,
+    job: str,
+    evaluation: Evaluation | None = None,
+) -> EnvironmentResult:
+    """Individual ``individual_id``'s evaluation in ``environment`` (``robot``: as developed
+    there) as stored; no ``evaluation``: its body was rejected before any simulation, its
+    parts intersecting."""
+    if evaluation is None:
+        evaluation = Evaluation(None, "rejected", message="intersecting parts")
+    return EnvironmentResult(
+        id=individual_id,
+        environment=environment,
+        fitness=evaluation.fitness,
+        status=evaluation.status,
+        message=evaluation.message,
+        phenotype=evaluation.phenotype or job,
+        behaviour=evaluation.behaviour,
+        morphology=robot._morphological_measurements.to_dict(),
+        seconds=evaluation.seconds,
+    )
+
+
+class _Ranked:
+    """A member of a run with environments (environment → `Individual`) as the one-world
+    selection and survivor rules see it: its id and its consolidated fitness (the last
+    environment's ``consolidated_fitness``, `pyrevolve.evolution.fronts`)."""
+
+    __slots__ = ("fitness", "id", "member")
+
+    def __init__(self, member: Any, last: str):
+        self.member = member
+        self.id = member[last].id
+        self.fitness = member[last].consolidated_fitness
+
+
+def _status(results: Sequence[EnvironmentResult]) -> str:
+    """An individual's status over its environments: the worst (failed, rejected, ok)."""
+    statuses = {r.status for r in results}
+    return next((s for s in ("failed", "rejected") if s in statuses), "ok")
 
 
 def _parent_ids(individual: Any) -> list[int]:
@@ -187,6 +260,8 @@ class ExperimentRun:
         self.config = config
         self.resume_hint = resume_hint or "run it again to resume"
         self.generation = 0  # the generation being made (for the Ctrl-C line)
+        self.offspring: list[Any] = []  # a run with environments: the last generation's
+        self.bred: dict[int, str] = {}  # and each genotype's text before development
         self.interrupts = Interrupts(self._stopped_at_once)
         self.report = report
         self.progress = progress
@@ -250,18 +325,23 @@ class ExperimentRun:
             "generational": generational_population_management,
             "random": random_population_management,
         }.get(c.population.management, truncation_population_management)
+        rules = (selection, parent_selection, management)
+        constructor, mutation = ops.constructor, ops.mutation
+        if c.environments:  # (new names: the rules above read `selection` when they run)
+            rules = self._on_members(*rules)
+            constructor, mutation = self._bred_texts(constructor, mutation)
         return PopulationConfig(
             population_size=c.population.size,
-            genotype_constructor=ops.constructor,
+            genotype_constructor=constructor,
             genotype_conf=ops.conf,
             fitness_function=fitness_functions.get(c.simulation.fitness),
-            mutation_operator=ops.mutation,
+            mutation_operator=mutation,
             mutation_conf=ops.mutation_conf,
             crossover_operator=ops.crossover if c.population.crossover_probability > 0 else None,
             crossover_conf=ops.crossover_conf,
-            selection=selection,
-            parent_selection=parent_selection,
-            population_management=management,
+            selection=rules[0],
+            parent_selection=rules[1],
+            population_management=rules[2],
             population_management_selector=None,
             evaluation_time=c.simulation.evaluation_time,
             grace_time=c.simulation.grace_time,
@@ -269,7 +349,55 @@ class ExperimentRun:
             offspring_size=c.offspring_size,
             seed=c.seed,
             random_offspring=c.population.random_offspring,
+            environments={name: e.z_start for name, e in c.environments.items()} or None,
+            front=c.front,
         )
+
+    def _on_members(self, selection: Any, parent_selection: Any, management: Any) -> Any:
+        """The rules of `population_config` for members environment → `Individual`, compared
+        by their consolidated fitness; the survivor rule also keeps each generation's
+        offspring (``self.offspring``: their rows are stored with the generation)."""
+        last = list(self.config.environments)[-1]
+
+        def ranked(members: Sequence[Any]) -> list[_Ranked]:
+            return [_Ranked(m, last) for m in members]
+
+        def on_selection(members: list[Any], rng: Any = None) -> Any:
+            return selection(ranked(members), rng=rng).member
+
+        def on_parent_selection(members: list[Any], rng: Any = None) -> list[Any]:
+            return [r.member for r in parent_selection(ranked(members), rng=rng)]
+
+        def on_management(old: Any, new: Any, _conf: Any = None, rng: Any = None) -> list[Any]:
+            self.offspring = list(new)  # the tag's (pool, offspring, conf) call
+            return [r.member for r in management(ranked(old), ranked(new), None, rng=rng)]
+
+        return on_selection, on_parent_selection, on_management
+
+    def _bred_texts(self, constructor: Any, mutation: Any) -> tuple[Any, Any]:
+        """The constructor and mutation, keeping the text of each genotype as bred
+        (``self.bred``, by id): developing in an environment may change a genotype (a plastic
+        one keeps the rules it expressed there), so the row stores, and a resume develops
+        again, the genotype from before its development."""
+
+        def construct(conf: Any, robot_id: int, rng: Any = None) -> Any:
+            genotype = call_with_rng(constructor, conf, robot_id, rng=rng)
+            self.bred[robot_id] = genotype.to_text()
+            return genotype
+
+        def mutate(genotype: Any, mutation_conf: Any, rng: Any = None) -> Any:
+            mutated = call_with_rng(mutation, genotype, mutation_conf, rng=rng)
+            self.bred[genotype.id] = (genotype if mutated is None else mutated).to_text()
+            return mutated
+
+        return construct, mutate
+
+    def _environment_settings(self) -> dict[str, SimulationSettings]:
+        """Each environment's settings: the run's, with that environment's world and z_start."""
+        return {
+            name: replace(self.settings, world=e.world, z_start=e.z_start)
+            for name, e in self.config.environments.items()
+        }
 
     def run(self) -> bool:
         """Run to the end; returns False if the experiment had already finished.
@@ -375,9 +503,25 @@ class ExperimentRun:
         batch = StoredEvaluator(
             self.store, evaluator, self.settings, counter.result, self.interrupts
         )
-        population = Population(self.population_config(batch), None, evaluator=batch)
+        batches = {  # a run with environments: one per environment, on the same evaluator
+            name: StoredEvaluator(
+                self.store, evaluator, settings, counter.result, self.interrupts, name
+            )
+            for name, settings in self._environment_settings().items()
+        }
+        jobs = max(1, len(batches))  # evaluations per individual
+        population = Population(self.population_config(batch), None, evaluator=batches or batch)
         generations = self.store.generations()
-        if generations:
+        if generations and batches:
+            last = generations[-1]
+            gen_num = last.number
+            population.individuals = self._resumed_members(population, generations)
+            population.next_robot_id = 1 + c.population.size + gen_num * c.offspring_size
+            self.report(
+                f"resuming experiment '{c.name}' after generation {gen_num} "
+                f"({len(self.store.individuals())} individuals stored)"
+            )
+        elif generations:
             last = generations[-1]
             gen_num = last.number
             individuals = []
@@ -397,7 +541,7 @@ class ExperimentRun:
         else:
             gen_num = 0
             batch.generation = self.generation = 0
-            counter.start(0, c.population.size)
+            counter.start(0, c.population.size * jobs)
             try:
                 await population.init_pop()
             finally:
@@ -406,19 +550,98 @@ class ExperimentRun:
         while gen_num < c.population.generations - 1:
             gen_num += 1
             batch.generation = self.generation = gen_num
-            counter.start(gen_num, c.offspring_size)
+            for each in batches.values():
+                each.generation = gen_num
+            counter.start(gen_num, c.offspring_size * jobs)
             try:
                 population = await population.next_gen(gen_num)
             finally:
                 counter.stop()
             self._finish_generation(gen_num, population, counter)
 
+    def _resumed_members(self, population: Any, generations: Sequence[Any]) -> list[Any]:
+        """A run with environments resumed: the last generation's survivors, developed in
+        each environment, with their fitness there and their consolidated fitness as that
+        generation computed it (over its selection pool: the previous survivors and its
+        offspring; generation 0: the initial population)."""
+        from ..evolution.fronts import consolidate
+
+        names = list(self.config.environments)
+        results = self.store.environment_results()
+        stored = {i.id: i for i in self.store.individuals()}
+        last = generations[-1]
+        members = []
+        for member_id in last.members:
+            genotype = self.operators.from_text(stored[member_id].genotype, member_id)
+            member = population._new_individual(genotype, list(stored[member_id].parents))
+            for name, individual in member.items():
+                individual.fitness = results[member_id][name].fitness
+                individual.evaluated = True
+            members.append(member)
+        pool = list(last.members)
+        if last.number > 0:
+            pool = [
+                *generations[-2].members,
+                *(i for i in stored if stored[i].generation == last.number),
+            ]
+        table = [[results[i][name].fitness for name in names] for i in pool]
+        value = dict(zip(pool, consolidate(table, self.config.front) or [], strict=True))
+        for member in members:
+            member[names[-1]].consolidated_fitness = value[member[names[-1]].id]
+        return members
+
+    def _made_in(self, number: int, members: Sequence[Any]) -> tuple[list[Any], list[Any]]:
+        """A run with environments: the rows of the members generation ``number`` made, and
+        their evaluations not stored yet (environments where their body was rejected)."""
+        last = list(self.config.environments)[-1]
+        rows, missing = [], []
+        for member in members:
+            results = []
+            for name, individual in member.items():
+                result = self.store.environment_result(individual.id, name)
+                if result is None:  # rejected: never simulated there
+                    robot = individual.phenotype
+                    robot.measure_body()
+                    result = environment_result(individual.id, robot, name, robot.to_yaml())
+                    missing.append(result)
+                results.append(result)
+            reference, there = member[last], results[-1]
+            rows.append(
+                StoredIndividual(
+                    id=reference.id,
+                    generation=number,
+                    genotype=self.bred.pop(reference.id, None) or reference.genotype.to_text(),
+                    phenotype=there.phenotype,
+                    parents=tuple(_parent_ids(reference)),
+                    fitness=reference.consolidated_fitness,
+                    status=_status(results),
+                    message="; ".join(
+                        f"{r.environment}: {r.message}" for r in results if r.message
+                    ),
+                    behaviour=there.behaviour,
+                    morphology=there.morphology,
+                    seconds=sum(r.seconds for r in results),
+                )
+            )
+        return rows, missing
+
     def _finish_generation(self, number: int, population: Any, counter: _Progress) -> None:
-        members = [ind.id for ind in population.individuals]
-        fitnesses = [ind.fitness for ind in population.individuals]
+        rows: list[Any] = []
+        missing: list[Any] = []
+        if self.config.environments:  # members environment -> Individual
+            last = list(self.config.environments)[-1]
+            made = population.individuals if number == 0 else self.offspring
+            rows, missing = self._made_in(number, made)
+            members = [m[last].id for m in population.individuals]
+            fitnesses = [m[last].consolidated_fitness for m in population.individuals]
+        else:
+            members = [ind.id for ind in population.individuals]
+            fitnesses = [ind.fitness for ind in population.individuals]
         seconds = counter.stop()
         with self.interrupts.deferred():
-            self.store.save_generation(number, members, fitnesses, counter.evaluated, seconds)
+            self.store.save_generation(
+                number, members, fitnesses, counter.evaluated, seconds, rows, missing
+            )
         values = [f for f in fitnesses if f is not None]
         rate = counter.evaluated / seconds if seconds > 0 else 0.0
         best = max(values) if values else float("nan")

@@ -1,19 +1,25 @@
-"""Experiment storage (SQLAlchemy 2): every individual is committed as soon as it is evaluated.
+"""Experiment storage (SQLAlchemy 2): every individual is committed as soon as it is evaluated
+(an individual of a run with environments: its evaluation in each environment as soon as it is
+evaluated there, its own row with its generation).
 
-Tables: ``experiment`` (name, seed, configuration, status), ``individual`` (genotype,
-phenotype YAML, parents, fitness, status, behavioural and morphological measures, timing),
-``generation`` (the survivors of each generation and their fitness statistics), ``software``
-(the versions each session of the run used: the start and every resume) and, for an online
-run, ``online_life``, ``online_sample`` and ``online_summary`` (`pyrevolve.online.store`). SQLite by
-default; any SQLAlchemy URL works (``postgresql+psycopg://...``). Each write is one transaction,
-so a process killed at any moment leaves either the whole row or none of it.
+Tables: ``experiment`` (name, seed, configuration, status), ``individual`` (genotype, phenotype
+YAML, parents, fitness, status, behavioural and morphological measures, timing), ``generation``
+(the survivors of each generation and their fitness statistics), ``software`` (the versions each
+session of the run used: the start and every resume), ``individual_environment`` (an
+individual's evaluation in each environment of a run with ``simulation.environments``: its
+fitness there, status, phenotype as developed there, measures; the ``individual`` row's fitness
+is then the consolidated one) and, for an online run, ``online_life``, ``online_sample`` and
+``online_summary`` (`pyrevolve.online.store`). SQLite by default; any SQLAlchemy URL works
+(``postgresql+psycopg://...``). Each write is one transaction, so a process killed at any moment
+leaves either the whole row or none of it.
 """
 
 from __future__ import annotations
 
 import json
 import time
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
 from typing import Any
 
 from sqlalchemy import (
@@ -36,6 +42,7 @@ from ..errors import RevolveError
 from ..software import SoftwareSession
 
 __all__ = [
+    "EnvironmentResult",
     "ExperimentStore",
     "LifeRow",
     "SampleRow",
@@ -90,6 +97,25 @@ class GenerationRow(_Base):
     mean: Mapped[float | None] = mapped_column(Float, nullable=True)
     worst: Mapped[float | None] = mapped_column(Float, nullable=True)
     evaluations: Mapped[int] = mapped_column(Integer, default=0)
+    seconds: Mapped[float] = mapped_column(Float, default=0.0)
+
+
+class EnvironmentRow(_Base):
+    """An individual's evaluation in one environment (``simulation.environments``). A table of
+    its own, so every store creates it and older databases, which lack it, read as before."""
+
+    __tablename__ = "individual_environment"
+    __table_args__ = (UniqueConstraint("experiment_id", "individual_id", "environment"),)
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    environment: Mapped[str] = mapped_column(String(100))
+    fitness: Mapped[float | None] = mapped_column(Float, nullable=True)
+    status: Mapped[str] = mapped_column(String(20))
+    message: Mapped[str] = mapped_column(Text, default="")
+    phenotype: Mapped[str] = mapped_column(Text)
+    behaviour: Mapped[dict[str, Any]] = mapped_column(JSON)
+    morphology: Mapped[dict[str, Any]] = mapped_column(JSON)
     seconds: Mapped[float] = mapped_column(Float, default=0.0)
 
 
@@ -178,6 +204,51 @@ class StoredIndividual:
     behaviour: dict[str, Any]
     morphology: dict[str, Any]
     seconds: float
+
+
+@dataclass(frozen=True)
+class EnvironmentResult:
+    """Individual ``id``'s evaluation in ``environment``."""
+
+    id: int
+    environment: str
+    fitness: float | None
+    status: str
+    message: str
+    phenotype: str
+    behaviour: dict[str, Any]
+    morphology: dict[str, Any]
+    seconds: float
+
+
+def _column(name: str) -> str:
+    """The `EnvironmentRow` column of an `EnvironmentResult` field."""
+    return "individual_id" if name == "id" else name
+
+
+def _environment_result(row: EnvironmentRow) -> EnvironmentResult:
+    return EnvironmentResult(
+        **{f.name: getattr(row, _column(f.name)) for f in fields(EnvironmentResult)}
+    )
+
+
+def _environment_row(experiment_id: int, result: EnvironmentResult) -> EnvironmentRow:
+    columns = {_column(f.name): getattr(result, f.name) for f in fields(EnvironmentResult)}
+    return EnvironmentRow(experiment_id=experiment_id, **columns)
+
+
+def environment_results_of(session: Session, experiment_id: int) -> dict[int, dict[str, Any]]:
+    """Each individual's `EnvironmentResult` by environment, by id (the query the store and its
+    reader share)."""
+    out: dict[int, dict[str, Any]] = {}
+    rows = session.scalars(
+        select(EnvironmentRow)
+        .where(EnvironmentRow.experiment_id == experiment_id)
+        .order_by(EnvironmentRow.individual_id, EnvironmentRow.id)
+    )
+    for row in rows:
+        out.setdefault(row.individual_id, {})[row.environment] = _environment_result(row)
+    return out
 
 
 def _stored(row: IndividualRow) -> StoredIndividual:
@@ -328,23 +399,53 @@ class ExperimentStore:
 
     def save_individual(self, individual: StoredIndividual) -> None:
         with Session(self.engine) as session:
-            session.add(
-                IndividualRow(
-                    experiment_id=self.experiment_id,
-                    individual_id=individual.id,
-                    generation=individual.generation,
-                    genotype=individual.genotype,
-                    phenotype=individual.phenotype,
-                    parents=list(individual.parents),
-                    fitness=individual.fitness,
-                    status=individual.status,
-                    message=individual.message,
-                    behaviour=individual.behaviour,
-                    morphology=individual.morphology,
-                    seconds=individual.seconds,
-                )
-            )
+            session.add(self._individual_row(individual))
             session.commit()
+
+    def _individual_row(self, individual: StoredIndividual) -> IndividualRow:
+        return IndividualRow(
+            experiment_id=self.experiment_id,
+            individual_id=individual.id,
+            generation=individual.generation,
+            genotype=individual.genotype,
+            phenotype=individual.phenotype,
+            parents=list(individual.parents),
+            fitness=individual.fitness,
+            status=individual.status,
+            message=individual.message,
+            behaviour=individual.behaviour,
+            morphology=individual.morphology,
+            seconds=individual.seconds,
+        )
+
+    @property
+    def environments(self) -> list[str]:
+        """The environments of a run with ``simulation.environments``, in order (the last is
+        the reference); empty for a one-world run."""
+        given = self.config.get("environments") or []
+        return [e["name"] for e in given]
+
+    def save_environment_result(self, result: EnvironmentResult) -> None:
+        """One evaluation in one environment, committed at once (a resume reuses it)."""
+        with Session(self.engine) as session:
+            session.add(_environment_row(self.experiment_id, result))
+            session.commit()
+
+    def environment_result(self, individual_id: int, environment: str) -> EnvironmentResult | None:
+        with Session(self.engine) as session:
+            row = session.scalars(
+                select(EnvironmentRow).where(
+                    EnvironmentRow.experiment_id == self.experiment_id,
+                    EnvironmentRow.individual_id == individual_id,
+                    EnvironmentRow.environment == environment,
+                )
+            ).first()
+            return None if row is None else _environment_result(row)
+
+    def environment_results(self) -> dict[int, dict[str, EnvironmentResult]]:
+        """Every individual's evaluations by environment, by id (empty for a one-world run)."""
+        with Session(self.engine) as session:
+            return environment_results_of(session, self.experiment_id)
 
     def individual(self, individual_id: int) -> StoredIndividual | None:
         with Session(self.engine) as session:
@@ -362,9 +463,16 @@ class ExperimentStore:
         fitnesses: list[float | None],
         evaluations: int,
         seconds: float,
+        individuals: Sequence[StoredIndividual] = (),
+        environment_results: Sequence[EnvironmentResult] = (),
     ) -> None:
+        """The generation's survivors and statistics, with (a run with environments) the
+        individuals it made and their evaluations not stored yet (rejected bodies), all in one
+        transaction."""
         values = [f for f in fitnesses if f is not None]
         with Session(self.engine) as session:
+            session.add_all(self._individual_row(i) for i in individuals)
+            session.add_all(_environment_row(self.experiment_id, r) for r in environment_results)
             session.add(
                 GenerationRow(
                     experiment_id=self.experiment_id,
@@ -388,6 +496,7 @@ class ExperimentStore:
         with Session(self.engine) as session:
             for table in (
                 IndividualRow,
+                EnvironmentRow,
                 GenerationRow,
                 SoftwareRow,
                 LifeRow,

@@ -93,6 +93,11 @@ function measureChoice(summary) {
 
 function refreshPlots() {
   document.getElementById("fitness-plot").src = `/plot/fitness.svg?v=${encodeURIComponent(state.version)}`;
+  if (state.environments && state.environments.length) {
+    document.getElementById("environments-panel").hidden = false;
+    document.getElementById("environments-plot").src =
+      `/plot/environments.svg?v=${encodeURIComponent(state.version)}`;
+  }
   refreshMeasures();
 }
 
@@ -108,7 +113,8 @@ function sortedRows() {
     rows = rows.filter((r) => state.lastMembers.has(r.id));
   }
   const key = state.sortKey;
-  const value = (row) => key === "parents" ? row.parents.join(",") : row[key];
+  const value = (row) => key === "parents" ? row.parents.join(",")
+    : key.startsWith("env:") ? (row.environments || {})[key.slice(4)] : row[key];
   return [...rows].sort((a, b) => {
     const x = value(a), y = value(b);
     if (x === y) return a.id - b.id;
@@ -127,6 +133,7 @@ function showTable() {
       el("td", { class: "num", text: String(row.id) }),
       el("td", { class: "num", text: String(row.generation) }),
       el("td", { class: "num", text: fmt(row.fitness) }),
+      ...(state.environments || []).map((e) => el("td", { class: "num", text: fmt((row.environments || {})[e]) })),
       el("td", { class: `status-${row.status}`, text: row.status === "dead" && row.message ? `dead (${row.message})` : row.status }),
       el("td", { class: "num", text: fmt(row.size) }),
       el("td", { class: "num", text: fmt(row.hinges) }),
@@ -148,6 +155,23 @@ function showTable() {
   }
 }
 
+// a run with environments: a column of fitness per environment after the (consolidated) one
+function environmentColumns(summary) {
+  if (state.environments !== undefined) return;
+  state.environments = summary.environments || [];
+  const after = document.querySelector('#individuals th[data-key="fitness"]');
+  if (state.environments.length) after.textContent = `fitness (${summary.front})`;
+  for (const e of [...state.environments].reverse()) {
+    const th = el("th", { "data-key": `env:${e}`, text: e, title: `fitness in ${e}` });
+    th.addEventListener("click", () => {
+      state.sortDir = state.sortKey === th.dataset.key ? -state.sortDir : -1;
+      state.sortKey = th.dataset.key;
+      showTable();
+    });
+    after.after(th);
+  }
+}
+
 function setUpTable() {
   for (const th of document.querySelectorAll("#individuals th:not(.nosort)")) {
     th.addEventListener("click", () => {
@@ -165,6 +189,7 @@ async function pollExperiment() {
     const summary = await getJSON("/api/summary");
     showHeader(summary);
     measureChoice(summary);
+    environmentColumns(summary);
     if (summary.version !== state.version) {
       state.version = summary.version;
       showCards(summary);
@@ -220,7 +245,8 @@ async function showIndividual() {
     : first === last ? `generation ${first}` : `generations ${first}–${last}`;
   const life = individual.life;  // an online robot's life in its arena
   document.getElementById("facts").replaceChildren(
-    card(life ? "best fitness of its life" : "fitness", fmt(individual.fitness)),
+    card(life ? "best fitness of its life" : individual.environments ? "consolidated fitness" : "fitness", fmt(individual.fitness)),
+    ...Object.entries(individual.environments || {}).map(([e, f]) => card(`fitness in ${e}`, fmt(f))),
     card("status", individual.status, null, individual.message),
     ...(life ? [
       card("born", `birth ${life.birth}, t = ${fmt(life.born, 1)} s`, null, `run ${life.run}, robot ${life.robot}`),
