@@ -288,7 +288,7 @@ def test_baseline2_runs_its_first_generation_and_resumes_after_a_kill(
     made = run.ids("data_fullevolution", "tilted5", "individuals")
     assert max(made) > POPULATION  # generation 1 was under way
     plane = run.root / "data_fullevolution" / "plane" / "fitness"
-    evaluated = {p.name: p.stat().st_mtime_ns for p in plane.iterdir()}
+    evaluated = {p.name: (p.stat().st_mtime_ns, p.read_text()) for p in plane.iterdir()}
     genotypes = run.root / "data_fullevolution" / "genotypes"
     genotype = {p.name: p.read_text() for p in genotypes.iterdir()}
 
@@ -309,12 +309,18 @@ def test_baseline2_runs_its_first_generation_and_resumes_after_a_kill(
     for environment in ("plane", "tilted5"):
         assert generation_1 <= resumed.ids("data_fullevolution", environment, "fitness")
         assert resumed.snapshot_complete(environment, 1)
-    # nothing made or evaluated twice: the robots made before the kill kept their genotype,
-    # those evaluated before it in plane their fitness file
+    # nothing made twice: the robots made before the kill kept their genotype; nothing
+    # evaluated twice but what the kill caught between a robot's fitness file and its pickle
+    # (the tag writes them in that order, and resumes from the pickle): at most one robot per
+    # simulator, evaluated again to the very same fitness
     for name, text in genotype.items():
         assert (genotypes / name).read_text() == text
-    for name, stamp in evaluated.items():
-        assert (plane / name).stat().st_mtime_ns == stamp
+    again = []
+    for name, (stamp, text) in evaluated.items():
+        assert (plane / name).read_text() == text
+        if (plane / name).stat().st_mtime_ns != stamp:
+            again.append(name)
+    assert len(again) <= 2, again  # baseline2 runs two simulators per environment
     sessions = json.loads(resumed.text("software.json"))
     assert [s["from_generation"] for s in sessions] == [0, 1]  # the start and the resume
 

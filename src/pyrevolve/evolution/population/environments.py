@@ -36,7 +36,6 @@ from .population import (
     Population,
     _analyzer_and_next_id,
     _evaluation_backend,
-    _in_order,
     canonical_order,
 )
 from .population_config import PopulationConfig
@@ -210,8 +209,8 @@ class EnvironmentsPopulation(Population):
             individual.evaluated = True
         queue, evaluator = self.backends[environment]
         fitness_function = self._fitness_function(environment)
-        pending = self._evaluations(individuals, queue, evaluator, fitness_function)
-        async for individual, (fitness, measures) in _in_order(individuals, pending):
+        results = self._results(individuals, queue, evaluator, fitness_function)
+        async for individual, (fitness, measures) in results:
             self._record(individual, fitness, measures, gen_num)
             if type_simulation == "evolve":
                 robot_id = individual.phenotype_id

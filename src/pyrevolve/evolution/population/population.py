@@ -409,32 +409,38 @@ class Population:
                 results[i] = output
         return results
 
-    def _evaluations(
+    async def _results(
         self,
         individuals: list[Individual],
         simulator_queue: Any,
         evaluator: BatchEvaluator | None,
         fitness_function: Callable[..., Any],
-    ) -> list[Awaitable[EvaluationResult]]:
-        """All the evaluations started at once; one awaitable result per individual, in order
-        (awaited in turn, each result can be recorded as soon as it is there)."""
+    ) -> AsyncIterator[tuple[Individual, EvaluationResult]]:
+        """``(individual, result)`` in order, all evaluations started at once. A batch
+        evaluator is awaited in the caller's own task (an interrupt raised inside it, Ctrl-C,
+        leaves through the caller, not through a task nobody awaits any more); a simulator
+        queue's evaluations run as tasks, each result given as soon as it is there."""
         if evaluator is not None:
-            batch = asyncio.ensure_future(self._evaluate_batch(individuals, evaluator))
-            return [asyncio.ensure_future(_nth(batch, i)) for i in range(len(individuals))]
-        return [
+            results = await self._evaluate_batch(individuals, evaluator)
+            for pair in zip(individuals, results, strict=True):
+                yield pair
+            return
+        pending = [
             asyncio.ensure_future(
                 self._evaluate_one(individual, simulator_queue, None, fitness_function)
             )
             for individual in individuals
         ]
+        async for pair in _in_order(individuals, pending):
+            yield pair
 
     async def evaluate(self, new_individuals: Sequence[Individual], gen_num: int) -> None:
         """Evaluate ``new_individuals`` (all queued at once) and record the results."""
         individuals = list(new_individuals)
-        pending = self._evaluations(
+        results = self._results(
             individuals, self.simulator_queue, self.evaluator, self._fitness_function()
         )
-        async for individual, (fitness, measures) in _in_order(individuals, pending):
+        async for individual, (fitness, measures) in results:
             self._record(individual, fitness, measures, gen_num)
             self._hook("export_behavior_measures", individual.id, measures)
             self._hook("export_fitness", individual)
@@ -465,10 +471,6 @@ class Loaded(list[Individual]):
     def __await__(self) -> Generator[Any, None, Loaded]:
         yield from ()
         return self
-
-
-async def _nth(batch: Awaitable[list[EvaluationResult]], i: int) -> EvaluationResult:
-    return (await batch)[i]
 
 
 async def _in_order(
