@@ -25,6 +25,8 @@ from ..SDF import elements as E
 from ..SDF.math import Vector3
 
 if TYPE_CHECKING:
+    import mujoco
+
     from ..revolve_bot import RevolveBot
     from ..revolve_bot.analyzer import BodyAnalysis
     from ..simulation.terrains import TerrainSpec
@@ -103,6 +105,8 @@ class _BodyWorld:
     analysis: BodyAnalysis
     world: World | None = None
     plugin: E.Plugin | None = None  # the controller plugin it was compiled with
+    # the data of finished evaluations, for the next forks (`World.fork`'s ``data``)
+    spare: list[mujoco.MjData] = field(default_factory=list)
 
 
 _body_worlds: OrderedDict[tuple[str, bool, SimulationSettings], _BodyWorld] = OrderedDict()
@@ -217,7 +221,11 @@ def evaluate_robot(
     robot.simulation_boundaries = analysis.bounding_box
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
-        world = body.world.fork(plugins={ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]})
+        world = body.world.fork(
+            plugins={ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]},
+            share_model=True,  # an evaluation only steps it
+            data=body.spare.pop() if body.spare else None,
+        )
         name = ROBOT_MODEL
         manager = RobotManager(settings, robot, world.model_pose(name).position, world.time)
 
@@ -226,6 +234,8 @@ def evaluate_robot(
 
         world.add_callback(sample, 1.0 / settings.pose_update_frequency)
         world.run_for(settings.grace_time + settings.evaluation_time)
+    position = world.model_pose(name).position
+    body.spare.append(world.data)  # the world is done with: the next fork overwrites it
     if not world.stable:
         return Evaluation(
             None,
@@ -238,7 +248,6 @@ def evaluate_robot(
     if measures:
         robot.measure_body()
         behaviour = BehaviouralMeasurements(manager, robot).to_dict()
-    position = world.model_pose(name).position
     return Evaluation(
         value,
         "ok",

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import abc
 import contextlib
+import gc
 import multiprocessing
 import os
 import signal
@@ -110,6 +111,7 @@ def _worker_main(connection: Connection, function: EvaluateFunction) -> None:
     None."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle
     connection.send(_READY)
+    first = True
     while True:
         try:
             message = connection.recv()
@@ -119,6 +121,18 @@ def _worker_main(connection: Connection, function: EvaluateFunction) -> None:
             return
         job, settings = message
         connection.send(safe_evaluate(function, job, settings))
+        if first:
+            _freeze_long_lived()
+            first = False
+
+
+def _freeze_long_lived() -> None:
+    """After a worker's first evaluation (its imports done, its caches started): collect the
+    garbage, then leave everything alive out of the garbage collector's later passes. Its
+    full passes otherwise walk the ~100,000 objects of the imported modules, about 1 ms of
+    every evaluation on average; the objects an evaluation makes are collected as before."""
+    gc.collect()
+    gc.freeze()
 
 
 @dataclass

@@ -84,6 +84,16 @@ _DIVERGENCE = (
 _IDENTITY = Pose()
 _CHECK_EVERY = 100  # steps between stability checks (a check costs about one microsecond)
 _CAPACITY = (mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
+# what `World._reindex` builds from the compiled model and the model records
+_INDEX = (
+    "_body_owner",
+    "_model_dofs",
+    "_model_qpos",
+    "_canonical_ids",
+    "_model_index",
+    "_dof_owner",
+    "_geom_model",
+)
 
 
 @dataclass(frozen=True)
@@ -197,8 +207,10 @@ class World(ClosesOnExit):
         for name in self._records:
             self._start_plugins(name)
 
-    def _init_runtime(self) -> None:
-        """The state a world has besides its model and data: clocks, callbacks, indices."""
+    def _init_runtime(self, index: World | None = None) -> None:
+        """The state a world has besides its model and data: clocks, callbacks, indices (those
+        of ``index``, a world of the same models compiled alike, when given: they are only
+        ever replaced, never changed)."""
         self.paused = False
         self._realtime_anchor: tuple[float, float] | None = None  # (wall, simulated) time
         self._stale = False  # True when positions moved since the last mj_forward
@@ -208,9 +220,19 @@ class World(ClosesOnExit):
         self._callbacks: list[_Callback] = []
         self._renderer = None
         self._plugins: dict[str, list[ModelPlugin]] = {}
-        self._reindex()
+        if index is None:
+            self._reindex()
+        else:
+            for name in _INDEX:
+                setattr(self, name, getattr(index, name))
 
-    def fork(self, *, plugins: Mapping[str, Sequence[E.Plugin]] | None = None) -> World:
+    def fork(
+        self,
+        *,
+        plugins: Mapping[str, Sequence[E.Plugin]] | None = None,
+        share_model: bool = False,
+        data: mujoco.MjData | None = None,
+    ) -> World:
         """A new world with this world's models in their current state, and its own copy of
         the compiled model and data: stepping one never changes the other.
 
@@ -219,6 +241,14 @@ class World(ClosesOnExit):
         same body), in place of its own; they must need what the replaced ones prepared
         (the same actuators). Forking costs about 1.5 ms against ~10 ms for building a
         robot's world, which is what lets evaluations of one body with many brains reuse it.
+
+        ``share_model`` steps this world's compiled model itself instead of a copy, for forks
+        that only step and query (an evaluation: nothing in a run writes to the compiled
+        model; inserting or deleting a model recompiles into a new one). ``data`` is a spare
+        `mujoco.MjData` of the model the new world steps (a finished fork's, with
+        ``share_model``) to hold its state instead of a new one: it is overwritten, the same
+        state bit for bit. Each saves an allocation of a few hundred microseconds to a few
+        milliseconds (MuJoCo's data holds a 14 MB arena).
         """
         replaced = dict(plugins or {})
         unknown = sorted(set(replaced) - set(self._records))
@@ -229,8 +259,12 @@ class World(ClosesOnExit):
         world.sdf, world.timestep = self.sdf, self.timestep
         world.real_time_factor = self.real_time_factor
         world.spec = self.spec.copy()
-        world.model = copy.copy(self.model)
-        world.data = mujoco.MjData(world.model)
+        world.model = self.model if share_model else copy.copy(self.model)
+        if data is None:
+            data = mujoco.MjData(world.model)
+        elif data.model is not world.model or data is self.data:
+            raise SimulationError("fork: the spare data must be another of the model it steps")
+        world.data = data
         mujoco.mj_copyData(world.data, world.model, self.data)
         world._lights = dict(self._lights)
         world._records = {}
@@ -243,7 +277,7 @@ class World(ClosesOnExit):
                     plugins=[(s, p) for s, p in record.plugins if s] + [("", p) for p in new],
                 )
             world._records[name] = replace(record, actuators=list(record.actuators))
-        world._init_runtime()
+        world._init_runtime(index=self)
         world._stale, world._kinematics_stale = self._stale, self._kinematics_stale
         world._contacts_stale = self._contacts_stale
         world._warning_counts = world._read_warnings()
@@ -489,13 +523,26 @@ class World(ClosesOnExit):
         if n < 0:
             raise SimulationError(f"cannot step a negative number of steps ({n})")
         remaining = n
-        while remaining > 0:
-            chunk = min(remaining, self._steps_to_next_callback(), _CHECK_EVERY)
-            mujoco.mj_step(self.model, self.data, nstep=chunk)
+        model = None
+        while remaining > 0:  # in C between callbacks: a few µs of Python a chunk
+            if self.model is not model:  # a callback may have recompiled the world
+                model = self.model
+                dt = model.opt.timestep
+            data = self.data
+            chunk = min(remaining, _CHECK_EVERY)
+            if self._callbacks:
+                # the steps until the nearest callback is due by `_run_due_callbacks`' test
+                # (within half a step): the clock's rounding drift then never delays a
+                # callback by a step, so when callbacks run does not depend on the chunks
+                nearest = min([c.next_time for c in self._callbacks])
+                chunk = min(chunk, max(1, math.ceil((nearest - data.time) / dt - 0.5)))
+            mujoco.mj_step(model, data, nstep=chunk)
             self._stale = self._kinematics_stale = self._contacts_stale = True
             remaining -= chunk
-            self._check_stability()
-            self._run_due_callbacks()
+            if data.warning.number.tolist() != self._warning_counts:
+                self._check_stability()
+            if self._callbacks:
+                self._run_due_callbacks(dt)
 
     def run_for(self, seconds: float, *, realtime: bool = False) -> int:
         """Advance ``seconds`` of simulated time; returns the number of steps taken.
@@ -540,18 +587,8 @@ class World(ClosesOnExit):
         self._callbacks.append(callback)
         return lambda: self._callbacks.remove(callback) if callback in self._callbacks else None
 
-    def _steps_to_next_callback(self) -> int:
-        if not self._callbacks:
-            return 1 << 30
-        # the steps until the nearest callback is due by `_run_due_callbacks`' test (within
-        # half a step): the clock's rounding drift then never delays a callback by a step,
-        # so when callbacks run does not depend on how the steps are chunked
-        dt = self.model.opt.timestep
-        nearest = min(c.next_time for c in self._callbacks)
-        return max(1, math.ceil((nearest - self.data.time) / dt - 0.5))
-
-    def _run_due_callbacks(self) -> None:
-        now = self.data.time + 0.5 * self.model.opt.timestep
+    def _run_due_callbacks(self, dt: float) -> None:
+        now = self.data.time + 0.5 * dt
         for callback in list(self._callbacks):
             if callback.next_time <= now:
                 callback.next_time += callback.period * max(
@@ -585,6 +622,8 @@ class World(ClosesOnExit):
         return self.data.warning.number.tolist()
 
     def _check_stability(self) -> None:
+        """Warn of dropped contacts, and reset the models whose state diverged, when MuJoCo's
+        warning counts rose (`step` calls this after each chunk whose counts changed)."""
         counts = self._read_warnings()
         if counts == self._warning_counts:
             return

@@ -45,6 +45,13 @@ class RuntimeBrain(abc.ABC):
     def reset(self) -> None:  # noqa: B027 (stateless brains have nothing to reset)
         """Back to the initial state."""
 
+    def look_ahead(self, ticks: int, step: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """For an open-loop brain (its outputs depend on its own state only, not on inputs or
+        time): the states and outputs of its next ``ticks`` updates of length ``step``, one
+        row per update, bit for bit what `update` would give, leaving the brain as it is.
+        None for the others (the default), which update tick by tick."""
+        return None
+
 
 class FixedOutputBrain(RuntimeBrain):
     """Every motor gets the same output (0.5 holds the joints straight)."""
@@ -203,6 +210,26 @@ class CPGBrain(RuntimeBrain):
                 matrix += term
             self._step_matrix = (h, matrix)
         return self._step_matrix[1]
+
+    def look_ahead(self, ticks: int, step: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """`RuntimeBrain.look_ahead`: the states (read-only) and outputs of the next ``ticks``
+        updates, as `update` works them out (the same products and sums, on all outputs at once
+        by `cpg_output`). The states follow each other, so they are worked out one by one, but
+        without `update`'s per-call cost: the controller puts each in ``state`` at its tick
+        (`RobotController.update`). None for a subclass with an `update` of its own."""
+        if type(self).update is not CPGBrain.update:
+            return None
+        matrix = self.rk4_matrix(step)
+        states = np.empty((ticks, len(self.state)))
+        products = np.empty_like(matrix)
+        multiply, add = np.multiply, np.add.reduce
+        state = self.state
+        for tick in range(ticks):  # `matvec`'s element-wise products and sums, into the row
+            multiply(matrix, state, out=products)
+            state = add(products, -1, None, states[tick])
+        states.flags.writeable = False  # a state is never changed in place, only replaced
+        outputs = cpg_output(states[:, self._read :: 2], self.bound, self._scale)
+        return states, outputs[:, self._motor_to_cpg]
 
     def update(self, inputs: np.ndarray, time: float, step: float) -> np.ndarray:
         self.state = matvec(self.rk4_matrix(step), self.state)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import copy
 import warnings
+from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
@@ -56,6 +57,9 @@ SERVO_ARMATURE = 1e-3
 MAX_SERVO_SPEED = 1.0  # rad/s, the PID command clamp of Revolve's motors
 _NO_INPUTS = np.zeros(0)
 _NO_INPUTS.flags.writeable = False
+# ticks an open-loop brain is worked out ahead: the first plan, then twice the last, up to the
+# most (a plan's unused ticks, at most half of it, are all that is wasted at a run's end)
+_PLAN_FIRST, _PLAN_MOST = 8, 64
 
 
 def _config(plugin: E.Plugin, model: str) -> etree._Element:
@@ -71,6 +75,32 @@ class _Motor:
     joint: str  # MuJoCo joint name
     actuator: str
     gain: float
+
+
+class _Plan:
+    """The next ticks of an open-loop brain (`RuntimeBrain.look_ahead`) and each tick's motor
+    targets; empty for a brain that has none (it is updated tick by tick)."""
+
+    __slots__ = ("brain", "last", "next", "outputs", "size", "states", "targets")
+
+    def __init__(
+        self,
+        brain: RuntimeBrain,
+        states: Iterable[np.ndarray] = (),
+        outputs: np.ndarray | None = None,
+        targets: Iterable[np.ndarray] = (),
+    ):
+        self.brain = brain
+        self.states, self.outputs, self.targets = list(states), outputs, list(targets)
+        self.size, self.next = len(self.states), 0
+        self.last = getattr(brain, "state", None)  # the state the plan goes on from
+
+    def stale(self, brain: RuntimeBrain) -> bool:
+        """Whether the plan cannot give ``brain``'s next tick: another brain, or a plan used
+        up, or a state set since the last tick (a reset, a snapshot's state)."""
+        if self.brain is not brain:
+            return True
+        return self.size > 0 and (self.next == self.size or self.last is not brain.state)  # type: ignore[attr-defined]
 
 
 @dataclass
@@ -140,6 +170,7 @@ class RobotController:
             self.brain.attach(self)
         self.start_time = world.time
         self.last_outputs = np.full(len(self.motors), 0.5)
+        self._plan: _Plan | None = None
         self._bind()
         self._remove = world.add_callback(self.update, self.period)
 
@@ -280,11 +311,11 @@ class RobotController:
         limited = np.array([m.jnt_limited[m.joint(mt.joint).id] for mt in self.motors], dtype=bool)
         ranges[~limited] = (-np.pi, np.pi)  # Revolve clips motor limits to [−π, π]
         self._low, self._span = ranges[:, 0], ranges[:, 1] - ranges[:, 0]
-        self._motor_terms = (self._low.tolist(), self._span.tolist(), self._gain.tolist())
         self._bodies = [
             mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, s.body) for s in self.sensors
         ]
         self._geoms = [{m.geom(g).id for g in s.geoms} for s in self.sensors]
+        self._plan = None  # its targets came from the previous model's joint ranges
 
     # --- running ---------------------------------------------------------------------------------
     def read_sensors(self) -> np.ndarray:
@@ -313,31 +344,61 @@ class RobotController:
         return np.array(values)
 
     def update(self, world: World) -> None:
-        """One brain tick: sensors → brain → motor velocity targets."""
+        """One brain tick: sensors → brain → motor velocity targets.
+
+        An open-loop brain (a CPG: `RuntimeBrain.look_ahead`) is worked out for several ticks
+        at once, with the motor targets of each; a tick then puts the brain in the state its
+        own update would have given (what a snapshot captures), and the motor rule, which
+        reads the joint angles of that instant, is all that is left to do then. The plan is
+        dropped when the brain is replaced or its state set (a snapshot restored, a reset),
+        and after a recompile."""
         if world.model is not self._model:
             self._bind()
-        inputs = self.read_sensors() if self.brain.needs_inputs else _NO_INPUTS
-        outputs = self.brain.update(inputs, world.data.time - self.start_time, self.period)
+        brain = self.brain
+        plan = self._plan
+        if plan is None or plan.stale(brain):
+            plan = self._plan = self._new_plan(brain, plan)
+        if plan.size:
+            tick = plan.next
+            plan.next = tick + 1
+            brain.state = plan.last = plan.states[tick]  # type: ignore[attr-defined]
+            self.last_outputs = plan.outputs[tick]  # type: ignore[index]
+            self._command(plan.targets[tick])
+            return
+        inputs = self.read_sensors() if brain.needs_inputs else _NO_INPUTS
+        outputs = brain.update(inputs, world.data.time - self.start_time, self.period)
         self.last_outputs = np.asarray(outputs, dtype=float)
         self.apply(self.last_outputs)
 
+    def _new_plan(self, brain: RuntimeBrain, previous: _Plan | None) -> _Plan:
+        """The next ticks of ``brain``: twice as many as the plan it follows on from."""
+        ticks = _PLAN_FIRST
+        if previous is not None and previous.brain is brain and previous.size:
+            ticks = min(2 * previous.size, _PLAN_MOST)
+        ahead = brain.look_ahead(ticks, self.period)
+        if ahead is None:
+            return _Plan(brain)
+        states, outputs = ahead
+        return _Plan(brain, states, outputs, self._targets(outputs))
+
+    def _targets(self, outputs: np.ndarray) -> np.ndarray:
+        """The joint angles that brain outputs in [0, 1] ask for (rows of outputs, any
+        number): low + clip(out, 1e-5, 0.99999)·span on each motor's joint range."""
+        return self._low + np.minimum(np.maximum(outputs, 1e-5), 0.99999) * self._span
+
+    def _command(self, targets: np.ndarray) -> None:
+        """The motor rule: each motor's velocity command gain·(target − angle), clipped to
+        ±MAX_SERVO_SPEED, from the joint angles now (np.maximum/np.minimum keep a NaN)."""
+        d = self.world.data
+        command = self._gain * (targets - d.qpos[self._qpos])
+        d.ctrl[self._ctrl] = np.minimum(np.maximum(command, -MAX_SERVO_SPEED), MAX_SERVO_SPEED)
+
     def apply(self, outputs: np.ndarray) -> None:
         """Set each motor's velocity target from brain outputs in [0, 1]."""
-        # On Python floats, motor by motor: the numbers of the element-wise numpy formula
-        # low + clip(out, 1e-5, 0.99999)·span → gain·(target − angle) → clip to ±MAX_SERVO_SPEED
-        # (IEEE operations in the same order; max/min keep a NaN as np.maximum does) at a
-        # third of its cost, as this runs 8 times per simulated second for every robot
-        d = self.world.data
         shape = self._ctrl.shape
         if not (isinstance(outputs, np.ndarray) and outputs.shape == shape):
             outputs = np.broadcast_to(np.asarray(outputs, dtype=float), shape)
-        values = outputs.tolist()
-        angles = d.qpos[self._qpos].tolist()
-        top = MAX_SERVO_SPEED
-        d.ctrl[self._ctrl] = [
-            min(max(gain * ((low + min(max(out, 1e-5), 0.99999) * span) - angle), -top), top)
-            for out, low, span, gain, angle in zip(values, *self._motor_terms, angles, strict=True)
-        ]
+        self._command(self._targets(outputs))
 
     def reset(self) -> None:
         self.brain.reset()
