@@ -57,10 +57,15 @@ def test_serves_the_browser_client_on_loopback_only_by_default(world: World) -> 
 
 
 def test_binds_exactly_the_address_it_is_given(world: World) -> None:
-    with WebLiveViewer(world.model, world.data, host="127.0.0.2") as viewer:
-        assert viewer.url == f"http://127.0.0.2:{viewer.port}/"
-        assert get(viewer.url)[0] == 200
-        assert refused(f"http://127.0.0.1:{viewer.port}/")
+    with socket.socket() as reserved:
+        # bound, not listening: 127.0.0.1 refuses that port, whatever else runs on the machine
+        # (the viewer's default port may be another program's there)
+        reserved.bind(("127.0.0.1", 0))
+        port = reserved.getsockname()[1]
+        with WebLiveViewer(world.model, world.data, host="127.0.0.2", port=port) as viewer:
+            assert viewer.url == f"http://127.0.0.2:{port}/"
+            assert get(viewer.url)[0] == 200
+            assert refused(f"http://127.0.0.1:{port}/")
 
 
 def test_serves_the_new_model_after_a_recompile(world: World) -> None:
