@@ -233,18 +233,7 @@ class CPGBrain(RuntimeBrain):
 
     def update(self, inputs: np.ndarray, time: float, step: float) -> np.ndarray:
         self.state = matvec(self.rk4_matrix(step), self.state)
-        # `cpg_output` on Python floats, motor by motor: the same IEEE operations in the same
-        # order (so the same bits) at a third of the cost of numpy's calls on a few numbers
-        # (this runs 8 times per simulated second for every robot of an arena)
-        x = self.state[self._read :: 2].tolist()  # the output neurons' states (A or B)
-        scale = self._scale.tolist()
-        bound = self.bound
-        return np.array(
-            [
-                scale[i] * (2.0 / (1.0 + math.pow(2.718, -2.0 * x[i] / bound)) - 1.0)
-                for i in self._motor_to_cpg.tolist()
-            ]
-        )
+        return cpg_output(self.state[self._read :: 2], self.bound, self._scale)[self._motor_to_cpg]
 
 
 def cpg_output(a: np.ndarray, bound: float | np.ndarray, scale: np.ndarray) -> np.ndarray:
