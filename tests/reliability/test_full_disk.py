@@ -50,7 +50,7 @@ def small_disk(mount_point: Path, size: str) -> Iterator[Path]:
 def test_a_full_disk_ends_the_run_with_one_line_and_the_database_resumes(tmp_path: Path) -> None:
     reference = tmp_path / "reference"
     run_in_process(experiment(reference, generations=4, size=6))
-    with small_disk(tmp_path / "disk", "224k") as disk:
+    with small_disk(tmp_path / "disk", "448k") as disk:  # the indexes need room too
         output = disk / "out"
         path = write_experiment(tmp_path / "full.yaml", experiment(output, generations=4, size=6))
         result = subprocess.run(

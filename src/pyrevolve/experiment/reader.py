@@ -24,7 +24,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, NamedTuple, TypeVar
+from typing import Any, Concatenate, NamedTuple, ParamSpec, TypeVar
 from urllib.parse import quote
 
 from sqlalchemy import Engine, create_engine, event, func, inspect, select
@@ -34,6 +34,8 @@ from sqlalchemy.orm import Session
 from sqlalchemy.pool import NullPool
 
 from ..errors import RevolveError
+from . import aggregates
+from .aggregates import IndividualSummary
 from .storage import (
     EnvironmentRow,
     ExperimentRow,
@@ -48,7 +50,6 @@ from .storage import (
     _individual_of,
     _individuals_of,
     _stored,
-    environment_results_of,
     online_log_columns,
 )
 
@@ -64,6 +65,7 @@ __all__ = [
 ]
 
 _T = TypeVar("_T")
+_Q = ParamSpec("_Q")
 _RETRIES = 20  # immutable reads repeated because a run started during them
 
 
@@ -77,21 +79,6 @@ class GenerationStats:
     mean: float | None
     worst: float | None
     evaluations: int
-    seconds: float
-
-
-@dataclass(frozen=True)
-class IndividualSummary:
-    """An individual without its genotype, phenotype and behaviour: a row of a table."""
-
-    id: int
-    generation: int
-    parents: tuple[int, ...]
-    fitness: float | None
-    status: str
-    message: str
-    size: int | None  # its morphology's ``absolute_size``
-    hinges: int | None  # and ``hinge_count``
     seconds: float
 
 
@@ -428,46 +415,30 @@ class ExperimentReader:
         from sqlalchemy import or_
 
         def read(session: Session) -> list[IndividualSummary]:
-            columns = (
-                IndividualRow.individual_id,
-                IndividualRow.generation,
-                IndividualRow.parents,
-                IndividualRow.fitness,
-                IndividualRow.status,
-                IndividualRow.message,
-                IndividualRow.morphology,
-                IndividualRow.seconds,
+            if limit is None:
+                return aggregates.summaries(session, self._id)
+            best = (
+                select(IndividualRow.individual_id)
+                .where(IndividualRow.experiment_id == self._id, IndividualRow.fitness.is_not(None))
+                .order_by(IndividualRow.fitness.desc(), IndividualRow.individual_id)
+                .limit(limit)
             )
-            mine = IndividualRow.experiment_id == self._id
-            query = select(*columns).where(mine)
-            if limit is not None:
-                best = (
-                    select(IndividualRow.individual_id)
-                    .where(mine, IndividualRow.fitness.is_not(None))
-                    .order_by(IndividualRow.fitness.desc(), IndividualRow.individual_id)
-                    .limit(limit)
-                )
-                wanted = [IndividualRow.individual_id.in_(best)]
-                if keep_status is not None:
-                    wanted.append(IndividualRow.status == keep_status)
-                query = query.where(or_(*wanted))
-            rows = session.execute(query.order_by(IndividualRow.individual_id)).all()
-            return [
-                IndividualSummary(
-                    r.individual_id,
-                    r.generation,
-                    tuple(r.parents),
-                    r.fitness,
-                    r.status,
-                    r.message,
-                    (r.morphology or {}).get("absolute_size"),
-                    (r.morphology or {}).get("hinge_count"),
-                    r.seconds,
-                )
-                for r in rows
-            ]
+            wanted = [IndividualRow.individual_id.in_(best)]
+            if keep_status is not None:
+                wanted.append(IndividualRow.status == keep_status)
+            return aggregates.summaries(session, self._id, or_(*wanted))
 
         return self._read(read)
+
+    def query(
+        self,
+        function: Callable[Concatenate[Session, int, _Q], _T],
+        *args: _Q.args,
+        **kwargs: _Q.kwargs,
+    ) -> _T:
+        """``function(session, experiment_id, *args, **kwargs)`` in one short read-only
+        transaction: one of `pyrevolve.experiment.aggregates`' queries on this experiment."""
+        return self._read(lambda session: function(session, self._id, *args, **kwargs))
 
     # --- runs with environments (``simulation.environments``) -------------------------------
 
@@ -484,9 +455,9 @@ class ExperimentReader:
         def read(session: Session) -> dict[int, dict[str, float | None]]:
             if not inspect(session.connection()).has_table(EnvironmentRow.__tablename__):
                 return {}
-            results = environment_results_of(session, self._id)
-            names = self.environments
-            return {i: {e: by[e].fitness for e in names if e in by} for i, by in results.items()}
+            return aggregates.environment_fitnesses(
+                session, self._id, environments=self.environments
+            )
 
         return self._read(read)
 

@@ -18,30 +18,40 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, fields
-from typing import Any
+from typing import Any, Concatenate, ParamSpec, TypeVar
 
 from sqlalchemy import (
     JSON,
+    ColumnElement,
+    Engine,
     Float,
     ForeignKey,
+    Index,
     Integer,
     Select,
     String,
     Text,
     UniqueConstraint,
+    cast,
     create_engine,
     delete,
     event,
+    func,
+    insert,
+    literal_column,
     select,
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
+from sqlalchemy.schema import CreateIndex
 
 from ..errors import RevolveError
 from ..software import SoftwareSession
 
 __all__ = [
+    "JSON_SORT_KEYS",
+    "MEASURE_COLUMNS",
     "EnvironmentResult",
     "ExperimentStore",
     "LifeRow",
@@ -49,8 +59,14 @@ __all__ = [
     "SoftwareSession",
     "StoredIndividual",
     "SummaryRow",
+    "ensure_indexes",
+    "json_number",
+    "json_sort_values",
     "online_log_columns",
 ]
+
+_T = TypeVar("_T")
+_Q = ParamSpec("_Q")
 
 
 class _Base(DeclarativeBase):
@@ -70,7 +86,14 @@ class ExperimentRow(_Base):
 
 class IndividualRow(_Base):
     __tablename__ = "individual"
-    __table_args__ = (UniqueConstraint("experiment_id", "individual_id"),)
+    __table_args__ = (
+        UniqueConstraint("experiment_id", "individual_id"),
+        # the dashboard's table orders and the aggregates (`pyrevolve.experiment.aggregates`)
+        # (ending with the id: an order's ties, and a deep page read from the index alone)
+        Index("ix_individual_fitness", "experiment_id", "fitness", "individual_id"),
+        Index("ix_individual_generation", "experiment_id", "generation", "individual_id"),
+        Index("ix_individual_status", "experiment_id", "status", "individual_id"),
+    )
     id: Mapped[int] = mapped_column(Integer, primary_key=True)
     experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"))
     individual_id: Mapped[int] = mapped_column(Integer)
@@ -105,7 +128,16 @@ class EnvironmentRow(_Base):
     its own, so every store creates it and older databases, which lack it, read as before."""
 
     __tablename__ = "individual_environment"
-    __table_args__ = (UniqueConstraint("experiment_id", "individual_id", "environment"),)
+    __table_args__ = (
+        UniqueConstraint("experiment_id", "individual_id", "environment"),
+        Index(
+            "ix_individual_environment_fitness",
+            "experiment_id",
+            "environment",
+            "fitness",
+            "individual_id",
+        ),
+    )
     id: Mapped[int] = mapped_column(Integer, primary_key=True)
     experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
     individual_id: Mapped[int] = mapped_column(Integer)
@@ -179,8 +211,6 @@ class SummaryRow(_Base):
 def online_log_columns() -> tuple[Any, ...]:
     """An online run's logs, one per run and log time (group by run and time): run, time,
     births, the best and mean fitness of the living robots, and how many lived."""
-    from sqlalchemy import func
-
     return (
         SampleRow.run,
         SampleRow.time,
@@ -232,9 +262,15 @@ def _environment_result(row: EnvironmentRow) -> EnvironmentResult:
     )
 
 
-def _environment_row(experiment_id: int, result: EnvironmentResult) -> EnvironmentRow:
+def _environment_values(experiment_id: int, result: EnvironmentResult) -> dict[str, Any]:
     columns = {_column(f.name): getattr(result, f.name) for f in fields(EnvironmentResult)}
-    return EnvironmentRow(experiment_id=experiment_id, **columns)
+    return {"experiment_id": experiment_id, **columns}
+
+
+def _insert_all(session: Session, table: type[_Base], rows: list[dict[str, Any]]) -> None:
+    """``rows`` (column values) inserted in ``session``'s transaction, as one executemany."""
+    if rows:
+        session.execute(insert(table), rows)
 
 
 def environment_results_of(session: Session, experiment_id: int) -> dict[int, dict[str, Any]]:
@@ -293,6 +329,57 @@ def _generations_of(experiment_id: int) -> Select[tuple[GenerationRow]]:
     )
 
 
+# the table's columns read from an individual's morphology (the dashboard sorts by them)
+MEASURE_COLUMNS = {"size": "absolute_size", "hinges": "hinge_count"}
+JSON_SORT_KEYS = (*MEASURE_COLUMNS, "parents")  # the table's orders on values in JSON
+
+
+def json_number(column: Any, key: str | int, dialect: str) -> ColumnElement[Any]:
+    """``column``'s JSON member ``key`` (an object key or an array index) as a number, written
+    with the key inline, so that a query matches the expression index made from it."""
+    if dialect == "postgresql":
+        path = literal_column(str(key) if isinstance(key, int) else f"'{key}'")
+        return cast(column.op("->>")(path), Float)
+    path = f"'$[{key}]'" if isinstance(key, int) else f"'$.{key}'"
+    return func.json_extract(column, literal_column(path))
+
+
+def json_sort_values(key: str, dialect: str) -> list[ColumnElement[Any]]:
+    """The values ordering the table by ``key`` of `JSON_SORT_KEYS`: a morphological measure,
+    or the parents (the first, then the second; none second: -1)."""
+    if key == "parents":
+        second = json_number(IndividualRow.parents, 1, dialect)
+        return [json_number(IndividualRow.parents, 0, dialect), func.coalesce(second, -1)]
+    return [json_number(IndividualRow.morphology, MEASURE_COLUMNS[key], dialect)]
+
+
+def ensure_indexes(engine: Engine) -> None:
+    """Create the indexes that the table's orders and the aggregates use where they are
+    missing (a database an older pyrevolve made gets them when a run or a report opens it):
+    the tables' own, and on SQLite and PostgreSQL those of `JSON_SORT_KEYS`."""
+    own = [*IndividualRow.__table__.indexes, *EnvironmentRow.__table__.indexes]
+    dialect = engine.dialect.name
+    if dialect not in ("sqlite", "postgresql"):
+        for index in own:  # ordering by a value in JSON scans the table there
+            index.create(engine, checkfirst=True)
+        return
+    with engine.begin() as connection:
+        for index in own:
+            connection.execute(CreateIndex(index, if_not_exists=True))
+        for key in JSON_SORT_KEYS:
+            values = ", ".join(
+                f"({v.compile(dialect=engine.dialect, compile_kwargs=_INLINE)})"
+                for v in json_sort_values(key, dialect)
+            )
+            connection.exec_driver_sql(
+                f"CREATE INDEX IF NOT EXISTS ix_individual_{key} ON {IndividualRow.__tablename__} "
+                f"(experiment_id, {values}, individual_id)"
+            )
+
+
+_INLINE = {"literal_binds": True, "include_table": False}  # SQL of an index's expression
+
+
 def _sqlite_pragmas(connection: Any, _record: Any) -> None:
     """Write-ahead logging with normal syncs: a commit survives the process being killed (the
     case resume handles) without waiting for the disk on every row."""
@@ -325,6 +412,7 @@ class ExperimentStore:
         if self.engine.dialect.name == "sqlite":
             event.listen(self.engine, "connect", _sqlite_pragmas)
         _Base.metadata.create_all(self.engine)
+        ensure_indexes(self.engine)
         self.name = name
         canonical = json.loads(json.dumps(config, sort_keys=True))
         self.config = canonical
@@ -399,24 +487,31 @@ class ExperimentStore:
 
     def save_individual(self, individual: StoredIndividual) -> None:
         with Session(self.engine) as session:
-            session.add(self._individual_row(individual))
+            session.add(IndividualRow(**self._individual_values(individual)))
             session.commit()
 
-    def _individual_row(self, individual: StoredIndividual) -> IndividualRow:
-        return IndividualRow(
-            experiment_id=self.experiment_id,
-            individual_id=individual.id,
-            generation=individual.generation,
-            genotype=individual.genotype,
-            phenotype=individual.phenotype,
-            parents=list(individual.parents),
-            fitness=individual.fitness,
-            status=individual.status,
-            message=individual.message,
-            behaviour=individual.behaviour,
-            morphology=individual.morphology,
-            seconds=individual.seconds,
-        )
+    def save_individuals(self, individuals: Sequence[StoredIndividual]) -> None:
+        """Many individuals in one transaction and one multi-row INSERT (a generation of a
+        large population, a generated database): far cheaper than a commit per row."""
+        with Session(self.engine) as session:
+            _insert_all(session, IndividualRow, [self._individual_values(i) for i in individuals])
+            session.commit()
+
+    def _individual_values(self, individual: StoredIndividual) -> dict[str, Any]:
+        return {
+            "experiment_id": self.experiment_id,
+            "individual_id": individual.id,
+            "generation": individual.generation,
+            "genotype": individual.genotype,
+            "phenotype": individual.phenotype,
+            "parents": list(individual.parents),
+            "fitness": individual.fitness,
+            "status": individual.status,
+            "message": individual.message,
+            "behaviour": individual.behaviour,
+            "morphology": individual.morphology,
+            "seconds": individual.seconds,
+        }
 
     @property
     def environments(self) -> list[str]:
@@ -428,7 +523,7 @@ class ExperimentStore:
     def save_environment_result(self, result: EnvironmentResult) -> None:
         """One evaluation in one environment, committed at once (a resume reuses it)."""
         with Session(self.engine) as session:
-            session.add(_environment_row(self.experiment_id, result))
+            session.add(EnvironmentRow(**_environment_values(self.experiment_id, result)))
             session.commit()
 
     def environment_result(self, individual_id: int, environment: str) -> EnvironmentResult | None:
@@ -471,8 +566,12 @@ class ExperimentStore:
         transaction."""
         values = [f for f in fitnesses if f is not None]
         with Session(self.engine) as session:
-            session.add_all(self._individual_row(i) for i in individuals)
-            session.add_all(_environment_row(self.experiment_id, r) for r in environment_results)
+            _insert_all(session, IndividualRow, [self._individual_values(i) for i in individuals])
+            _insert_all(
+                session,
+                EnvironmentRow,
+                [_environment_values(self.experiment_id, r) for r in environment_results],
+            )
             session.add(
                 GenerationRow(
                     experiment_id=self.experiment_id,
@@ -490,6 +589,17 @@ class ExperimentStore:
     def generations(self) -> list[GenerationRow]:
         with Session(self.engine) as session:
             return list(session.scalars(_generations_of(self.experiment_id)))
+
+    def query(
+        self,
+        function: Callable[Concatenate[Session, int, _Q], _T],
+        *args: _Q.args,
+        **kwargs: _Q.kwargs,
+    ) -> _T:
+        """``function(session, experiment_id, *args, **kwargs)`` in a session of its own: one
+        of `pyrevolve.experiment.aggregates`' queries on this experiment."""
+        with Session(self.engine) as session:
+            return function(session, self.experiment_id, *args, **kwargs)
 
     def delete(self) -> None:
         """Remove this experiment and everything stored for it (one transaction), then close."""
