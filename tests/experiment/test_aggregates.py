@@ -1,11 +1,15 @@
 """The aggregates the dashboard and the report read at scale (`pyrevolve.experiment.aggregates`)
 equal the same things computed from every stored row in Python, on a small database with
-ties, missing values and (a run with environments) missing evaluations, on SQLite and on
-PostgreSQL; and a database without the indexes reads the same, its store adding them."""
+ties, missing values and (a run with environments) missing evaluations; the report on it is
+what it was before it read aggregates (best_individuals.txt and summary.json as recorded then,
+the figures the same PNGs as drawn from every row); and a database without the indexes reads
+the same, its store adding them."""
 
 from __future__ import annotations
 
 import contextlib
+import io
+import json
 import os
 import sqlite3
 import uuid
@@ -20,10 +24,12 @@ from sqlalchemy.orm import Session
 
 from pyrevolve.experiment import aggregates
 from pyrevolve.experiment.aggregates import TABLE_KEYS, IndividualSummary
+from pyrevolve.experiment.plots import environments_figure, fitness_figure
 from pyrevolve.experiment.reader import ExperimentReader
-from pyrevolve.experiment.report import open_store
+from pyrevolve.experiment.report import open_store, write_report
 from pyrevolve.experiment.storage import IndividualRow, StoredIndividual
 
+GOLDEN = Path(__file__).resolve().parents[1] / "data" / "report_scale"
 POSTGRES = os.environ.get("REVOLVE_TEST_POSTGRES", "")
 ENVIRONMENTS = ("plane", "tilted5")
 
@@ -213,6 +219,39 @@ def test_ancestry_survival_and_children_equal_every_row_in_python(one_world: Pat
             assert lineage == [IndividualSummary.of(by_id[i]) for i in sorted(expected)]
         assert reader.query(aggregates.lineage, 10_000) == []
     assert parents >= 3  # not only childless ones
+
+
+def png(figure: Any) -> bytes:
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png")
+    return buffer.getvalue()
+
+
+@pytest.mark.parametrize("which", ["one_world", "environments"])
+def test_the_report_is_what_it_was_before_it_read_aggregates(which: str, request: Any) -> None:
+    output = request.getfixturevalue(which)
+    files = write_report(output, video=False)
+    golden = GOLDEN / which
+    assert files["best_table"].read_text() == (golden / "best_individuals.txt").read_text()
+    summary = json.loads(files["summary"].read_text())
+    assert all(session.pop("started") > 0 for session in summary["software"])
+    assert summary == json.loads((golden / "summary.json").read_text())
+    _, generations, fitness = everything(output)
+    assert files["fitness"].read_bytes() == png(fitness_figure("small", generations))
+    if which == "environments":  # the figure as drawn from every row before
+        series = {}
+        for environment in ENVIRONMENTS:
+            values = [
+                [f for i in g.members if (f := fitness.get(i, {}).get(environment)) is not None]
+                for g in generations
+            ]
+            series[environment] = (
+                [max(v) if v else None for v in values],
+                [sum(v) / len(v) if v else None for v in values],
+            )
+        numbers = [g.number for g in generations]
+        drawn = png(environments_figure("small", numbers, ENVIRONMENTS, series))
+        assert files["environments"].read_bytes() == drawn
 
 
 def test_a_database_without_the_indexes_reads_the_same_and_its_store_adds_them(

@@ -8,7 +8,7 @@ polling browsers cost the running experiment one tiny query each. An online run'
 
 from __future__ import annotations
 
-import math
+import json
 import threading
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -16,39 +16,38 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ..experiment import aggregates
+from ..experiment.aggregates import IndividualSummary
 from ..experiment.plots import MEASURE_LABELS, fitness_figure, measures_figure, svg_bytes
-from ..experiment.reader import ExperimentReader
+from ..experiment.reader import ExperimentReader, GenerationStats
 from ..experiment.storage import StoredIndividual
-from .online import OnlineData
+from .online import OnlineData, _thin
+from .rows import number, table_row
 
-__all__ = ["DEFAULT_MEASURES", "DashboardData"]
+__all__ = ["BOXES", "DEFAULT_MEASURES", "DashboardData"]
 
 DEFAULT_MEASURES = ("absolute_size", "limbs", "symmetry", "joints", "branching", "coverage")
+BOXES = 30  # generations in the measures' box plots at most (each a box per measure)
 _PICTURES_KEPT = 512  # body/brain PNGs kept in memory (about 30 kB each)
-
-
-def _number(value: Any) -> float | None:
-    """JSON-safe number (NaN and infinities become null)."""
-    if value is None:
-        return None
-    value = float(value)
-    return value if math.isfinite(value) else None
 
 
 @dataclass(frozen=True)
 class _Snapshot:
     version: str
+    plots: str  # what the plots are drawn from (they change only when a generation is stored)
     summary: dict[str, Any]
-    rows: list[dict[str, Any]]
-    individuals: dict[int, StoredIndividual]
-    members: dict[int, list[int]]
-    generations: list[Any]  # the reader's GenerationStats, oldest first
+    summary_json: bytes  # encoded once: polling browsers get it every 2 s
+    generations: list[GenerationStats]  # oldest first
     environments: list[str]  # a run with environments: their names, in order
-    fitnesses: dict[int, dict[str, float | None]]  # and each individual's fitness in each
 
 
 class DashboardData:
-    """The dashboard's view of one experiment (thread-safe: the server reads from a pool)."""
+    """The dashboard's view of one experiment (thread-safe: the server reads from a pool).
+
+    A snapshot holds the summary only (counts, statuses and the best computed in the database,
+    and the generations); the table is read a page at a time in the order asked for, the
+    plots from per-generation aggregates, an individual's page with its own queries
+    (`pyrevolve.experiment.aggregates`), so a large experiment costs what a small one does."""
 
     def __init__(
         self, reader: ExperimentReader, scratch: Path, output_dir: Path | None = None
@@ -78,15 +77,10 @@ class DashboardData:
     def _read(self, version: str) -> _Snapshot:
         reader = self.reader
         generations = reader.generations()
-        individuals = {i.id: i for i in reader.individuals()}
         environments = reader.environments  # a run with environments: a fitness in each
-        fitnesses = reader.environment_fitnesses() if environments else {}
+        overview = reader.query(aggregates.overview)
         population = reader.config.get("population", {})
-        counts: dict[str, int] = {}
-        for individual in individuals.values():
-            counts[individual.status] = counts.get(individual.status, 0) + 1
-        evaluated = [i for i in individuals.values() if i.fitness is not None]
-        best = max(evaluated, key=lambda i: (i.fitness, -i.id)) if evaluated else None
+        best = overview.best
         summary = {
             "name": reader.name,
             "status": reader.status(),
@@ -95,17 +89,17 @@ class DashboardData:
             "version": version,
             "planned_generations": population.get("generations"),
             "population_size": population.get("size"),
-            "individuals": len(individuals),
-            "statuses": counts,
-            "best": None if best is None else {"id": best.id, "fitness": _number(best.fitness)},
+            "individuals": overview.individuals,
+            "statuses": overview.statuses,
+            "best": None if best is None else {"id": best[0], "fitness": number(best[1])},
             "generations": [
                 {
                     "number": g.number,
-                    "best": _number(g.best),
-                    "mean": _number(g.mean),
-                    "worst": _number(g.worst),
+                    "best": number(g.best),
+                    "mean": number(g.mean),
+                    "worst": number(g.worst),
                     "evaluations": g.evaluations,
-                    "seconds": _number(g.seconds),
+                    "seconds": number(g.seconds),
                     "members": list(g.members),
                 }
                 for g in generations
@@ -114,34 +108,11 @@ class DashboardData:
             "default_measures": list(DEFAULT_MEASURES),
             "environments": environments,
             "front": reader.config.get("front"),
+            "table_keys": [*aggregates.TABLE_KEYS, *(f"env:{e}" for e in environments)],
         }
-        rows = [self._row(i, fitnesses.get(i.id)) for i in individuals.values()]
-        members = {g.number: list(g.members) for g in generations}
-        return _Snapshot(
-            version, summary, rows, individuals, members, generations, environments, fitnesses
-        )
-
-    @staticmethod
-    def _row(
-        individual: StoredIndividual, environments: dict[str, float | None] | None = None
-    ) -> dict[str, Any]:
-        """A table row; a run with environments adds ``environments``: the fitness in each
-        (the row's ``fitness`` is then the consolidated one)."""
-        morphology = individual.morphology
-        extra = {} if environments is None else {
-            "environments": {e: _number(f) for e, f in environments.items()}
-        }  # fmt: skip
-        return {
-            **extra,
-            "id": individual.id,
-            "generation": individual.generation,
-            "fitness": _number(individual.fitness),
-            "status": individual.status,
-            "size": morphology.get("absolute_size"),
-            "hinges": morphology.get("hinge_count"),
-            "parents": list(individual.parents),
-            "seconds": _number(individual.seconds),
-        }
+        plots = f"{len(generations)}-{hash(tuple(generations)):x}"
+        encoded = json.dumps(summary, allow_nan=False).encode()
+        return _Snapshot(version, plots, summary, encoded, generations, environments)
 
     # --- what the pages ask for ------------------------------------------------------------
     def summary(self) -> dict[str, Any]:
@@ -149,55 +120,86 @@ class DashboardData:
             return self.online.summary()
         return self.snapshot().summary
 
+    def summary_json(self) -> bytes:
+        """`summary` as JSON (an object)."""
+        if self.online is not None:
+            return json.dumps(self.online.summary(), allow_nan=False).encode()
+        return self.snapshot().summary_json
+
     def rows(self, limit: int | None = None) -> list[dict[str, Any]]:
-        """The table's rows: every individual, or the ``limit`` best (an online run: and
-        every living robot; by default its `online.TABLE_ROWS` best)."""
+        """The table's rows, by id: every individual, or the ``limit`` best (an online run:
+        and every living robot; by default its `online.TABLE_ROWS` best)."""
         if self.online is not None:
             return self.online.rows(limit) if limit is not None else self.online.rows()
-        rows = self.snapshot().rows
-        if limit is None:
-            return rows
-        scored = sorted(
-            (r for r in rows if r["fitness"] is not None), key=lambda r: (-r["fitness"], r["id"])
+        summaries = self.reader.individual_table(limit)
+        environments = self.reader.environments
+        fitnesses = self.reader.environment_fitnesses() if environments else {}
+        return [table_row(i, fitnesses.get(i.id)) for i in summaries]
+
+    def page(
+        self, key: str, descending: bool, offset: int, limit: int, survivors: bool
+    ) -> dict[str, Any]:
+        """Rows ``offset`` to ``offset + limit`` of the table ordered by ``key`` (see
+        `aggregates.TABLE_KEYS`; missing values last, ties by id), of every individual or
+        (``survivors``) of the last generation's survivors, with the total."""
+        snapshot = self.snapshot()
+        only = None
+        if survivors:
+            only = list(snapshot.generations[-1].members) if snapshot.generations else []
+        page = self.reader.query(
+            aggregates.table_page,
+            key=key,
+            descending=descending,
+            offset=offset,
+            limit=limit,
+            only=only,
+            environments=snapshot.environments,
         )
-        return sorted(scored[:limit], key=lambda r: r["id"])
+        environments = page.environments if snapshot.environments else None
+        rows = [
+            table_row(r, None if environments is None else environments.get(r.id, {}))
+            for r in page.rows
+        ]
+        return {"total": page.total, "offset": page.offset, "rows": rows}
 
     def individual(self, individual_id: int) -> dict[str, Any] | None:
         """One individual with its measures, robot YAML and ancestry (back to generation 0;
         an online robot's back to the first robots, with its life)."""
         if self.online is not None:
             return self._online_individual(self.online, individual_id)
-        snapshot = self.snapshot()
-        individual = snapshot.individuals.get(individual_id)
+        individual = self.reader.individual(individual_id)
         if individual is None:
             return None
-        survived = [n for n, ids in sorted(snapshot.members.items()) if individual_id in ids]
-        children = sorted(i.id for i in snapshot.individuals.values() if individual_id in i.parents)
+        survived = self.reader.query(aggregates.survived, individual_id, individual.generation)
+        children = self.reader.query(aggregates.children_of, individual_id, survived)
         page = self._page(individual, survived, children)
-        if individual_id in snapshot.fitnesses:
-            page["environments"] = {
-                e: _number(f) for e, f in snapshot.fitnesses[individual_id].items()
-            }
+        environments = self.reader.environments
+        if environments:
+            fitnesses = self.reader.query(
+                aggregates.environment_fitnesses, [individual_id], environments
+            )
+            if individual_id in fitnesses:
+                page["environments"] = {e: number(f) for e, f in fitnesses[individual_id].items()}
         return page
 
     def _page(
         self, individual: StoredIndividual, survived: list[int], children: list[int]
     ) -> dict[str, Any]:
         """An individual's page: its row, measures, robot YAML and ancestry."""
-        ancestry = self.reader.ancestry(individual.id)
+        ancestry = self.reader.query(aggregates.lineage, individual.id)
         return {
-            **self._row(individual),
+            **table_row(IndividualSummary.of(individual)),
             "message": individual.message,
             "morphology": individual.morphology,
             "behaviour": {
-                k: _number(v) if isinstance(v, int | float) else v
+                k: number(v) if isinstance(v, int | float) else v
                 for k, v in individual.behaviour.items()
             },
             "phenotype": individual.phenotype,
             "survived": survived,
             "children": children,
             "ancestry": [
-                self._row(a) for a in sorted(ancestry.values(), key=lambda a: (-a.generation, a.id))
+                table_row(a) for a in sorted(ancestry, key=lambda a: (-a.generation, a.id))
             ],
         }
 
@@ -223,7 +225,7 @@ class DashboardData:
     def fitness_svg(self) -> bytes:
         snapshot = self.snapshot()
         return self._figure(
-            (snapshot.version, "fitness"),
+            (snapshot.plots, "fitness"),
             lambda: fitness_figure(self.reader.name, snapshot.generations),
         )
 
@@ -233,31 +235,31 @@ class DashboardData:
         from ..experiment.plots import environments_figure
 
         snapshot = self.snapshot()
-        return self._figure(
-            (snapshot.version, "environments"),
-            lambda: environments_figure(
-                self.reader.name, snapshot.generations, snapshot.environments, snapshot.fitnesses
-            ),
-        )
+
+        def draw() -> Any:
+            environments = snapshot.environments
+            numbers, series = self.reader.query(aggregates.environment_series, environments)
+            return environments_figure(self.reader.name, numbers, environments, series)
+
+        return self._figure((snapshot.plots, "environments"), draw)
 
     def measures_svg(self, measures: Sequence[str]) -> bytes:
-        """Box plots of ``measures`` (known names only) over each generation's survivors."""
+        """Box plots of ``measures`` (known names only) over the survivors of each generation
+        (of `BOXES` generations evenly spread, the first and last among them, in a longer
+        run)."""
         chosen = [m for m in measures if m in MEASURE_LABELS] or list(DEFAULT_MEASURES)
         snapshot = self.snapshot()
 
         def draw() -> Any:
-            per_generation = {
-                number: [
-                    snapshot.individuals[i].morphology for i in ids if i in snapshot.individuals
-                ]
-                for number, ids in snapshot.members.items()
-            }
+            numbers = _thin([g.number for g in snapshot.generations], lambda _: 0, BOXES)
+            per_generation = self.reader.query(aggregates.survivors_morphology, numbers)
             return measures_figure(per_generation, chosen)
 
-        return self._figure((snapshot.version, "measures", *chosen), draw)
+        return self._figure((snapshot.plots, "measures", *chosen), draw)
 
     def _figure(self, key: tuple[str, ...], draw: Any) -> bytes:
-        """A figure drawn once per database version (``key[0]``); older versions' are dropped."""
+        """A figure drawn once per state of the generations (``key[0]``); older ones' are
+        dropped."""
         with self._lock:
             cached = self._figures.get(key)
         if cached is None:
@@ -275,9 +277,7 @@ class DashboardData:
             if key in self._pictures:
                 self._pictures.move_to_end(key)
                 return self._pictures[key]
-        individual = None if self.online else self.snapshot().individuals.get(individual_id)
-        if individual is None:
-            individual = self.reader.individual(individual_id)
+        individual = self.reader.individual(individual_id)
         if individual is None:
             return None
         from ..revolve_bot import RevolveBot

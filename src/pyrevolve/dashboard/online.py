@@ -14,7 +14,6 @@ plots draw at most `_PLOTTED` points a run.
 from __future__ import annotations
 
 import bisect
-import math
 import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -24,11 +23,11 @@ from typing import Any, TypeVar
 from ..experiment.plots import svg_bytes
 from ..experiment.reader import (
     ExperimentReader,
-    IndividualSummary,
     OnlineLife,
     OnlineLog,
     OnlineLogs,
 )
+from .rows import number, table_row
 
 __all__ = ["DEFAULT_TRAIL", "MAX_TRAIL", "TABLE_ROWS", "OnlineData"]
 
@@ -38,14 +37,6 @@ TABLE_ROWS = 500  # the table's best robots (every living one is added)
 _PLOTTED = 1000  # points a run in the plots (a plot is about 700 px wide)
 _EPS = 1e-6
 _T = TypeVar("_T")
-
-
-def _number(value: Any) -> float | None:
-    """JSON-safe number (NaN and infinities become null)."""
-    if value is None:
-        return None
-    value = float(value)
-    return value if math.isfinite(value) else None
 
 
 def _thin(rows: Sequence[_T], run: Callable[[_T], int], most: int = _PLOTTED) -> list[_T]:
@@ -147,7 +138,7 @@ class OnlineData:
                     "living": len(mine) - dead,
                     "best": None
                     if top is None
-                    else {"id": top.individual_id, "fitness": _number(top.fitness)},
+                    else {"id": top.individual_id, "fitness": number(top.fitness)},
                     "logs": len(run_logs),
                     "first_log": run_logs[0].time if run_logs else None,
                     "last_log": run_logs[-1].time if run_logs else None,
@@ -171,7 +162,7 @@ class OnlineData:
             "statuses": {"alive": len(lives) - deaths, "dead": deaths},
             "best": None
             if best is None
-            else {"id": best.individual_id, "fitness": _number(best.fitness)},
+            else {"id": best.individual_id, "fitness": number(best.fitness)},
             "generations": [],
             "online": {
                 "scheme": self.section.scheme,
@@ -196,7 +187,7 @@ class OnlineData:
 
     def rows(self, limit: int | None = TABLE_ROWS) -> list[dict[str, Any]]:
         """The table: the ``limit`` best robots and every living one (None: every robot)."""
-        return [_row(i) for i in self.reader.individual_table(limit, keep_status="alive")]
+        return [table_row(i) for i in self.reader.individual_table(limit, keep_status="alive")]
 
     def life(self, individual_id: int) -> OnlineLife | None:
         return next((x for x in self.state().lives if x.individual_id == individual_id), None)
@@ -233,7 +224,7 @@ class OnlineData:
                             "id": sample.individual_id,
                             "x": sample.x,
                             "y": sample.y,
-                            "fitness": _number(sample.fitness),
+                            "fitness": number(sample.fitness),
                             "age": sample.age,
                             "trail": trails[sample.individual_id],
                         }
@@ -289,19 +280,3 @@ class OnlineData:
                     del self._figures[old]
                 self._figures[(version, name)] = cached
         return cached
-
-
-def _row(individual: IndividualSummary) -> dict[str, Any]:
-    """An individual as a row of the table (the offline table's columns; generation is the
-    robot's birth number)."""
-    return {
-        "id": individual.id,
-        "generation": individual.generation,
-        "fitness": _number(individual.fitness),
-        "status": individual.status,
-        "message": individual.message,
-        "size": individual.size,
-        "hinges": individual.hinges,
-        "parents": list(individual.parents),
-        "seconds": _number(individual.seconds),
-    }

@@ -6,6 +6,10 @@ Routes:
 * ``/`` and ``/individual/ID``: the pages (static HTML + JavaScript, no build step); ``/`` is
   the online page (``online.html``) for an experiment with ``online:``;
 * ``/api/summary``, ``/api/individuals[?limit=N]``, ``/api/individual/ID``: JSON;
+  ``/api/table?sort=KEY&order=asc|desc&offset=N&limit=N[&survivors=1]``: a page of the
+  individuals' table ordered in the database (KEY: one of the summary's ``table_keys``;
+  missing values last either way, ties by id), of every individual or of the last
+  generation's survivors, with the total (``{"total", "offset", "rows"}``);
   ``POST /api/replay/ID`` starts a replay, ``GET /api/replay`` says how it is going;
 * ``/plot/fitness.svg``, ``/plot/environments.svg`` (a run with environments),
   ``/plot/measures.svg?m=NAME,...``, ``/body/ID.png``, ``/brain/ID.png``;
@@ -51,6 +55,7 @@ from .replay import ReplayManager
 __all__ = ["make_app"]
 
 _T = TypeVar("_T")
+TABLE_PAGE_MOST = 1000  # rows in one /api/table page at most
 _STATIC = resources.files("pyrevolve.dashboard") / "static"
 _ISOLATION = {
     "Cross-Origin-Opener-Policy": "same-origin",
@@ -84,9 +89,13 @@ class _Base(tornado.web.RequestHandler):
             raise tornado.web.HTTPError(503, reason=" ".join(str(exc).split())) from None
 
     def write_json(self, value: Any) -> None:
+        self.write_encoded(json.dumps(value, allow_nan=False).encode())
+
+    def write_encoded(self, body: bytes) -> None:
+        """``body``, JSON already encoded."""
         self.set_header("Content-Type", "application/json")
         self.set_header("Cache-Control", "no-store")
-        self.finish(json.dumps(value, allow_nan=False))
+        self.finish(body)
 
     def write_error(self, status_code: int, **kwargs: Any) -> None:
         self.set_header("Content-Type", "application/json")
@@ -189,14 +198,45 @@ def _content_type(name: str) -> str:
 
 class _Summary(_Base):
     async def get(self) -> None:
-        summary = await self.off_loop(self.app.data.summary)
-        self.write_json({**summary, "replay": self.app.replays.state.to_dict()})
+        """The summary, encoded once per database version (a long run's lists every
+        generation's survivors), with the replay's state added."""
+        encoded = await self.off_loop(self.app.data.summary_json)
+        replay = json.dumps(self.app.replays.state.to_dict(), allow_nan=False).encode()
+        self.write_encoded(encoded[:-1] + b', "replay": ' + replay + b"}")
 
 
 class _Individuals(_Base):
     async def get(self) -> None:
         limit = self.whole("limit", 1, 1_000_000)
         self.write_json(await self.off_loop(lambda: self.app.data.rows(limit)))
+
+
+class _Table(_Base):
+    """A page of the individuals' table, ordered and filtered in the database."""
+
+    async def get(self) -> None:
+        data = self.app.data
+        if data.online is not None:
+            raise tornado.web.HTTPError(404, reason="an online run's table is /api/individuals")
+        keys = (await self.off_loop(data.summary))["table_keys"]
+        key = self.get_argument("sort", "fitness")
+        if key not in keys:
+            raise tornado.web.HTTPError(
+                400, reason=f"sort must be one of {', '.join(keys)}, got {key[:40]!a}"
+            )
+        order = self.get_argument("order", "desc")
+        if order not in ("asc", "desc"):
+            raise tornado.web.HTTPError(
+                400, reason=f"order must be asc or desc, got {order[:40]!a}"
+            )
+        offset = self.whole("offset", 0, 10**9, default=0)
+        limit = self.whole("limit", 1, TABLE_PAGE_MOST, default=100)
+        survivors = self.whole("survivors", 0, 1, default=0)
+        assert offset is not None and limit is not None
+        page = await self.off_loop(
+            lambda: data.page(key, order == "desc", offset, limit, bool(survivors))
+        )
+        self.write_json(page)
 
 
 def _id(text: str) -> int:
@@ -411,6 +451,7 @@ def make_app(
             (r"/static/([\w.]+)", _Static, args),
             (r"/api/summary", _Summary, args),
             (r"/api/individuals", _Individuals, args),
+            (r"/api/table", _Table, args),
             (r"/api/individual/(\d+)", _Individual, args),
             (r"/api/replay", _Replay, args),
             (r"/api/replay/(\d+)", _Replay, args),

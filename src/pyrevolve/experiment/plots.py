@@ -7,6 +7,7 @@ from any thread of the dashboard's server.
 from __future__ import annotations
 
 import io
+import itertools
 import math
 import threading
 from collections.abc import Mapping, Sequence
@@ -89,40 +90,31 @@ def fitness_figure(name: str, generations: Sequence[GenerationLike]) -> Figure:
     return figure
 
 
-class MembersLike(Protocol):
-    """A generation with its survivors' ids (a storage row or the reader's record)."""
-
-    @property
-    def number(self) -> int: ...
-    @property
-    def members(self) -> Sequence[int]: ...
-
-
 def environments_figure(
     name: str,
-    generations: Sequence[MembersLike],
+    numbers: Sequence[int],
     environments: Sequence[str],
-    fitnesses: Mapping[int, Mapping[str, float | None]],
+    series: Mapping[str, tuple[Sequence[float | None], Sequence[float | None]]],
 ) -> Figure:
     """A run with environments: the best (solid) and mean (dashed) fitness in each environment
-    of each generation's survivors (``fitnesses``: id → environment → fitness)."""
-    numbers = [g.number for g in generations]
+    of each generation's survivors (``series``: environment → its best and mean of each
+    generation in ``numbers``, None where no survivor has a fitness there; computed in the
+    database by `pyrevolve.experiment.aggregates.environment_series`)."""
     figure = Figure(figsize=(7, 4.2), dpi=120)
     FigureCanvasAgg(figure)
     ax = figure.add_subplot()
     for index, environment in enumerate(environments):
         color = f"C{index % 10}"
-        best, mean = [], []
-        for generation in generations:
-            values = [
-                float(f)
-                for i in generation.members
-                if (f := fitnesses.get(i, {}).get(environment)) is not None
-            ]
-            best.append(max(values) if values else math.nan)
-            mean.append(sum(values) / len(values) if values else math.nan)
-        ax.plot(numbers, best, "o-", color=color, label=f"{environment}: best")
-        ax.plot(numbers, mean, "s--", color=color, alpha=0.7, label=f"{environment}: mean")
+        best, mean = series[environment]
+        ax.plot(numbers, [_nan(v) for v in best], "o-", color=color, label=f"{environment}: best")
+        ax.plot(
+            numbers,
+            [_nan(v) for v in mean],
+            "s--",
+            color=color,
+            alpha=0.7,
+            label=f"{environment}: mean",
+        )
     ax.set_xlabel("generation")
     ax.set_ylabel("fitness in the environment")
     ax.set_title(f"{name}: fitness of the survivors per environment")
@@ -144,12 +136,14 @@ def measures_figure(
     per_generation: Mapping[int, Sequence[Mapping[str, float | int | None]]],
     measures: Sequence[str],
 ) -> Figure:
-    """One box plot per measure: the distribution over each generation's survivors."""
+    """One box plot per measure: the distribution over each generation's survivors. The
+    boxes are 0.6 of the gap between the generations given (some of a long run's)."""
     columns = min(3, max(1, len(measures)))
     rows = math.ceil(len(measures) / columns) or 1
     figure = Figure(figsize=(3.6 * columns, 2.7 * rows), dpi=110)
     FigureCanvasAgg(figure)
     numbers = sorted(per_generation)
+    gap = min((b - a for a, b in itertools.pairwise(numbers)), default=1)
     for index, measure in enumerate(measures):
         ax = figure.add_subplot(rows, columns, index + 1)
         values = [
@@ -161,7 +155,7 @@ def measures_figure(
             ax.boxplot(
                 [v for _, v in shown],
                 positions=[n for n, _ in shown],
-                widths=0.6,
+                widths=0.6 * gap,
                 manage_ticks=False,
                 medianprops={"color": "tab:orange"},
                 flierprops={"markersize": 3},

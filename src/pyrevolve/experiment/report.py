@@ -3,7 +3,11 @@ robot as YAML, SDF and pictures, and a video of it walking when headless renderi
 
 Every file is written whole or not at all (`pyrevolve.experiment.safe_io.atomic_path`): on a
 full disk the report stops with an OSError naming the file, and no empty or cut-off file is
-left (a file from an earlier report stays as it was)."""
+left (a file from an earlier report stays as it was).
+
+What it shows is read as aggregates (`pyrevolve.experiment.aggregates`): the ten best, the
+counts, each generation's statistics and its survivors' fitness per environment, one
+generation at a time, so its time and memory hardly grow with the run's length."""
 
 from __future__ import annotations
 
@@ -16,6 +20,7 @@ from sqlalchemy.orm import Session
 
 from ..errors import RenderingUnavailable, RevolveError
 from ..software import describe, differences
+from . import aggregates
 from .safe_io import atomic_path, remove_partials, storage_errors, write_text_atomically
 from .storage import ExperimentRow, ExperimentStore, SoftwareSession
 
@@ -46,10 +51,10 @@ def open_store(output_dir: Path, database: str | None = None) -> ExperimentStore
         return ExperimentStore(url, name, seed=seed, config=config)
 
 
-def _fitness_plot(store: ExperimentStore, path: Path) -> None:
+def _fitness_plot(store: ExperimentStore, generations: list[Any], path: Path) -> None:
     from .plots import fitness_figure
 
-    figure = fitness_figure(store.name, store.generations())
+    figure = fitness_figure(store.name, generations)
     with atomic_path(path) as partial:
         figure.savefig(partial, format="png")
 
@@ -68,16 +73,8 @@ def software_lines(sessions: list[SoftwareSession]) -> list[str]:
 
 def _best_per_environment(store: ExperimentStore) -> dict[str, dict[str, Any] | None]:
     """Each environment's fittest individual there (ties: the lower id), or None."""
-    results = store.environment_results()
-    best: dict[str, dict[str, Any] | None] = {}
-    for environment in store.environments:
-        scored = [
-            (r.fitness, i) for i, by in results.items()
-            if (r := by.get(environment)) is not None and r.fitness is not None
-        ]  # fmt: skip
-        top = min(scored, key=lambda p: (-p[0], p[1]), default=None)
-        best[environment] = None if top is None else {"id": top[1], "fitness": top[0]}
-    return best
+    best = store.query(aggregates.best_per_environment, store.environments)
+    return {e: None if b is None else {"id": b[0], "fitness": b[1]} for e, b in best.items()}
 
 
 def _environment_lines(
@@ -89,10 +86,11 @@ def _environment_lines(
     from .plots import environments_figure
 
     environments = store.environments
-    results = store.environment_results()
-    fitnesses = {i: {e: r.fitness for e, r in by.items()} for i, by in results.items()}
+    ids = [individual.id for individual in ranked]
+    fitnesses = store.query(aggregates.environment_fitnesses, ids)
     files["environments"] = folder / "environments.png"
-    figure = environments_figure(store.name, store.generations(), environments, fitnesses)
+    numbers, series = store.query(aggregates.environment_series, environments)
+    figure = environments_figure(store.name, numbers, environments, series)
     with atomic_path(files["environments"]) as partial:
         figure.savefig(partial, format="png")
 
@@ -176,16 +174,16 @@ def _write_report(
 
         return write_online_report(store, output, folder, video, video_seconds)
     files: dict[str, Path] = {}
-    individuals = [i for i in store.individuals() if i.fitness is not None]
-    if not store.generations() or not individuals:
+    ranked = store.query(aggregates.ranked, 10)  # the ten fittest, fittest first
+    generations = store.query(aggregates.fitness_series)
+    if not generations or not ranked:
         raise RevolveError(f"{output}: the experiment has no evaluated generation yet")
     files["fitness"] = folder / "fitness.png"
-    _fitness_plot(store, files["fitness"])
-    ranked = sorted(individuals, key=lambda i: (-i.fitness, i.id))
+    _fitness_plot(store, generations, files["fitness"])
     lines = [
         f"{'rank':>4} {'id':>6} {'gen':>4} {'fitness':>12} {'modules':>7} {'hinges':>6}  parents"
     ]
-    for rank, ind in enumerate(ranked[:10], start=1):
+    for rank, ind in enumerate(ranked, start=1):
         morphology = ind.morphology
         lines.append(
             f"{rank:>4} {ind.id:>6} {ind.generation:>4} {ind.fitness:>12.5f} "
@@ -203,8 +201,8 @@ def _write_report(
         "experiment": store.name,
         "best_id": best.id,
         "best_fitness": best.fitness,
-        "generations": len(store.generations()),
-        "individuals": len(store.individuals()),
+        "generations": len(generations),
+        "individuals": store.query(aggregates.count_individuals),
         "software": [s.to_dict() for s in sessions],
     }
     if environments:

@@ -4,7 +4,11 @@
 "use strict";
 
 const POLL_MS = 2000;
-const state = { version: null, rows: [], total: null, sortKey: "fitness", sortDir: -1, measures: null };
+const PAGE_ROWS = 100;  // a longer table is read a page at a time, ordered by the server
+const state = {
+  version: null, rows: [], total: null, sortKey: "fitness", sortDir: -1, measures: null,
+  paged: false, offset: 0,
+};
 
 function el(tag, attrs = {}, ...children) {
   const node = document.createElement(tag);
@@ -107,26 +111,57 @@ function refreshMeasures() {
     `/plot/measures.svg?m=${encodeURIComponent(chosen)}&v=${encodeURIComponent(state.version)}`;
 }
 
+// missing values last either way, ties by id: the order the server's pages have too
+function sortValue(row, key) {
+  if (key === "parents") {  // by the first parent, then the second (none: first)
+    return row.parents.length ? [row.parents[0], row.parents.length > 1 ? row.parents[1] : -1] : null;
+  }
+  return key.startsWith("env:") ? (row.environments || {})[key.slice(4)] : row[key];
+}
+
+function compare(x, y) {
+  if (Array.isArray(x)) {
+    for (let i = 0; i < x.length; i++) if (x[i] !== y[i]) return x[i] < y[i] ? -1 : 1;
+    return 0;
+  }
+  return x === y ? 0 : (x < y ? -1 : 1);
+}
+
 function sortedRows() {
   let rows = state.rows;
   if (document.getElementById("survivors-only").checked && state.lastMembers) {
     rows = rows.filter((r) => state.lastMembers.has(r.id));
   }
   const key = state.sortKey;
-  const value = (row) => key === "parents" ? row.parents.join(",")
-    : key.startsWith("env:") ? (row.environments || {})[key.slice(4)] : row[key];
   return [...rows].sort((a, b) => {
-    const x = value(a), y = value(b);
-    if (x === y) return a.id - b.id;
-    if (x === null || x === undefined) return 1;   // missing values last, either way
+    const x = sortValue(a, key), y = sortValue(b, key);
+    if (x === null || x === undefined) return (y === null || y === undefined) ? a.id - b.id : 1;
     if (y === null || y === undefined) return -1;
-    return (x < y ? -1 : 1) * state.sortDir;
+    return compare(x, y) * state.sortDir || a.id - b.id;
   });
+}
+
+// the table while it fits in a page: every row, sorted and filtered here at once; a longer
+// one: the page asked for, in the order asked for, ordered and filtered by the server
+async function loadTable() {
+  const survivors = state.paged && document.getElementById("survivors-only").checked;
+  const order = state.sortDir < 0 ? "desc" : "asc";
+  const page = await getJSON(`/api/table?sort=${encodeURIComponent(state.sortKey)}&order=${order}`
+    + `&offset=${state.paged ? state.offset : 0}&limit=${PAGE_ROWS}${survivors ? "&survivors=1" : ""}`);
+  state.rows = page.rows;
+  state.total = page.total;
+  state.offset = page.offset;
+  showTable();
+}
+
+function turnPage(step) {
+  state.offset = Math.max(0, state.offset + step * PAGE_ROWS);
+  loadTable();
 }
 
 function showTable() {
   const body = document.querySelector("#individuals tbody");
-  const rows = sortedRows();
+  const rows = state.paged ? state.rows : sortedRows();
   body.replaceChildren(...rows.map((row) => {
     const tr = el("tr", { "data-id": String(row.id) },
       el("td", {}, el("img", { class: "thumb", loading: "lazy", alt: `body of ${row.id}`, src: `/body/${row.id}.png` })),
@@ -148,7 +183,16 @@ function showTable() {
     });
     return tr;
   }));
-  document.getElementById("count").textContent = `(${rows.length} of ${state.total ?? state.rows.length})`;
+  const pager = document.getElementById("pager");
+  if (pager) pager.hidden = !state.paged;
+  if (state.paged) {
+    const first = rows.length ? state.offset + 1 : 0;
+    document.getElementById("count").textContent = `(${first}–${state.offset + rows.length} of ${state.total})`;
+    document.getElementById("previous").disabled = state.offset === 0;
+    document.getElementById("next").disabled = state.offset + rows.length >= state.total;
+  } else {
+    document.getElementById("count").textContent = `(${rows.length} of ${state.total ?? state.rows.length})`;
+  }
   for (const th of document.querySelectorAll("#individuals th")) {
     th.classList.toggle("asc", th.dataset.key === state.sortKey && state.sortDir > 0);
     th.classList.toggle("desc", th.dataset.key === state.sortKey && state.sortDir < 0);
@@ -166,10 +210,17 @@ function environmentColumns(summary) {
     th.addEventListener("click", () => {
       state.sortDir = state.sortKey === th.dataset.key ? -state.sortDir : -1;
       state.sortKey = th.dataset.key;
-      showTable();
+      reorder();
     });
     after.after(th);
   }
+}
+
+// a new order or filter: sorted here, or (a paged table) the first page of it from the server
+function reorder() {
+  if (!state.paged) { showTable(); return; }
+  state.offset = 0;
+  loadTable();
 }
 
 function setUpTable() {
@@ -178,10 +229,15 @@ function setUpTable() {
       const key = th.dataset.key;
       state.sortDir = state.sortKey === key ? -state.sortDir : (key === "fitness" ? -1 : 1);
       state.sortKey = key;
-      showTable();
+      reorder();
     });
   }
-  document.getElementById("survivors-only").addEventListener("change", showTable);
+  document.getElementById("survivors-only").addEventListener("change", reorder);
+  const previous = document.getElementById("previous");
+  if (previous) {
+    previous.addEventListener("click", () => turnPage(-1));
+    document.getElementById("next").addEventListener("click", () => turnPage(1));
+  }
 }
 
 async function pollExperiment() {
@@ -195,9 +251,9 @@ async function pollExperiment() {
       showCards(summary);
       const last = summary.generations[summary.generations.length - 1];
       state.lastMembers = last ? new Set(last.members) : null;
-      state.rows = await getJSON("/api/individuals");
+      state.paged = summary.individuals > PAGE_ROWS;
+      await loadTable();
       refreshPlots();
-      showTable();
       document.body.dataset.version = summary.version;
     }
   } catch (error) {
