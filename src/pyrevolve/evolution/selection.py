@@ -18,6 +18,8 @@ from __future__ import annotations
 import math
 import random
 from collections.abc import Callable, Mapping, Sequence
+from itertools import repeat
+from operator import is_
 from typing import Any, TypeVar
 
 from ..genotype.random_streams import call_with_rng, current_rng
@@ -189,7 +191,8 @@ def multiple_selection(
     redraws = 0
     while len(chosen) < selection_size:
         candidate = call_with_rng(selection_function, members, *extra, rng=rng)
-        if not any(candidate is m for m in members):
+        # by identity, in C (a large population's parents are drawn a child at a time)
+        if not any(map(is_, members, repeat(candidate))):
             raise ValueError(
                 f"multiple_selection: the selector returned {candidate!r}, which is not one of "
                 "the individuals it was given"

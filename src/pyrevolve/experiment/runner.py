@@ -29,6 +29,7 @@ from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
 from ..genotype.random_streams import call_with_rng
 from ..software import software_versions, warn_on_resume
+from . import aggregates
 from .config import ExperimentConfig
 from .evaluation import Evaluation, SimulationSettings
 from .evaluators import ClusterUnavailable, Evaluator, make_evaluator
@@ -36,7 +37,7 @@ from .genotypes import genotype_operators
 from .interrupts import Interrupts, RunInterrupted
 from .run_lock import ExperimentLocked, RunLock
 from .safe_io import StorageError, storage_errors
-from .storage import EnvironmentResult, ExperimentStore, StoredIndividual
+from .storage import EnvironmentResult, ExperimentStore, IndividualRow, StoredIndividual
 
 __all__ = [
     "ExperimentLocked",
@@ -430,17 +431,7 @@ class ExperimentRun:
         )
 
     def _stored_count(self) -> int:
-        from sqlalchemy import func, select
-        from sqlalchemy.orm import Session
-
-        from .storage import IndividualRow
-
-        with Session(self.store.engine) as session:
-            return session.scalar(
-                select(func.count())
-                .select_from(IndividualRow)
-                .where(IndividualRow.experiment_id == self.store.experiment_id)
-            )
+        return self.store.query(aggregates.count_individuals)
 
     def _stopped_at_once(self) -> str:
         """The line of a second Ctrl-C, which ends the process at once."""
@@ -519,7 +510,7 @@ class ExperimentRun:
             population.next_robot_id = 1 + c.population.size + gen_num * c.offspring_size
             self.report(
                 f"resuming experiment '{c.name}' after generation {gen_num} "
-                f"({len(self.store.individuals())} individuals stored)"
+                f"({self._stored_count()} individuals stored)"
             )
         elif generations:
             last = generations[-1]
@@ -536,7 +527,7 @@ class ExperimentRun:
             population.next_robot_id = 1 + c.population.size + gen_num * c.offspring_size
             self.report(
                 f"resuming experiment '{c.name}' after generation {gen_num} "
-                f"({len(self.store.individuals())} individuals stored)"
+                f"({self._stored_count()} individuals stored)"
             )
         else:
             gen_num = 0
@@ -567,24 +558,23 @@ class ExperimentRun:
         from ..evolution.fronts import consolidate
 
         names = list(self.config.environments)
-        results = self.store.environment_results()
-        stored = {i.id: i for i in self.store.individuals()}
         last = generations[-1]
-        members = []
-        for member_id in last.members:
-            genotype = self.operators.from_text(stored[member_id].genotype, member_id)
-            member = population._new_individual(genotype, list(stored[member_id].parents))
-            for name, individual in member.items():
-                individual.fitness = results[member_id][name].fitness
-                individual.evaluated = True
-            members.append(member)
         pool = list(last.members)
         if last.number > 0:
-            pool = [
-                *generations[-2].members,
-                *(i for i in stored if stored[i].generation == last.number),
-            ]
-        table = [[results[i][name].fitness for name in names] for i in pool]
+            made = self.store.query(aggregates.summaries, IndividualRow.generation == last.number)
+            pool = [*generations[-2].members, *(i.id for i in made)]
+        results = self.store.query(aggregates.environment_fitnesses, pool)  # (members in it)
+        members = []
+        for member_id in last.members:
+            stored = self.store.individual(member_id)
+            assert stored is not None  # a generation's members are stored before it
+            genotype = self.operators.from_text(stored.genotype, member_id)
+            member = population._new_individual(genotype, list(stored.parents))
+            for name, individual in member.items():
+                individual.fitness = results[member_id][name]
+                individual.evaluated = True
+            members.append(member)
+        table = [[results[i][name] for name in names] for i in pool]
         value = dict(zip(pool, consolidate(table, self.config.front) or [], strict=True))
         for member in members:
             member[names[-1]].consolidated_fitness = value[member[names[-1]].id]
