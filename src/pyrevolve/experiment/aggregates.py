@@ -12,7 +12,8 @@ read-only) the same queries give the same answers, scanning.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+import itertools
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -210,25 +211,50 @@ def best_per_environment(
     return best
 
 
+def _evaluations_of(
+    experiment_id: int, ids: Sequence[int], environments: int
+) -> Select[tuple[int, str, float | None]]:
+    """(id, environment, fitness) of the evaluations of individuals ``ids`` in (at most)
+    ``environments`` environments, found by their ids: the LIMIT (an upper bound) keeps the
+    lookup apart, where SQLite would rather scan the whole fitness index, which holds the
+    same columns."""
+    picked = (
+        select(EnvironmentRow.id)
+        .where(
+            EnvironmentRow.experiment_id == experiment_id,
+            EnvironmentRow.individual_id.in_(sorted(set(ids))),
+        )
+        .limit(len(ids) * environments)
+        .subquery()
+    )
+    return select(
+        EnvironmentRow.individual_id, EnvironmentRow.environment, EnvironmentRow.fitness
+    ).join(picked, EnvironmentRow.id == picked.c.id)
+
+
 def environment_fitnesses(
     session: Session,
     experiment_id: int,
-    ids: Iterable[int] | None = None,
-    environments: Sequence[str] | None = None,
+    ids: Sequence[int] | None = None,
+    environments: Sequence[str] = (),
 ) -> dict[int, dict[str, float | None]]:
     """The fitness in each environment of individuals ``ids`` (None: all), by id; only the
-    environments named, in their order, when ``environments`` is given."""
-    query = select(
-        EnvironmentRow.individual_id, EnvironmentRow.environment, EnvironmentRow.fitness
-    ).where(EnvironmentRow.experiment_id == experiment_id)
-    if ids is not None:
-        query = query.where(EnvironmentRow.individual_id.in_(sorted(set(ids))))
+    environments named, in their order, when ``environments`` is given (it must be, with
+    ``ids``: they bound the lookup)."""
+    if ids is None:
+        query = select(
+            EnvironmentRow.individual_id, EnvironmentRow.environment, EnvironmentRow.fitness
+        ).where(EnvironmentRow.experiment_id == experiment_id)
+    elif not environments:
+        raise ValueError("environment_fitnesses: ids given without their environments")
+    else:
+        query = _evaluations_of(experiment_id, ids, len(environments))
     out: dict[int, dict[str, float | None]] = {}
     for individual_id, environment, fitness in session.execute(
         query.order_by(EnvironmentRow.individual_id, EnvironmentRow.id)
     ):
         out.setdefault(individual_id, {})[environment] = fitness
-    if environments is not None:
+    if environments:
         out = {i: {e: by[e] for e in environments if e in by} for i, by in out.items()}
     return out
 
@@ -268,31 +294,31 @@ def environment_series(
     session: Session, experiment_id: int, environments: Sequence[str]
 ) -> tuple[list[int], dict[str, tuple[list[float | None], list[float | None]]]]:
     """The generations' numbers, and for each environment the best and mean fitness there of
-    each generation's survivors (None where none has one). One query a generation reads its
-    survivors' fitnesses there (from an index); the mean sums them in the survivors' order,
-    so the numbers are the same to the last bit whatever the database."""
+    each generation's survivors (None where none has one). The survivors' evaluations are
+    read by their ids, `_BATCH` generations a query (they share most survivors); the mean
+    sums the fitnesses in the survivors' order, so the numbers are the same to the last bit
+    whatever the database."""
     numbers: list[int] = []
     series: dict[str, tuple[list[float | None], list[float | None]]] = {
         e: ([], []) for e in environments
     }
-    for number, members in _members(session, experiment_id):
-        rows = session.execute(
-            select(
-                EnvironmentRow.individual_id, EnvironmentRow.environment, EnvironmentRow.fitness
-            ).where(
-                EnvironmentRow.experiment_id == experiment_id,
-                EnvironmentRow.environment.in_(list(environments)),
-                EnvironmentRow.individual_id.in_(members),
-                EnvironmentRow.fitness.is_not(None),
-            )
-        )
-        found = {(i, environment): fitness for i, environment, fitness in rows}
-        numbers.append(number)
-        for environment, (best, mean) in series.items():
-            values = [float(found[i, environment]) for i in members if (i, environment) in found]
-            best.append(max(values) if values else None)
-            mean.append(sum(values) / len(values) if values else None)
+    generations = _members(session, experiment_id)
+    while batch := list(itertools.islice(generations, _BATCH)):
+        ids = sorted({i for _, members in batch for i in members})
+        rows = session.execute(_evaluations_of(experiment_id, ids, len(environments)))
+        found = {(i, e): fitness for i, e, fitness in rows if fitness is not None}
+        for number, members in batch:
+            numbers.append(number)
+            for environment, (best, mean) in series.items():
+                values = [
+                    float(found[i, environment]) for i in members if (i, environment) in found
+                ]
+                best.append(max(values) if values else None)
+                mean.append(sum(values) / len(values) if values else None)
     return numbers, series
+
+
+_BATCH = 16  # generations whose survivors' evaluations one query reads
 
 
 def survivors_morphology(

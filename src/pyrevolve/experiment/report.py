@@ -87,7 +87,7 @@ def _environment_lines(
 
     environments = store.environments
     ids = [individual.id for individual in ranked]
-    fitnesses = store.query(aggregates.environment_fitnesses, ids)
+    fitnesses = store.query(aggregates.environment_fitnesses, ids, environments)
     files["environments"] = folder / "environments.png"
     numbers, series = store.query(aggregates.environment_series, environments)
     figure = environments_figure(store.name, numbers, environments, series)

@@ -563,7 +563,7 @@ class ExperimentRun:
         if last.number > 0:
             made = self.store.query(aggregates.summaries, IndividualRow.generation == last.number)
             pool = [*generations[-2].members, *(i.id for i in made)]
-        results = self.store.query(aggregates.environment_fitnesses, pool)  # (members in it)
+        results = self.store.query(aggregates.environment_fitnesses, pool, names)
         members = []
         for member_id in last.members:
             stored = self.store.individual(member_id)
