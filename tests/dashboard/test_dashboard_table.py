@@ -1,17 +1,25 @@
 """The dashboard's paged table (``/api/table``): every page in every order is the stored rows
 sorted (missing values last either way, ties by id), with the right totals, of everyone or of
-the last generation's survivors; bad parameters are one-line 400s."""
+the last generation's survivors; bad parameters are one-line 400s; a plot asked for by many
+at once is drawn once."""
 
 from __future__ import annotations
 
 import json
 import sys
+import threading
+import time
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
 import pytest
 from test_dashboard_server import Dashboard
+
+from pyrevolve.dashboard import data as data_module
+from pyrevolve.dashboard.data import DEFAULT_MEASURES, DashboardData
+from pyrevolve.experiment.reader import ExperimentReader
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "experiment"))
 from small_database import write_database
@@ -20,10 +28,15 @@ ENVIRONMENTS = ("plane", "tilted5")
 
 
 @pytest.fixture(scope="module")
-def dashboard(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Dashboard]:
+def stored(tmp_path_factory: pytest.TempPathFactory) -> Path:
     output = tmp_path_factory.mktemp("table") / "run"
     write_database(output, environments=ENVIRONMENTS).close()
-    served = Dashboard(output)
+    return output
+
+
+@pytest.fixture(scope="module")
+def dashboard(stored: Path) -> Iterator[Dashboard]:
+    served = Dashboard(stored)
     yield served
     code, err = served.stop()
     assert code == 0 and "Traceback" not in err, err
@@ -98,3 +111,24 @@ def test_bad_table_parameters_are_one_line_400s(dashboard: Dashboard) -> None:
         status, body = dashboard.get(f"/api/table?{query}")
         error = json.loads(body)["error"]
         assert status == 400 and words in error and "\n" not in error, (query, error)
+
+
+def test_a_plot_asked_for_at_once_by_many_is_drawn_once(
+    stored: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    drawn = []
+
+    def measures_figure(*args: Any) -> Any:
+        drawn.append(threading.get_ident())
+        time.sleep(0.2)  # the others ask meanwhile
+        return figure(*args)
+
+    figure = data_module.measures_figure
+    monkeypatch.setattr(data_module, "measures_figure", measures_figure)
+    with ExperimentReader(stored) as reader:
+        data = DashboardData(reader, tmp_path)
+        with ThreadPoolExecutor(4) as pool:
+            svgs = list(pool.map(lambda _: data.measures_svg(DEFAULT_MEASURES), range(4)))
+        assert len(drawn) == 1 and all(svg is svgs[0] for svg in svgs)
+        data.warm()  # the first page's plots: these measures among them, drawn already
+        assert len(drawn) == 1 and b"size (modules)" in svgs[0]

@@ -27,7 +27,7 @@ from .rows import number, table_row
 __all__ = ["BOXES", "DEFAULT_MEASURES", "DashboardData"]
 
 DEFAULT_MEASURES = ("absolute_size", "limbs", "symmetry", "joints", "branching", "coverage")
-BOXES = 30  # generations in the measures' box plots at most (each a box per measure)
+BOXES = 20  # generations in the measures' box plots at most (each a box per measure)
 _PICTURES_KEPT = 512  # body/brain PNGs kept in memory (about 30 kB each)
 
 
@@ -59,6 +59,7 @@ class DashboardData:
         self._lock = threading.Lock()
         self._snapshot: _Snapshot | None = None
         self._figures: dict[tuple[str, ...], bytes] = {}
+        self._drawing: dict[tuple[str, ...], threading.Lock] = {}  # a figure's, while drawn
         self._pictures: OrderedDict[tuple[str, int], bytes] = OrderedDict()
 
     # --- the cached state ------------------------------------------------------------------
@@ -259,16 +260,36 @@ class DashboardData:
 
     def _figure(self, key: tuple[str, ...], draw: Any) -> bytes:
         """A figure drawn once per state of the generations (``key[0]``); older ones' are
-        dropped."""
+        dropped. A request for a figure being drawn waits for that drawing."""
         with self._lock:
             cached = self._figures.get(key)
-        if cached is None:
-            cached = svg_bytes(draw())
+            drawing = self._drawing.setdefault(key, threading.Lock())
+        if cached is not None:
+            return cached
+        with drawing:
             with self._lock:
-                for old in [k for k in self._figures if k[0] != key[0]]:
-                    del self._figures[old]
-                self._figures[key] = cached
+                cached = self._figures.get(key)
+            if cached is None:
+                cached = svg_bytes(draw())
+                with self._lock:
+                    for old in [k for k in self._figures if k[0] != key[0]]:
+                        del self._figures[old]
+                    self._figures[key] = cached
+                    for old in [k for k in self._drawing if k[0] != key[0]]:
+                        del self._drawing[old]
         return cached
+
+    def warm(self) -> None:
+        """Read the summary and draw the first page's plots (the default measures), so that
+        the first browser gets them at once (the server does this as it starts)."""
+        if self.online is not None:
+            self.online.summary()
+            return
+        self.summary_json()
+        self.fitness_svg()
+        self.measures_svg(DEFAULT_MEASURES)
+        if self.snapshot().environments:
+            self.environments_svg()
 
     def picture(self, kind: str, individual_id: int) -> bytes | None:
         """The PNG of an individual's ``body`` or ``brain`` (None: no such individual)."""

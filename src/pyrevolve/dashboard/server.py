@@ -35,6 +35,7 @@ started by a request carrying the ``X-Revolve`` header, which other sites cannot
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import math
 from collections.abc import Callable
@@ -470,7 +471,15 @@ def make_app(
         websocket_max_message_size=64 * 1024 * 1024,
     )
     app.settings["context"] = context
+    context.drawing.submit(_warm, data)
     return app
+
+
+def _warm(data: DashboardData) -> None:
+    """The first page's summary and plots, made while no browser waits (`DashboardData.warm`);
+    a database that cannot be read is the requests' to report."""
+    with contextlib.suppress(RevolveError):
+        data.warm()
 
 
 class _NotFound(_Base):
