@@ -6,11 +6,12 @@ Each run is a real `ExperimentRun` (``revolve evolve``'s runner: the population'
 crossover and mutation, development, the body check, the store's lookups and commits, the
 survivors, the generation's row) with an evaluation that simulates nothing: it reads the
 robot's YAML as an evaluator's worker does (`RevolveBot.load_yaml`) and returns a fitness
-drawn from a hash of it, with a behaviour as large as a real one. Runs with μ = λ = 100 and
-μ = λ = 1000 alternate; each round's per-individual time of every generation after the
-first is taken, in CPU time of this process (the serial evaluator runs everything here, and
-other jobs on the machine disturb it less than the wall clock), and the median ratio over
-the rounds is printed.
+drawn from a hash of it, with a behaviour as large as a real one. Runs with μ = λ = 1000 and
+μ = λ = 100 (ten times the generations: the same number of individuals, so both runs last
+about as long and meet the same load) alternate; each round's median per-individual time of
+the generations after the first is taken, in CPU time of this process (the serial evaluator
+runs everything here, and other jobs on the machine disturb it less than the wall clock),
+and the median ratio over the rounds is printed.
 
     cd bench && python population_scale.py [--rounds 3] [--generations 3]
     python population_scale.py --profile 1000     # where a generation of 1000 spends its time
@@ -101,12 +102,14 @@ def main() -> None:
         for round_ in range(args.rounds):
             this = {}
             for size in sizes if round_ % 2 == 0 else reversed(sizes):
-                seconds = run(Path(tmp) / f"{round_}-{size}", size, args.generations)
+                generations = args.generations * 1000 // size
+                seconds = run(Path(tmp) / f"{round_}-{size}", size, generations)
                 this[size] = statistics.median(s / size for s in seconds[1:])
                 per_individual[size].append(this[size])
             ratios.append(this[1000] / this[100])
     print(
-        f"{args.rounds} interleaved rounds, {args.generations} generations each (μ = λ), the "
+        f"{args.rounds} interleaved rounds, {args.generations} generations of 1000 and "
+        f"{10 * args.generations} of 100 (μ = λ), the "
         f"generations after the first, CPU time per individual:"
     )
     for size in sizes:
