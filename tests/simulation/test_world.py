@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import math
 import time
 import warnings
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -346,3 +348,65 @@ def test_callbacks_run_on_their_step_however_the_steps_are_chunked() -> None:
     alone = ticks(extra=False)
     assert alone == [25 * (k + 1) for k in range(960)]
     assert ticks(extra=True) == alone
+
+
+def test_many_callbacks_run_at_their_steps_in_their_order_as_one_pass_over_all_would() -> None:
+    """The step loop keeps its callbacks in a heap; what runs, at which step and in which
+    order, must be what a pass over all of them in registration order at every step gives
+    (the schedule before the heap), also when a callback removes or adds another."""
+    dt, steps = 0.003, 1500
+    periods = [0.125, 0.125, 0.2, 0.05, 0.125, 0.07, 0.125, 0.33, 0.125, 0.011]
+
+    def scheduled(world: World) -> list[tuple[int, str]]:
+        log: list[tuple[int, str]] = []
+        removers: dict[str, Callable[[], None]] = {}
+
+        def callback(name: str) -> Callable[[World], None]:
+            def run(w: World) -> None:
+                log.append((round(w.time / dt), name))
+                if name == "c3" and "c8" in removers and len(log) > 200:
+                    removers.pop("c8")()  # c3 removes c8 once
+                if name == "c5" and "late" not in removers and len(log) > 300:
+                    removers["late"] = w.add_callback(callback("late"), 0.125)
+
+            return run
+
+        for i, period in enumerate(periods):
+            removers[f"c{i}"] = world.add_callback(callback(f"c{i}"), period)
+            world.step(7 * i + 1)  # every callback its own phase
+        world.run_for(steps * dt)
+        return log
+
+    def reference() -> list[tuple[int, str]]:
+        """The same schedule on a bare clock: at every step, every callback, in order."""
+        time, log, k = 0.0, [], 0
+        entries: list[list] = []  # [name, period, next_time]
+        added = 0
+
+        def due_pass(now: float) -> None:
+            for entry in list(entries):
+                name, period, next_time = entry
+                if next_time <= now:
+                    entry[2] = next_time + period * max(
+                        1, math.floor((now - next_time) / period) + 1
+                    )
+                    log.append((k, name))
+                    if name == "c3" and any(e[0] == "c8" for e in entries) and len(log) > 200:
+                        entries.remove(next(e for e in entries if e[0] == "c8"))
+                    if name == "c5" and not late_added and len(log) > 300:
+                        late_added.append(True)
+                        entries.append(["late", 0.125, time + 0.125])
+
+        late_added: list[bool] = []
+        total = sum(7 * i + 1 for i in range(len(periods))) + steps
+        for k in range(1, total + 1):
+            if added < len(periods) and k - 1 == sum(7 * i + 1 for i in range(added)):
+                entries.append([f"c{added}", periods[added], time + periods[added]])
+                added += 1
+            time += dt
+            due_pass(time + 0.5 * dt)
+        return log
+
+    expected = reference()
+    assert len(expected) > 800 and {name for _, name in expected} >= {"c8", "late"}
+    assert scheduled(World(timestep=dt)) == expected

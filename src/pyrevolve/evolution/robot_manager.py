@@ -200,7 +200,12 @@ class RobotManager:
         only when the sample is (not during the warm-up); ``None`` records no contacts.
         """
         time = float(time)
-        position = Vector3.of(pose.position)
+        position = pose.position
+        if not (
+            type(position) is Vector3
+            and type(position.x) is type(position.y) is type(position.z) is float
+        ):
+            position = Vector3.of(position)  # (a World's poses are Vector3s of floats already)
         rotation: Quaternion = pose.rotation
 
         if self.starting_time is None:  # manager made before the robot's first state arrived

@@ -561,9 +561,12 @@ class Arena:
     def _sample(self) -> None:
         now = self.world.time
         poses = self.records.writer("poses")
-        for name, resident in self.residents.items():
+        residents = self.residents
+        for resident, pose in zip(
+            residents.values(), self.world.model_poses(list(residents)), strict=True
+        ):
             row = _NumberedRows(poses, resident.id)  # poses.csv names robots as robots.csv
-            resident.manager.update(now, self.world.model_pose(name), row)
+            resident.manager.update(now, pose, row)
 
     def _remove_diverged(self) -> None:
         """Robots whose physics diverged (the world has put them back at rest) leave the

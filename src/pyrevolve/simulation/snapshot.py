@@ -86,6 +86,7 @@ def restore_state(world: World, state: WorldState) -> None:
     mujoco.mj_setState(model, data, np.asarray(state.physics, dtype=float), _STATE)
     for callback, next_time in zip(world._callbacks, state.callbacks, strict=True):
         callback.next_time = next_time
+    world._schedule_changed()
     for name, states in state.plugins.items():
         plugins = world.plugins(name)
         if len(plugins) != len(states):

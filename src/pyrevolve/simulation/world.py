@@ -8,6 +8,7 @@ the state of every other model bitwise. Simulated time is the only clock.
 from __future__ import annotations
 
 import copy
+import heapq
 import math
 import os
 import time as wallclock
@@ -90,6 +91,7 @@ _INDEX = (
     "_model_dofs",
     "_model_qpos",
     "_canonical_ids",
+    "_canonical_offsets",
     "_model_index",
     "_dof_owner",
     "_geom_model",
@@ -141,8 +143,11 @@ class ModelSummary:
 
 
 class _Callback:
+    __slots__ = ("fn", "next_time", "order", "period")
+
     def __init__(self, fn: Callable[[World], None], period: float, next_time: float):
         self.fn, self.period, self.next_time = fn, period, next_time
+        self.order = 0  # its place in `World._callbacks` when the due-heap was built
 
 
 class World(ClosesOnExit):
@@ -217,7 +222,11 @@ class World(ClosesOnExit):
         self._kinematics_stale = False  # True when body poses are behind qpos
         self._contacts_stale = False  # True when data.contact is behind qpos
         self.instabilities: list[Instability] = []
-        self._callbacks: list[_Callback] = []
+        self._callbacks: list[_Callback] = []  # in the order due callbacks run
+        # (next_time, order, callback) of each callback, a heap: the step loop finds the next
+        # due callback without a pass over all of them (an arena holds one per robot); None
+        # when it must be rebuilt from `_callbacks` (`_schedule_changed`)
+        self._due: list[tuple[float, int, _Callback]] | None = None
         self._renderer = None
         self._plugins: dict[str, list[ModelPlugin]] = {}
         if index is None:
@@ -473,6 +482,11 @@ class World(ClosesOnExit):
         self._model_dofs: dict[str, np.ndarray] = {}
         self._model_qpos: dict[str, np.ndarray] = {}
         self._canonical_ids: dict[str, int] = {}
+        # each model's canonical-body-to-model-frame pose; None where it is the identity
+        self._canonical_offsets: dict[str, Pose | None] = {
+            name: None if record.canonical_to_model == _IDENTITY else record.canonical_to_model
+            for name, record in self._records.items()
+        }
         self._model_index: dict[str, int] = {}
         body_model = np.full(m.nbody, -1, dtype=np.intp)
         dof_owner = np.full(m.nv, -1)
@@ -530,18 +544,18 @@ class World(ClosesOnExit):
                 dt = model.opt.timestep
             data = self.data
             chunk = min(remaining, _CHECK_EVERY)
-            if self._callbacks:
+            due = self._due if self._due is not None else self._due_heap()
+            if due:
                 # the steps until the nearest callback is due by `_run_due_callbacks`' test
                 # (within half a step): the clock's rounding drift then never delays a
                 # callback by a step, so when callbacks run does not depend on the chunks
-                nearest = min([c.next_time for c in self._callbacks])
-                chunk = min(chunk, max(1, math.ceil((nearest - data.time) / dt - 0.5)))
+                chunk = min(chunk, max(1, math.ceil((due[0][0] - data.time) / dt - 0.5)))
             mujoco.mj_step(model, data, nstep=chunk)
             self._stale = self._kinematics_stale = self._contacts_stale = True
             remaining -= chunk
             if data.warning.number.tolist() != self._warning_counts:
                 self._check_stability()
-            if self._callbacks:
+            if due:
                 self._run_due_callbacks(dt)
 
     def run_for(self, seconds: float, *, realtime: bool = False) -> int:
@@ -585,16 +599,47 @@ class World(ClosesOnExit):
             raise SimulationError(f"callback period must be positive, got {period}")
         callback = _Callback(fn, period, self.time + period)
         self._callbacks.append(callback)
-        return lambda: self._callbacks.remove(callback) if callback in self._callbacks else None
+        self._schedule_changed()
+
+        def remove() -> None:
+            if callback in self._callbacks:
+                self._callbacks.remove(callback)
+                self._schedule_changed()
+
+        return remove
+
+    def _schedule_changed(self) -> None:
+        """Callbacks were added, removed, reordered or given other times: the due-heap is
+        rebuilt from `_callbacks` when next needed."""
+        self._due = None
+
+    def _due_heap(self) -> list[tuple[float, int, _Callback]]:
+        for order, callback in enumerate(self._callbacks):
+            callback.order = order
+        self._due = [(c.next_time, c.order, c) for c in self._callbacks]
+        heapq.heapify(self._due)
+        return self._due
 
     def _run_due_callbacks(self, dt: float) -> None:
+        """Run the callbacks due at this step (within half a step), in `_callbacks`' order,
+        each moved on to its next time first. A callback that a callback removes still runs
+        this once; one it adds runs from its own next time on."""
         now = self.data.time + 0.5 * dt
-        for callback in list(self._callbacks):
-            if callback.next_time <= now:
-                callback.next_time += callback.period * max(
-                    1, math.floor((now - callback.next_time) / callback.period) + 1
-                )
-                callback.fn(self)
+        due = self._due if self._due is not None else self._due_heap()
+        if not due or due[0][0] > now:
+            return
+        running = []
+        while due and due[0][0] <= now:
+            running.append(heapq.heappop(due))
+        if len(running) > 1:
+            running.sort(key=lambda entry: entry[1])
+        for _, order, callback in running:
+            callback.next_time += callback.period * max(
+                1, math.floor((now - callback.next_time) / callback.period) + 1
+            )
+            if self._due is due:  # not rebuilt meanwhile (then it holds the new time)
+                heapq.heappush(due, (callback.next_time, order, callback))
+            callback.fn(self)
 
     def reset(self, *, time: bool = True, models: bool = True) -> None:
         """Revolve's reset: ``models`` puts every model back where it was inserted (at rest),
@@ -610,6 +655,7 @@ class World(ClosesOnExit):
             self.data.time = 0.0
             for callback in self._callbacks:
                 callback.next_time = callback.period
+            self._schedule_changed()
         mujoco.mj_forward(self.model, self.data)
         if models or time:
             for plugins in self._plugins.values():
@@ -720,6 +766,23 @@ class World(ClosesOnExit):
             return record.pose
         bid = self._canonical_ids[name]
         return model_frame_pose(record, self.data.xpos[bid], self.data.xquat[bid])
+
+    def model_poses(self, names: Sequence[str]) -> list[Pose]:
+        """`model_pose` of each of ``names``, read in one pass (an arena's pose samples)."""
+        self._kinematics()
+        records = [self.record(name) for name in names]
+        ids = [self._canonical_ids.get(name, 0) for name in names]
+        offsets = self._canonical_offsets
+        xpos, xquat = self.data.xpos[ids].tolist(), self.data.xquat[ids].tolist()
+        poses = []
+        for name, record, position, rotation in zip(names, records, xpos, xquat, strict=True):
+            if not record.canonical_body:
+                poses.append(record.pose)
+                continue
+            pose = Pose(Vector3(*position), Quaternion(*rotation))
+            offset = offsets[name]
+            poses.append(pose if offset is None else pose * offset)
+        return poses
 
     def link_velocity(self, model: str, link: str) -> tuple[Vector3, Vector3]:
         """(linear, angular) velocity of a link frame origin, in world coordinates."""
