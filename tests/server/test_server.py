@@ -232,7 +232,7 @@ def test_a_simulator_whose_parent_is_killed_exits_though_its_output_pipe_is_gone
     import sys
     import time
 
-    from conftest import free_port
+    from simulator_process import free_port
 
     root = Path(__file__).resolve().parents[2]
     pid_file = tmp_path / "simulator.pid"

@@ -19,8 +19,8 @@ from types import SimpleNamespace
 from typing import Any
 
 import pytest
+from simulator_process import free_port
 
-from conftest import free_port
 from pyrevolve.evolution import fitness
 from pyrevolve.experiment.evaluation import SimulationSettings, evaluate
 from pyrevolve.revolve_bot import RevolveBot

@@ -5,7 +5,6 @@ arena walls, and world snapshots that the server restores exactly."""
 from __future__ import annotations
 
 import asyncio
-import importlib.util
 import itertools
 import math
 import pickle
@@ -16,6 +15,7 @@ from types import SimpleNamespace
 from typing import Any
 
 import pytest
+from simulator_process import start_simulator
 
 from pyrevolve.errors import SimulationError
 from pyrevolve.gazebo.manage import WorldManager
@@ -27,18 +27,6 @@ from pyrevolve.tol.manage import World
 from pyrevolve.tol.manage.world import WALL_HEIGHT, WALL_THICKNESS
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def _server_helpers() -> Any:
-    """This folder's conftest as a module of its own (``import conftest`` may find another
-    folder's when the whole suite runs)."""
-    spec = importlib.util.spec_from_file_location(
-        "server_conftest", Path(__file__).with_name("conftest.py")
-    )
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 STEP = 0.005  # plane.world's step
@@ -319,7 +307,7 @@ def test_snapshots_of_a_running_world_split_the_state_stream_exactly(
 
 
 def test_snapshot_requests_are_checked_and_at_most_max_snapshots_are_kept() -> None:
-    process, port = _server_helpers().start_simulator("-u", "--max-snapshots", "2")
+    process, port = start_simulator("-u", "--max-snapshots", "2")
 
     async def scenario() -> None:
         client = await WorldManager.create(world_address=("127.0.0.1", port))

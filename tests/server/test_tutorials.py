@@ -14,8 +14,8 @@ import time
 from pathlib import Path
 
 import pytest
+from simulator_process import free_port
 
-from conftest import free_port
 from pyrevolve.gazebo.manage import WorldManager
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -14,8 +14,8 @@ from types import SimpleNamespace
 from typing import Any
 
 import pytest
+from simulator_process import start_simulator
 
-from conftest import start_simulator
 from pyrevolve.gazebo.manage import WorldManager
 from pyrevolve.revolve_bot import RevolveBot
 from pyrevolve.SDF.math import Vector3
