@@ -32,6 +32,10 @@ from test_pages_in_chromium import (
 from pyrevolve.experiment.config import parse_experiment
 from pyrevolve.online.experiment import OnlineExperimentRun
 
+# how long a page waits for an element or a condition: the dashboard draws its plots and replays
+# server-side, and with the suite on every core of a 2-core machine 30 s was not always enough
+PATIENCE_MS = 120_000
+
 
 @pytest.fixture(scope="module")
 def arena_run(tmp_path_factory: pytest.TempPathFactory) -> Path:
@@ -98,6 +102,7 @@ def test_the_online_page_draws_its_plots_and_map_and_links_each_robot(
 ) -> None:
     times = log_times(arena_run)
     page = browser.new_page(viewport={"width": 1400, "height": 1200})
+    page.set_default_timeout(PATIENCE_MS)
     errors: list[str] = []
     page.on("pageerror", lambda error: errors.append(str(error)))
     page.goto(dashboard + "/")
@@ -146,12 +151,13 @@ def test_the_online_page_draws_its_plots_and_map_and_links_each_robot(
 
 def test_the_3d_button_shows_the_arena_in_the_web_viewer(browser: Any, dashboard: str) -> None:
     page = browser.new_page(viewport={"width": 1400, "height": 1000})
+    page.set_default_timeout(PATIENCE_MS)
     page.goto(dashboard + "/")
     page.wait_for_selector("#map a.robot")
     assert page.text_content("#replay-3d") == "3D (live)"
     page.click("#replay-3d")
     try:
-        page.wait_for_selector("#replay-area iframe", timeout=90_000)
+        page.wait_for_selector("#replay-area iframe", timeout=2 * PATIENCE_MS)
     except Exception:
         raise AssertionError(f"no replay: {page.text_content('#replay-state')}") from None
     assert "run 0" in (page.text_content("#replay-state") or "")

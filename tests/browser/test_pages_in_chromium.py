@@ -37,6 +37,10 @@ CHROMIUM_FLAGS = [
     "--enable-unsafe-swiftshader",
 ]
 
+# how long a page waits for an element or a condition: the dashboard draws its plots and replays
+# server-side, and with the suite on every core of a 2-core machine 30 s was not always enough
+PATIENCE_MS = 120_000
+
 
 def _unavailable(why: str) -> None:
     if os.environ.get("REVOLVE_REQUIRE_BROWSER") == "1":
@@ -143,6 +147,7 @@ def test_the_dashboard_plots_the_generations_and_sorts_its_table(
     with ExperimentReader(experiment) as reader:
         stored = [i for i in reader.individuals()]
     page = browser.new_page(viewport={"width": 1280, "height": 1500})
+    page.set_default_timeout(PATIENCE_MS)
     errors: list[str] = []
     page.on("pageerror", lambda error: errors.append(str(error)))
     page.goto(dashboard + "/")
@@ -191,6 +196,7 @@ def test_an_individual_page_shows_its_ancestry_and_replays_it(
         youngest = max(reader.individuals(), key=lambda i: (i.generation, i.fitness or 0))
         ancestry = reader.ancestry(youngest.id)
     page = browser.new_page(viewport={"width": 1280, "height": 1000})
+    page.set_default_timeout(PATIENCE_MS)
     page.goto(dashboard + "/")
     # one click on the individual's ▶ in the table: its page, and its replay starting
     page.click(f"#individuals tr[data-id='{youngest.id}'] a.play")
@@ -208,7 +214,7 @@ def test_an_individual_page_shows_its_ancestry_and_replays_it(
     screenshot(page, "individual", full_page=True)
 
     try:
-        page.wait_for_selector("#replay-area iframe", timeout=60_000)
+        page.wait_for_selector("#replay-area iframe", timeout=2 * PATIENCE_MS)
     except Exception:
         raise AssertionError(f"no replay: {page.text_content('#replay-state')}") from None
     area = page.locator("#replay-area")
@@ -231,6 +237,7 @@ def test_the_web_viewer_shows_the_robot(browser: Any) -> None:
     )
     try:
         page = browser.new_page(viewport={"width": 900, "height": 600})
+        page.set_default_timeout(PATIENCE_MS)
         page.goto(url + "/")
         deadline = time.monotonic() + 60
         fraction = 0.0
