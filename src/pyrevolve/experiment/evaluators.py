@@ -29,6 +29,7 @@ from multiprocessing.connection import Connection, wait
 from typing import Any
 
 from ..errors import RevolveError
+from ..simulation import compiled_ticks
 from .evaluation import Evaluation, SimulationSettings, evaluate
 
 __all__ = [
@@ -110,6 +111,7 @@ def _worker_main(connection: Connection, function: EvaluateFunction) -> None:
     evaluation's timeout), then receive (job, settings) and send back the evaluation, until
     None."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the main process's to handle
+    compiled_ticks.available()  # the compiled step loop loaded (numba) before any timeout runs
     connection.send(_READY)
     first = True
     while True:

@@ -47,6 +47,7 @@ from ..errors import RevolveError
 from ..SDF import elements as E
 from ..SDF.math import Pose, Vector3
 from ..SDF.writer import write
+from ..simulation import compiled_ticks
 from ..simulation.world import World, load_entity
 from . import fields
 from .limits import Limits
@@ -168,6 +169,7 @@ class SimulatorServer:
 
     # --- lifecycle -----------------------------------------------------------------------------
     async def start(self) -> None:
+        compiled_ticks.available()  # loaded now, not while a client waits on a first step
         self._server = await asyncio.start_server(
             self._serve_client, self.host, self.port, limit=_READ_LIMIT
         )

@@ -26,6 +26,7 @@ from ..SDF.frames import model_placement, world_frame_graph
 from ..SDF.math import Pose, Quaternion, Vector3
 from ..SDF.parser import _describe, load_world, parse, parse_string
 from ..SDF.resolver import ModelPath
+from . import compiled_ticks
 from .compiler import (
     CompiledModel,
     add_light,
@@ -83,6 +84,7 @@ _DIVERGENCE = (
     mujoco.mjtWarning.mjWARN_BADQACC,
 )
 _IDENTITY = Pose()
+_COMPILED_TICKS = True  # planned controller ticks step in `compiled_ticks` where it loads
 _CHECK_EVERY = 100  # steps between stability checks (a check costs about one microsecond)
 _CAPACITY = (mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
 # what `World._reindex` builds from the compiled model and the model records
@@ -148,6 +150,33 @@ class _Callback:
     def __init__(self, fn: Callable[[World], None], period: float, next_time: float):
         self.fn, self.period, self.next_time = fn, period, next_time
         self.order = 0  # its place in `World._callbacks` when the due-heap was built
+
+
+class _TickTable:
+    """`compiled_ticks`' arrays for a set of planned ticks: periods, each controller's first
+    target and motor, and every motor's addresses, gain, limit and targets, flattened."""
+
+    __slots__ = ("arrays", "key", "period")
+
+    def __init__(
+        self, key: list[tuple[_Callback, object]], planned: list[compiled_ticks.PlannedTicks]
+    ):
+        self.key = key
+        self.period = np.array([callback.period for callback, _ in key])
+        rows = [ticks.targets for ticks in planned]
+        motors = [len(ticks.gain) for ticks in planned]
+        self.arrays = (
+            np.array([len(r) for r in rows], dtype=np.int64),  # ticks_end
+            np.cumsum([0, *(r.size for r in rows[:-1])], dtype=np.int64),  # target_start
+            np.cumsum([0, *motors], dtype=np.int64),  # motor_start
+            np.concatenate([t.qpos_address for t in planned]).astype(np.int64),
+            np.concatenate([t.ctrl_address for t in planned]).astype(np.int64),
+            np.concatenate([t.gain for t in planned]).astype(float),
+            np.concatenate([r.ravel() for r in rows]),
+            float(planned[0].limit),
+        )
+        if any(t.limit != planned[0].limit for t in planned):
+            raise SimulationError("compiled steps: controllers with different speed limits")
 
 
 class World(ClosesOnExit):
@@ -227,6 +256,7 @@ class World(ClosesOnExit):
         # due callback without a pass over all of them (an arena holds one per robot); None
         # when it must be rebuilt from `_callbacks` (`_schedule_changed`)
         self._due: list[tuple[float, int, _Callback]] | None = None
+        self._ticks: _TickTable | None = None  # the last compiled steps' planned ticks
         self._renderer = None
         self._plugins: dict[str, list[ModelPlugin]] = {}
         if index is None:
@@ -545,6 +575,17 @@ class World(ClosesOnExit):
             data = self.data
             chunk = min(remaining, _CHECK_EVERY)
             due = self._due if self._due is not None else self._due_heap()
+            if due and _COMPILED_TICKS:
+                compiled = self._step_compiled(remaining, dt)
+                if compiled is not None:  # these steps ran compiled, with their planned ticks
+                    done, python_due = compiled
+                    self._stale = self._kinematics_stale = self._contacts_stale = True
+                    remaining -= done
+                    if python_due:  # the end of a chunk with Python's work: as below
+                        if data.warning.number.tolist() != self._warning_counts:
+                            self._check_stability()
+                        self._run_due_callbacks(dt)
+                    continue
             if due:
                 # the steps until the nearest callback is due by `_run_due_callbacks`' test
                 # (within half a step): the clock's rounding drift then never delays a
@@ -607,6 +648,58 @@ class World(ClosesOnExit):
                 self._schedule_changed()
 
         return remove
+
+    def _step_compiled(self, remaining: int, dt: float) -> tuple[int, bool] | None:
+        """Up to ``remaining`` steps in `compiled_ticks`' loop, when callbacks with planned
+        ticks (`PlannedTicks`) are due before any other: (steps taken, whether it stopped at
+        a chunk's end that Python must finish), or None (then Python steps the next chunk)."""
+        run = compiled_ticks.kernel()
+        if run is None:
+            return None
+        planned: list[tuple[_Callback, compiled_ticks.PlannedTicks]] = []
+        python_next = math.inf
+        for callback in self._callbacks:
+            fn = callback.fn
+            planned_ticks = getattr(getattr(fn, "__self__", None), "planned_ticks", None)
+            ticks = planned_ticks(self, fn) if planned_ticks is not None else None
+            if ticks is None:
+                python_next = min(python_next, callback.next_time)
+            else:
+                planned.append((callback, ticks))
+        if not planned or python_next <= min(c.next_time for c, _ in planned):
+            return None  # Python is due first: nothing to gain
+        table = self._tick_table(planned)
+        next_time = np.array([c.next_time for c, _ in planned])
+        tick = np.array([t.first for _, t in planned], dtype=np.int64)
+        data = self.data
+        counts = np.array(self._warning_counts, dtype=data.warning.number.dtype)
+        done, time, status = run(
+            self.model._address, data._address, remaining, data.time, dt, _CHECK_EVERY,
+            data.warning.number, counts, data.qpos, data.ctrl, python_next, next_time,
+            table.period, tick, *table.arrays,
+        )  # fmt: skip
+        if time != data.time:  # an integrator that keeps time otherwise: never seen
+            raise SimulationError(f"compiled steps: the clock reads {data.time}, not {time}")
+        for (callback, ticks), due, row in zip(
+            planned, next_time.tolist(), tick.tolist(), strict=True
+        ):
+            callback.next_time = due
+            if row != ticks.first:
+                ticks.advance(row)
+        self._schedule_changed()
+        return done, status == compiled_ticks.PYTHON_DUE
+
+    def _tick_table(
+        self, planned: list[tuple[_Callback, compiled_ticks.PlannedTicks]]
+    ) -> _TickTable:
+        """The compiled loop's fixed arrays for these planned ticks (kept while the same
+        plans are due: a plan lasts up to 64 ticks)."""
+        key = [(callback, ticks) for callback, ticks in planned]
+        cached = self._ticks
+        if cached is not None and cached.key == key:
+            return cached
+        self._ticks = table = _TickTable(key, [ticks for _, ticks in planned])
+        return table
 
     def _schedule_changed(self) -> None:
         """Callbacks were added, removed, reordered or given other times: the due-heap is

@@ -16,6 +16,7 @@ each contact sensor gives 1 value (1.0 while its collision touches anything).
 from __future__ import annotations
 
 import copy
+import functools
 import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -26,6 +27,7 @@ import numpy as np
 from lxml import etree
 
 from ...errors import RobotWarning, SimulationError
+from ...simulation.compiled_ticks import PlannedTicks
 from ..brain.base import RV
 from .bo_cpg import BayesianCPGBrain
 from .brains import (
@@ -81,7 +83,17 @@ class _Plan:
     """The next ticks of an open-loop brain (`RuntimeBrain.look_ahead`) and each tick's motor
     targets; empty for a brain that has none (it is updated tick by tick)."""
 
-    __slots__ = ("brain", "last", "next", "outputs", "size", "states", "targets")
+    __slots__ = (
+        "brain",
+        "compiled",
+        "last",
+        "next",
+        "outputs",
+        "rows",
+        "size",
+        "states",
+        "targets",
+    )
 
     def __init__(
         self,
@@ -92,6 +104,8 @@ class _Plan:
     ):
         self.brain = brain
         self.states, self.outputs, self.targets = list(states), outputs, list(targets)
+        self.rows = np.ascontiguousarray(targets, dtype=float) if self.states else None
+        self.compiled: PlannedTicks | None = None  # its ticks as `compiled_ticks` runs them
         self.size, self.next = len(self.states), 0
         self.last = getattr(brain, "state", None)  # the state the plan goes on from
 
@@ -369,6 +383,40 @@ class RobotController:
         outputs = brain.update(inputs, world.data.time - self.start_time, self.period)
         self.last_outputs = np.asarray(outputs, dtype=float)
         self.apply(self.last_outputs)
+
+    def planned_ticks(self, world: World, fn: Any) -> PlannedTicks | None:
+        """The ticks ahead that are nothing but the motor rule (`compiled_ticks`), when ``fn``
+        is this controller's callback and its brain's next ticks are planned: the plan that
+        its next tick would make is made now when the last one is used up (the same plan: an
+        open-loop brain's ticks depend on its state only)."""
+        if world.model is not self._model or getattr(fn, "__func__", None) is not type(self).update:
+            return None
+        brain, plan = self.brain, self._plan
+        if plan is None or plan.brain is not brain or not plan.size or plan.last is not brain.state:  # type: ignore[attr-defined]
+            return None
+        if plan.next == plan.size:
+            plan = self._plan = self._new_plan(brain, plan)
+            if not plan.size:
+                return None
+        ticks = plan.compiled
+        if ticks is None:
+            ticks = plan.compiled = PlannedTicks(
+                plan.rows,  # type: ignore[arg-type]
+                self._qpos,
+                self._ctrl,
+                self._gain,
+                MAX_SERVO_SPEED,
+                functools.partial(self._ticked, plan),
+            )
+        ticks.first = plan.next
+        return ticks
+
+    def _ticked(self, plan: _Plan, next_row: int) -> None:
+        """The plan's ticks up to ``next_row`` ran (compiled): the brain is in the state the
+        last one's update gave, as `update` leaves it."""
+        plan.next = next_row
+        self.brain.state = plan.last = plan.states[next_row - 1]  # type: ignore[attr-defined]
+        self.last_outputs = plan.outputs[next_row - 1]  # type: ignore[index]
 
     def _new_plan(self, brain: RuntimeBrain, previous: _Plan | None) -> _Plan:
         """The next ticks of ``brain``: twice as many as the plan it follows on from."""
