@@ -40,6 +40,7 @@ __all__ = [
     "Heightfield",
     "TerrainError",
     "TerrainSpec",
+    "cached_heightfield",
     "ground_height",
     "heightfield",
     "parse_terrain",
@@ -89,6 +90,13 @@ class TerrainSpec:
     step_height: float = 0.05
     angle: float = 5.0
     direction: float = 0.0
+
+    @property
+    def label(self) -> str:
+        """A short description for captions: ``crater terrain (seed 3, 20 × 20 m)``."""
+        if self.type == "flat":
+            return "flat ground"
+        return f"{self.type} terrain (seed {self.seed}, {self.size[0]:g} × {self.size[1]:g} m)"
 
     @property
     def noise(self) -> tuple[float, float]:
@@ -242,15 +250,42 @@ class Heightfield:
         high = e[i, j + 1] * (1 - fu) + e[i + 1, j + 1] * fu
         return float(low * (1 - fv) + high * fv)
 
+    def coordinates(self) -> tuple[np.ndarray, np.ndarray]:
+        """The grid points' x and y (m): ``elevation[i, j]`` is the height at (x_i, y_j)."""
+        n0, n1 = self.heights.shape
+        xs = (np.arange(n0) / (n0 - 1) - 0.5) * self.size[0]
+        ys = (np.arange(n1) / (n1 - 1) - 0.5) * self.size[1]
+        return xs, ys
+
     def max_height_in(self, x0: float, x1: float, y0: float, y1: float) -> float:
         """The highest grid point in the rectangle (or the height at its middle)."""
         e = self.elevation
-        n0, n1 = e.shape
-        xs = (np.arange(n0) / (n0 - 1) - 0.5) * self.size[0]
-        ys = (np.arange(n1) / (n1 - 1) - 0.5) * self.size[1]
+        xs, ys = self.coordinates()
         inside = e[np.ix_((xs >= x0) & (xs <= x1), (ys >= y0) & (ys <= y1))]
         middle = self.height_at((x0 + x1) / 2, (y0 + y1) / 2)
         return max(float(inside.max()), middle) if inside.size else middle
+
+    def sampled(
+        self, most: int, window: tuple[float, float, float, float] | None = None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every k-th grid point's x, y and elevation (m, ``[i, j]`` at (x_i, y_j)) over
+        ``window`` (x0, x1, y0, y1; default: the whole terrain; the points just beyond its
+        edges kept), k the smallest that gives at most ``most`` points a side: for drawing
+        it. Empty arrays where the window misses the terrain."""
+        xs, ys = self.coordinates()
+        x0, x1, y0, y1 = (xs[0], xs[-1], ys[0], ys[-1]) if window is None else window
+        if x1 < xs[0] or x0 > xs[-1] or y1 < ys[0] or y0 > ys[-1]:
+            return np.zeros(0), np.zeros(0), np.zeros((0, 0))
+
+        def span(points: np.ndarray, low: float, high: float) -> np.ndarray:
+            first = max(0, int(np.searchsorted(points, low, side="right")) - 1)
+            last = min(points.size, int(np.searchsorted(points, high, side="left")) + 1)
+            return np.arange(first, last)
+
+        i, j = span(xs, x0, x1), span(ys, y0, y1)
+        step = max(1, -(-max(i.size, j.size) // max(1, most)))  # ceiling division
+        i, j = i[::step], j[::step]
+        return xs[i], ys[j], self.heights[np.ix_(i, j)] * self.size[2]
 
 
 def _num_edges(spec: TerrainSpec) -> tuple[int, int]:
@@ -379,17 +414,25 @@ def _cache_file(spec: TerrainSpec) -> tuple[Path, float, float]:
 @functools.lru_cache(maxsize=4)
 def _cached_elevation(spec: TerrainSpec) -> np.ndarray:
     path, low, span = _cache_file(spec)
-    return np.flipud(np.load(path)).T * span + low
+    elevation = np.flipud(np.load(path)).T * span + low
+    elevation.setflags(write=False)  # shared by every caller
+    return elevation
+
+
+def cached_heightfield(spec: TerrainSpec | None) -> Heightfield | None:
+    """The terrain's heights from the terrain cache (generated there once), in metres
+    (``size[2]`` is 1), as the simulation uses them; None for no terrain or a flat one. For
+    what reads a stored experiment's terrain again: placements, plots, the dashboard."""
+    if spec is None or spec.type == "flat":
+        return None
+    return Heightfield(_cached_elevation(spec), (spec.size[0], spec.size[1], 1.0), 0.0)
 
 
 def ground_height(spec: TerrainSpec | None, x0: float, x1: float, y0: float, y1: float) -> float:
     """The terrain's highest point over the rectangle [x0, x1] x [y0, y1] (m; 0 when flat):
     what a robot put there must clear."""
-    if spec is None or spec.type == "flat":
-        return 0.0
-    elevation = _cached_elevation(spec)
-    field = Heightfield(elevation, (spec.size[0], spec.size[1], 1.0), 0.0)
-    return field.max_height_in(x0, x1, y0, y1)
+    field = cached_heightfield(spec)
+    return 0.0 if field is None else field.max_height_in(x0, x1, y0, y1)
 
 
 def terrain_model(
@@ -398,10 +441,11 @@ def terrain_model(
     name: str = "terrain",
     surface: E.Surface | None = None,
     uri: str | None = None,
+    field: Heightfield | None = None,
 ) -> E.Model:
     """A static model holding the terrain as a heightmap collision and visual. Without
     ``uri``, the heights come from an exact ``.npy`` in the terrain cache (for simulation);
-    `write_world` writes a PNG instead."""
+    `write_world` writes a PNG instead (of ``field``, the terrain's heights, when given)."""
     if spec.type == "flat":
         raise TerrainError("a flat terrain is the world's ground plane, not a heightmap")
     source_dir = ""
@@ -409,7 +453,7 @@ def terrain_model(
         path, low, span = _cache_file(spec)
         uri, source_dir = path.name, str(path.parent)
     else:
-        field = heightfield(spec)
+        field = field or heightfield(spec)
         assert field is not None
         _, low, span = _image(field)
     size = Vector3(spec.size[0], spec.size[1], span if span > 0 else 1e-6)
@@ -447,18 +491,25 @@ def with_terrain(world: E.World, spec: TerrainSpec | None) -> E.World:
     return replace(world, models=tuple(models))
 
 
-def write_world(spec: TerrainSpec, path: str | os.PathLike[str], *, name: str = "") -> Path:
-    """Write the terrain as an SDF world ``path`` (a sun and the terrain), with its heights as
-    a 16-bit greyscale PNG beside it (``<stem>.png``). Returns the world file's path."""
+def write_world(
+    spec: TerrainSpec,
+    path: str | os.PathLike[str],
+    *,
+    name: str = "",
+    field: Heightfield | None = None,
+) -> Path:
+    """Write the terrain as an SDF world ``path`` (a sun and the terrain), with its heights
+    (``field``, when they were computed already) as a 16-bit greyscale PNG beside it
+    (``<stem>.png``). Returns the world file's path."""
     from ...SDF.writer import write
 
     path = Path(path)
-    field = heightfield(spec)
+    field = field or heightfield(spec)
     if field is None:
         raise TerrainError("a flat terrain needs no heightmap: use worlds/plane.world")
     png = path.with_suffix(".png")
     _write_png(_image(field)[0], png)
-    model = terrain_model(spec, name=name or "terrain", uri=png.name)
+    model = terrain_model(spec, name=name or "terrain", uri=png.name, field=field)
     sun = E.Light(
         "sun",
         type="directional",
