@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from heightfield_support import elevation
 
 from pyrevolve.SDF.math import Vector3
 from pyrevolve.SDF.parser import parse_string
@@ -101,16 +102,6 @@ def test_parse_terrain_text_and_mappings() -> None:
             parse_terrain(bad)
 
 
-def _elevation(world: World, geom: str) -> np.ndarray:
-    """The MuJoCo heightfield of ``geom`` as heights in metres, [i, j] at (x_i, y_j)."""
-    m = world.model
-    g = m.geom(geom)
-    h = m.hfield(int(g.dataid[0]))
-    rows, cols = int(h.nrow[0]), int(h.ncol[0])
-    data = m.hfield_data[h.adr[0] : h.adr[0] + rows * cols].reshape(rows, cols)
-    return (data * h.size[2] + world.data.geom_xpos[g.id][2]).T
-
-
 BALL = """<sdf version="1.6"><model name="ball"><link name="link">
   <inertial><mass>0.1</mass></inertial>
   <collision name="c"><geometry><sphere><radius>0.05</radius></sphere></geometry></collision>
@@ -128,7 +119,7 @@ def test_a_ball_rests_on_the_terrain_at_the_height_it_says() -> None:
         field = heightfield(spec)
         world = World(with_terrain(_default_world(), spec))
         ground = next(n for n in world.model_names())
-        assert np.allclose(_elevation(world, f"{ground}::link::collision"), field.elevation)
+        assert np.allclose(elevation(world, f"{ground}::link::collision"), field.elevation)
         name = world.insert_model(
             parse_string(BALL).models[0], Vector3(*start, field.height_at(*start) + 0.1)
         )
@@ -146,12 +137,12 @@ def test_sdf_world_round_trip(tmp_path: Path) -> None:
     text = path.read_text()
     assert "<heightmap>" in text and "<uri>crater.png</uri>" in text
     world = World(path)
-    got = _elevation(world, "terrain::link::collision")
+    got = elevation(world, "terrain::link::collision")
     span = float(np.ptp(field.elevation))
     assert got.shape == field.elevation.shape
     assert np.abs(got - field.elevation).max() <= span / 65535 + 1e-6  # the PNG's 16 bits
     exact = World(with_terrain(_default_world(), spec))
     ground = exact.model_names()[0]
-    assert np.abs(_elevation(exact, f"{ground}::link::collision") - field.elevation).max() < 1e-6
+    assert np.abs(elevation(exact, f"{ground}::link::collision") - field.elevation).max() < 1e-6
     world.close()
     exact.close()

@@ -24,7 +24,19 @@ from ..errors import (
     RobotWarning,
     SDFWarning,
 )
-from . import check, dashboard, evolve, export, replay, robot, run, simulate, simulator, view
+from . import (
+    check,
+    dashboard,
+    evolve,
+    export,
+    replay,
+    robot,
+    run,
+    simulate,
+    simulator,
+    terrain,
+    view,
+)
 from ._common import EXIT_ERROR, EXIT_INTERRUPTED, error, mujoco_warnings_as_lines, warning
 
 __all__ = ["build_parser", "main"]
@@ -34,6 +46,7 @@ _COMMANDS: tuple[ModuleType, ...] = (
     check,
     view,
     robot,
+    terrain,
     simulator,
     run,
     evolve,
