@@ -51,7 +51,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         "report",
         help="write an experiment's report (plots, best robot, video)",
         description="Write OUTPUT_DIR/report/: fitness.png, best_individuals.txt, the best robot "
-        "as YAML, SDF and PNGs, and an MP4 of it when headless rendering works.",
+        "as YAML, SDF and PNGs, trajectories.png (the three best robots' paths over the "
+        "experiment's terrain), and an MP4 of the best when headless rendering works.",
     )
     report.add_argument("output", metavar="OUTPUT_DIR")
     report.add_argument(

@@ -28,15 +28,16 @@ evaluated (its stored phenotype), in the experiment's world, placed as its evalu
 it, so after the evaluation window (grace_time + evaluation_time) it is where its evaluation
 ended. It plays in real time in a window, or in the browser with --web (the URL is printed as
 one line, 'web viewer: URL'), from the start again after each window, until the window is
-closed, Ctrl-C or --seconds; or it is filmed to an MP4 with --video, the camera following it.
-The experiment is only read, never written: a running experiment can be replayed."""
+closed, Ctrl-C or --seconds; or it is filmed to an MP4 with --video, the camera following it;
+or its path is written as CSV with --trajectory. The experiment is only read, never written:
+a running experiment can be replayed."""
 
 EPILOG = """\
 A relative world file in the experiment's configuration is found from the folder the
 experiment ran in: replay it from there.
 
 exit status:
-  0  the window was closed, Ctrl-C, --seconds simulated, or the video was written
+  0  the window was closed, Ctrl-C, --seconds simulated, or the video or CSV was written
   2  bad input, no such individual, a rejected individual (never simulated), no display
      for the window, no headless rendering for --video, or the web viewer cannot start"""
 
@@ -79,12 +80,20 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         help="film it to an MP4 (30 fps) instead of showing it live",
     )
     parser.add_argument(
+        "--trajectory",
+        type=Path,
+        metavar="OUT.csv",
+        default=None,
+        help="write its core's path as CSV instead of showing it: time,x,y,z (s, m) at the "
+        "start, at each of the evaluation's pose samples (pose_update_frequency) and at the end",
+    )
+    parser.add_argument(
         "--seconds",
         type=positive_float,
         metavar="S",
         default=None,
-        help="simulated seconds in all (default: live until closed; a video: one evaluation "
-        "window); a video runs on past the window, a live replay starts over after each",
+        help="simulated seconds in all (default: live until closed; a video or trajectory: one "
+        "evaluation window); those run on past the window, a live replay starts over after each",
     )
     parser.set_defaults(run=run)
     return parser
@@ -94,14 +103,18 @@ def run(args: argparse.Namespace) -> int:
     from ..experiment.reader import ExperimentReader
     from ..experiment.replay import Replay
 
-    if args.video is not None and args.web:
-        error("--video and --web: choose one")
+    outputs = {"--video": args.video, "--web": args.web, "--trajectory": args.trajectory}
+    chosen = [option for option, value in outputs.items() if value]
+    if len(chosen) > 1:
+        error(f"{' and '.join(chosen)}: choose one")
         return EXIT_ERROR
     database = args.database or os.environ.get("REVOLVE_DATABASE") or None
     with ExperimentReader(args.output, database=database, name=args.name) as reader:
         replay = Replay.load(reader, args.id, where=args.output)
     if args.video is not None:
         return _video(replay, args.video, args.seconds)
+    if args.trajectory is not None:
+        return _trajectory(replay, args.trajectory, args.seconds)
     if not args.web:
         from ..simulation.viewer import display_available
 
@@ -122,6 +135,18 @@ def _video(replay: Replay, path: Path, seconds: float | None) -> int:
     with atomic_path(path) as partial:  # Ctrl-C or a failure leaves no cut-off file
         frames = replay.record(partial, seconds)
     print(f"video: {path} ({frames} frames at 30 fps)", file=sys.stderr)
+    return EXIT_OK
+
+
+def _trajectory(replay: Replay, path: Path, seconds: float | None) -> int:
+    import numpy as np
+
+    from ..experiment.safe_io import atomic_path
+
+    rows = replay.trajectory(seconds)
+    with atomic_path(path) as partial:
+        np.savetxt(partial, rows, fmt="%.17g", delimiter=",", header="time,x,y,z", comments="")
+    print(f"trajectory: {path} ({len(rows)} samples)", file=sys.stderr)
     return EXIT_OK
 
 

@@ -1,8 +1,9 @@
 """``revolve dashboard OUTPUT_DIR``: a live experiment in the browser.
 
 The page shows fitness over generations, the distributions of the morphological measures, a
-sortable table of every individual with its body, each individual's ancestry, and replays any
-individual in MuJoCo's web viewer, updating while ``revolve evolve`` runs. An online run's page
+sortable table of every individual with its body, each individual's ancestry and path over the
+experiment's terrain, and replays any individual in MuJoCo's web viewer, updating while
+``revolve evolve`` runs. An online run's page
 (`pyrevolve.dashboard.online`) shows its population, births and deaths over time, fitness
 against births and a map of each arena at any logged moment, and replays an arena in 3D from
 any moment after its first kept snapshot. The database is only read
@@ -94,5 +95,5 @@ def serve_dashboard(
         try:
             asyncio.run(main())
         finally:
-            replays.stop()
+            replays.close()
             reader.close()

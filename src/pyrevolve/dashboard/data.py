@@ -16,14 +16,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..experiment.plots import MEASURE_LABELS, fitness_figure, measures_figure, svg_bytes
 from ..experiment.reader import ExperimentReader
 from ..experiment.storage import StoredIndividual
 from .online import OnlineData
 
-__all__ = ["DEFAULT_MEASURES", "DashboardData"]
+__all__ = ["DEFAULT_MEASURES", "TERRAIN_POINTS", "DashboardData"]
 
 DEFAULT_MEASURES = ("absolute_size", "limbs", "symmetry", "joints", "branching", "coverage")
+TERRAIN_POINTS = 128  # the terrain's heights served at most this many points a side
 _PICTURES_KEPT = 512  # body/brain PNGs kept in memory (about 30 kB each)
 
 
@@ -61,6 +64,7 @@ class DashboardData:
         self._snapshot: _Snapshot | None = None
         self._figures: dict[tuple[str, ...], bytes] = {}
         self._pictures: OrderedDict[tuple[str, int], bytes] = OrderedDict()
+        self._terrain: dict[str, Any] | None = None
 
     # --- the cached state ------------------------------------------------------------------
     def snapshot(self) -> _Snapshot:
@@ -267,6 +271,57 @@ class DashboardData:
                     del self._figures[old]
                 self._figures[key] = cached
         return cached
+
+    def terrain(self) -> dict[str, Any]:
+        """The ground the experiment's robots were evaluated on, for ``/api/terrain``:
+        ``terrain`` (its stored spec; null for the world's own ground), ``label`` and
+        ``world``; for a terrain also its ``size`` (m), lowest and highest point (``low``,
+        ``high``, m) and every k-th grid point's ``x``, ``y`` and ``heights`` (m, ``[i][j]``
+        at (x[i], y[j])), at most `TERRAIN_POINTS` a side. Its heights are regenerated from
+        the spec once (the terrain cache), then kept: the configuration never changes."""
+        with self._lock:
+            if self._terrain is not None:
+                return self._terrain
+        from dataclasses import asdict
+
+        from ..experiment.replay import ground_label, simulation_settings
+        from ..simulation.terrains import cached_heightfield
+
+        settings = simulation_settings(self.reader.config)
+        spec = settings.terrain
+        answer: dict[str, Any] = {
+            "terrain": None if spec is None else asdict(spec),
+            "label": ground_label(settings),
+            "world": settings.world,
+        }
+        field = cached_heightfield(spec)
+        if field is not None:
+            xs, ys, heights = field.sampled(TERRAIN_POINTS)
+            answer.update(
+                size=list(field.size[:2]),
+                low=float(field.heights.min()),
+                high=float(field.heights.max()),
+                x=np.round(xs, 6).tolist(),
+                y=np.round(ys, 6).tolist(),
+                heights=np.round(heights, 6).tolist(),
+            )
+        with self._lock:
+            self._terrain = answer
+        return answer
+
+    def trajectory_svg(self, individual_id: int, rows: np.ndarray) -> bytes:
+        """The plot of individual ``individual_id``'s path (``rows``, from
+        `pyrevolve.dashboard.replay.ReplayManager.trajectory`) over the experiment's
+        terrain: the report's trajectory figure, for one robot."""
+        from ..experiment.replay import simulation_settings, trajectory_plot
+
+        settings = simulation_settings(self.reader.config)
+        individual = self.reader.individual(individual_id)
+        fitness = None if individual is None else individual.fitness
+        label = f"#{individual_id}" + ("" if fitness is None else f" (fitness {fitness:.4g})")
+        window = settings.grace_time + settings.evaluation_time
+        title = f"individual {individual_id}: its path over {window:g} s"
+        return svg_bytes(trajectory_plot(title, [(label, rows)], settings))
 
     def picture(self, kind: str, individual_id: int) -> bytes | None:
         """The PNG of an individual's ``body`` or ``brain`` (None: no such individual)."""

@@ -1,5 +1,6 @@
 """Replays for the dashboard: one process at a time, in MuJoCo's web viewer: `revolve replay`
-for an individual, `pyrevolve.online.viewer` for an online run's arena from a moment of it.
+for an individual, `pyrevolve.online.viewer` for an online run's arena from a moment of it;
+and an individual's path (`revolve replay --trajectory`), for its trajectory plot.
 
 The replay runs in a process of its own (a robot that crashes the simulator takes only its
 replay down, and the dashboard's server never waits on a simulation), bound to 127.0.0.1 on a
@@ -16,9 +17,14 @@ import os
 import subprocess
 import sys
 import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+import numpy as np
+
+from ..errors import RevolveError
 
 __all__ = ["ReplayManager", "ReplayState"]
 
@@ -26,6 +32,8 @@ _URL_LINE = "web viewer: "
 _ARENA_LINE = "arena: "  # an arena replay's first state (`pyrevolve.online.viewer`)
 ARENA_VIDEO_SECONDS = 20.0  # simulated seconds of an arena replay's video (~1 s each to film)
 _STOP_GRACE = 5.0  # seconds a replay gets to stop before it is killed
+_PATH_TIMEOUT = 600.0  # seconds a path may take (a first use of a big terrain generates it)
+_PATHS_KEPT = 256  # paths kept in memory (a few kB each)
 
 
 @dataclass(frozen=True)
@@ -102,6 +110,8 @@ class ReplayManager:
         self._state = ReplayState()
         self._process: subprocess.Popen[str] | None = None
         self._generation = 0  # which start() the watcher threads belong to
+        self._paths: OrderedDict[int, np.ndarray] = OrderedDict()
+        self._tracing: set[subprocess.Popen[str]] = set()  # the paths being simulated
 
     @property
     def state(self) -> ReplayState:
@@ -184,9 +194,7 @@ class ReplayManager:
     def _problem(self, generation: int) -> str:
         """The replay's last ``error:`` line (or its last line) from its log."""
         path = self._scratch / f"replay-{generation}.log"
-        lines = [line.strip() for line in path.read_text(errors="replace").splitlines()]
-        errors = [line for line in lines if line.startswith("error:")]
-        return (errors or [line for line in lines if line] or ["it exited"])[-1]
+        return _problem(path.read_text(errors="replace"), "it exited")
 
     def _watch_viewer(self, subject: ReplayState, generation: int) -> None:
         process = self._spawn(subject, generation, ["--web", "--host", "127.0.0.1", "--port", "0"])
@@ -252,6 +260,49 @@ class ReplayManager:
                 return
         self._set(generation, subject.but("video", f"{note}video", video=video))
 
+    def trajectory(self, individual: int) -> np.ndarray:
+        """``individual``'s path over its evaluation window, rows (t, x, y, z): simulated by
+        ``revolve replay --trajectory`` in a process of its own (as every replay; the one
+        running goes on), then kept. RevolveError with its ``error:`` line if it fails."""
+        with self._lock:
+            if individual in self._paths:
+                self._paths.move_to_end(individual)
+                return self._paths[individual]
+        out = self._scratch / f"path-{individual}-{threading.get_ident()}.csv"
+        process = subprocess.Popen(
+            self._command(ReplayState(individual), "--trajectory", str(out)),
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            stdin=subprocess.DEVNULL,
+            text=True,
+            env=self._environment(),
+            start_new_session=True,
+        )
+        with self._lock:
+            self._tracing.add(process)
+        try:
+            _, err = process.communicate(timeout=_PATH_TIMEOUT)
+            if process.returncode != 0 or not out.is_file():
+                problem = _problem(err, f"exit status {process.returncode}")
+                raise RevolveError(
+                    f"individual {individual}'s path: " + problem.removeprefix("error: ")
+                )
+            rows = np.loadtxt(out, delimiter=",", skiprows=1, ndmin=2)
+        except subprocess.TimeoutExpired:
+            raise RevolveError(
+                f"individual {individual}'s path took longer than {_PATH_TIMEOUT:g} s"
+            ) from None
+        finally:
+            _stop(process)
+            with self._lock:
+                self._tracing.discard(process)
+            out.unlink(missing_ok=True)
+        with self._lock:
+            self._paths[individual] = rows
+            while len(self._paths) > _PATHS_KEPT:
+                self._paths.popitem(last=False)
+        return rows
+
     def video(self, individual: int) -> Path | None:
         """The rendered MP4 of ``individual``, if the current replay made it."""
         state = self.state
@@ -262,6 +313,14 @@ class ReplayManager:
         state = self.state
         return state.video if state.run is not None and state.video else None
 
+    def close(self) -> None:
+        """Stop the current replay and the paths being simulated (the dashboard is closing)."""
+        self.stop()
+        with self._lock:
+            tracing = list(self._tracing)
+        for process in tracing:
+            _stop(process)
+
     def stop(self) -> None:
         """Stop the current replay, if any."""
         with self._lock:
@@ -270,6 +329,14 @@ class ReplayManager:
             self._state = ReplayState()
         if process is not None:
             _stop(process)
+
+
+def _problem(output: str, otherwise: str) -> str:
+    """A replay's last ``error:`` line in its ``output`` (else its last line, else
+    ``otherwise``)."""
+    lines = [line.strip() for line in output.splitlines()]
+    errors = [line for line in lines if line.startswith("error:")]
+    return (errors or [line for line in lines if line] or [otherwise])[-1]
 
 
 def _stop(process: subprocess.Popen[str]) -> None:

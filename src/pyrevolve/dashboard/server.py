@@ -9,6 +9,9 @@ Routes:
   ``POST /api/replay/ID`` starts a replay, ``GET /api/replay`` says how it is going;
 * ``/plot/fitness.svg``, ``/plot/environments.svg`` (a run with environments),
   ``/plot/measures.svg?m=NAME,...``, ``/body/ID.png``, ``/brain/ID.png``;
+* ``/plot/trajectory/ID.svg``: the individual's path over its evaluation window (simulated
+  again, in a process of its own) over the experiment's terrain; ``/api/terrain``: that
+  terrain (its spec and heights; null for the world's own ground);
 * an online run's: ``/plot/fitness_births.svg``, ``/plot/population.svg``;
   ``/api/online/map[?run=R][&t=T][&trail=S]``: run R's arena (default 0) at the last log at or
   before T s (default: the latest), each robot with its trail of the S s before (default 60);
@@ -74,10 +77,13 @@ class _Base(tornado.web.RequestHandler):
         if self.app.loopback_only and not is_loopback(self.request.host_name.strip("[]")):
             raise tornado.web.HTTPError(403, reason="unknown host")
 
-    async def off_loop(self, work: Callable[[], _T], *, drawing: bool = False) -> _T:
+    async def off_loop(
+        self, work: Callable[[], _T], *, drawing: bool = False, simulating: bool = False
+    ) -> _T:
         """Run ``work`` on a worker thread: drawing (plots, pictures) on a pool of its own, so
-        a page full of robot pictures never delays the JSON or a replay's start."""
-        pool = self.app.drawing if drawing else self.app.pool
+        a page full of robot pictures never delays the JSON or a replay's start, and waiting
+        on a simulated path on another (one at a time: each is a process on the run's CPUs)."""
+        pool = self.app.simulating if simulating else self.app.drawing if drawing else self.app.pool
         try:
             return await asyncio.get_running_loop().run_in_executor(pool, work)
         except RevolveError as exc:  # e.g. the database went away: say so, keep serving
@@ -124,6 +130,19 @@ class _Base(tornado.web.RequestHandler):
             )
         return value
 
+    async def simulated(self, individual_id: str) -> int:
+        """The id of an individual that was simulated: a 404 if there is no such individual,
+        a 409 if it was rejected (never simulated)."""
+        number = _id(individual_id)
+        found = await self.off_loop(lambda: self.app.data.reader.individual(number))
+        if found is None:
+            raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
+        if found.status == "rejected":
+            raise tornado.web.HTTPError(
+                409, reason=f"individual {number} was never simulated (its parts intersect)"
+            )
+        return number
+
     def online(self) -> OnlineData:
         """The online run's views (a 404 for an offline experiment)."""
         online = self.app.data.online
@@ -152,6 +171,7 @@ class _Context:
         self.loopback_only = loopback_only
         self.pool = ThreadPoolExecutor(max_workers=2, thread_name_prefix="dashboard-data")
         self.drawing = ThreadPoolExecutor(max_workers=2, thread_name_prefix="dashboard-drawing")
+        self.simulating = ThreadPoolExecutor(max_workers=1, thread_name_prefix="dashboard-paths")
 
 
 class _Page(_Base):
@@ -252,16 +272,29 @@ class _Replay(_Base):
     async def post(self, individual_id: str) -> None:
         if self.request.headers.get("X-Revolve") != "1":
             raise tornado.web.HTTPError(403, reason="replays are started from the dashboard")
-        number = _id(individual_id)
-        found = await self.off_loop(lambda: self.app.data.reader.individual(number))
-        if found is None:
-            raise tornado.web.HTTPError(404, reason=f"no individual {individual_id}")
-        if found.status == "rejected":
-            raise tornado.web.HTTPError(
-                409, reason=f"individual {number} was never simulated (its parts intersect)"
-            )
+        number = await self.simulated(individual_id)
         state = await self.off_loop(lambda: self.app.replays.start(number))
         self.write_json(state.to_dict())
+
+
+class _Trajectory(_Base):
+    """An individual's path over the experiment's terrain (an online run's robots have
+    their trails on the arena map instead)."""
+
+    async def get(self, individual_id: str) -> None:
+        if self.app.data.online is not None:
+            raise tornado.web.HTTPError(404, reason="an online run's trails are on its map")
+        number = await self.simulated(individual_id)
+        rows = await self.off_loop(lambda: self.app.replays.trajectory(number), simulating=True)
+        svg = await self.off_loop(lambda: self.app.data.trajectory_svg(number, rows), drawing=True)
+        self.set_header("Content-Type", "image/svg+xml")
+        self.set_header("Cache-Control", "max-age=3600")  # a stored robot walks the same way
+        self.finish(svg)
+
+
+class _Terrain(_Base):
+    async def get(self) -> None:
+        self.write_json(await self.off_loop(self.app.data.terrain))
 
 
 class _ArenaMap(_Base):
@@ -416,6 +449,8 @@ def make_app(
             (r"/api/replay/(\d+)", _Replay, args),
             (r"/plot/(fitness|environments|measures|fitness_births|population)\.svg", _Plot, args),
             (r"/(body|brain)/(\d+)\.png", _Picture, args),
+            (r"/plot/trajectory/(\d+)\.svg", _Trajectory, args),
+            (r"/api/terrain", _Terrain, args),
             (r"/replay/(\d+)\.mp4", _Video, args),
             (r"/replay/arena\.mp4", _ArenaVideo, args),
             (r"/api/online/map", _ArenaMap, args),

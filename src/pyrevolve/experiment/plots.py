@@ -1,4 +1,6 @@
-"""The experiment's figures, drawn once for the report (PNG) and the dashboard (SVG).
+"""The experiment's figures, drawn once for the report (PNG) and the dashboard (SVG): fitness
+over the generations, the measures' distributions, and robots' paths seen from above over the
+ground they walked on (a generated terrain as a shaded height map).
 
 Matplotlib's object API on an Agg canvas (no pyplot, no global state), so figures can be drawn
 from any thread of the dashboard's server.
@@ -10,11 +12,19 @@ import io
 import math
 import threading
 from collections.abc import Mapping, Sequence
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
-from matplotlib import rc_context
+import numpy as np
+from matplotlib import colormaps, patheffects, rc_context
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.cm import ScalarMappable
+from matplotlib.colors import LightSource, ListedColormap, Normalize
 from matplotlib.figure import Figure
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from ..simulation.terrains import Heightfield
 
 __all__ = [
     "MEASURE_LABELS",
@@ -22,6 +32,7 @@ __all__ = [
     "fitness_figure",
     "measures_figure",
     "svg_bytes",
+    "trajectory_figure",
 ]
 
 # the morphological measures the dashboard shows first (Revolve's names, as stored)
@@ -173,6 +184,80 @@ def measures_figure(
         ax.grid(alpha=0.3)
     figure.tight_layout()
     return figure
+
+
+# the ground's colours: gist_earth without its near-black low end and white top, so paths show
+_GROUND = ListedColormap(colormaps["gist_earth"](np.linspace(0.25, 0.9, 256)), name="ground")
+_GROUND_POINTS = 300  # terrain grid points drawn a side at most (the image embedded in an SVG)
+
+
+def trajectory_figure(
+    title: str,
+    paths: Sequence[tuple[str, np.ndarray]],
+    terrain: Heightfield | None = None,
+    *,
+    ground: str = "",
+) -> Figure:
+    """Robots' paths seen from above (x right, y up, metres, equal scales): each ``(label,
+    rows)`` with rows (t, x, y, ...) as `pyrevolve.experiment.replay.walk_trajectory` gives
+    them, a ring where it started and a dot where it ended. Under them, in the same
+    coordinates, the ``terrain``'s heights as a hill-shaded colour map with a colour bar
+    (none: flat ground). The view is the paths' bounding square with a margin, at least 1 m
+    across; ``ground`` names the ground in the title."""
+    figure = Figure(figsize=(6.4, 5.4), dpi=120)
+    FigureCanvasAgg(figure)
+    ax = figure.add_subplot()
+    points = [rows[:, 1:3] for _, rows in paths if len(rows)]
+    xy = np.concatenate(points) if points else np.zeros((1, 2))
+    low, high = xy.min(axis=0), xy.max(axis=0)
+    centre = (low + high) / 2
+    half = max(0.5, 0.6 * float((high - low).max()) + 0.1)
+    window = (centre[0] - half, centre[0] + half, centre[1] - half, centre[1] + half)
+    if terrain is not None:
+        _draw_ground(figure, ax, terrain, window)
+    outline = [patheffects.withStroke(linewidth=3.5, foreground="white")]
+    for index, (label, rows) in enumerate(paths):
+        if not len(rows):
+            continue
+        colour = f"C{index % 10}"
+        x, y = rows[:, 1], rows[:, 2]
+        ax.plot(x, y, "-", color=colour, linewidth=1.8, label=label, path_effects=outline)
+        ax.plot(x[:1], y[:1], "o", mfc="white", mec=colour, mew=1.8, markersize=7)
+        ax.plot(x[-1:], y[-1:], "o", color=colour, mec="white", markersize=7)
+    ax.set_xlim(window[0], window[1])
+    ax.set_ylim(window[2], window[3])
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(f"{title}\n{ground}" if ground else title, fontsize=10)
+    ax.grid(alpha=0.3)
+    if any(len(rows) for _, rows in paths):
+        ax.legend(fontsize=8, loc="best", title="○ start  ● end", title_fontsize=8)
+    figure.tight_layout()
+    return figure
+
+
+def _draw_ground(
+    figure: Figure, ax: Axes, terrain: Heightfield, window: tuple[float, float, float, float]
+) -> None:
+    """The terrain's heights over ``window`` as a hill-shaded image in data coordinates, each
+    grid point's colour centred on it, and a colour bar of the heights."""
+    xs, ys, heights = terrain.sampled(_GROUND_POINTS, window)
+    if min(heights.shape) < 2:
+        return  # the paths are away from the terrain
+    lowest, highest = float(heights.min()), float(heights.max())
+    if highest - lowest < 1e-6:  # level there: one colour, of its height
+        lowest, highest = lowest - 0.05, highest + 0.05
+    norm = Normalize(lowest, highest)
+    dx, dy = float(xs[1] - xs[0]), float(ys[1] - ys[0])
+    image = np.flipud(heights.T)  # rows from +y down to −y, columns along +x: as drawn
+    shaded = LightSource(azdeg=315, altdeg=45).shade(
+        image, cmap=_GROUND, norm=norm, blend_mode="soft", dx=dx, dy=dy
+    )
+    extent = (xs[0] - dx / 2, xs[-1] + dx / 2, ys[0] - dy / 2, ys[-1] + dy / 2)
+    ax.imshow(shaded, extent=extent, origin="upper", interpolation="nearest", zorder=0)
+    bar = figure.colorbar(ScalarMappable(norm=norm, cmap=_GROUND), ax=ax, shrink=0.85)
+    bar.set_label("ground height (m)")
 
 
 _SVG_SAVE = threading.Lock()  # rc_context changes matplotlib's global settings while it saves

@@ -5,27 +5,42 @@ weights included) in its experiment's world, placed exactly as the evaluation pl
 Visuals neither collide nor weigh, so a replay of the evaluation window
 (``grace_time + evaluation_time``) ends where the evaluation ended. `play` shows it live (a
 window or the web viewer), again from the start after each window; `record_walk` films it with
-a camera following the robot (``revolve replay --video`` and the report's video).
+a camera following the robot (``revolve replay --video`` and the report's video);
+`walk_trajectory` samples its path (``revolve replay --trajectory``, the report's and the
+dashboard's trajectory plots).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
+
+import numpy as np
 
 from ..errors import RevolveError
 from .evaluation import ROBOT_MODEL, SimulationSettings, evaluation_world
 
 if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
     from ..revolve_bot import RevolveBot
     from ..revolve_bot.analyzer import BodyAnalysis
     from ..simulation.world import World
     from .reader import ExperimentReader
     from .storage import StoredIndividual
 
-__all__ = ["FRAME", "Replay", "play", "record_walk", "simulation_settings"]
+__all__ = [
+    "FRAME",
+    "Replay",
+    "ground_label",
+    "play",
+    "record_walk",
+    "simulation_settings",
+    "trajectory_plot",
+    "walk_trajectory",
+]
 
 FRAME = 1.0 / 60.0  # simulated seconds between the frames a live viewer is shown
 
@@ -39,14 +54,17 @@ def simulation_settings(config: Mapping[str, Any]) -> SimulationSettings:
     return replace(settings, seed=int(config.get("seed", 0)))
 
 
-def _world_of(robot: RevolveBot, settings: SimulationSettings) -> tuple[BodyAnalysis, World]:
-    """``robot`` placed in its evaluation world, with visuals, and its body's analysis."""
+def _world_of(
+    robot: RevolveBot, settings: SimulationSettings, *, visuals: bool = True
+) -> tuple[BodyAnalysis, World]:
+    """``robot`` placed in its evaluation world (with visuals, to be seen) and its body's
+    analysis."""
     if not Path(settings.world).is_file():
         raise RevolveError(
             f"the experiment's world file {settings.world} is not here (a relative path is "
             f"relative to the folder the experiment ran in)"
         )
-    analysis, world, _plugin = evaluation_world(robot, settings, visuals=True)
+    analysis, world, _plugin = evaluation_world(robot, settings, visuals=visuals)
     if world is None:
         raise RevolveError(
             f"robot '{robot.id}' has {analysis.intersections} intersecting parts: it cannot be "
@@ -92,6 +110,53 @@ def record_walk(
     finally:
         world.close()
     return frames
+
+
+def walk_trajectory(
+    robot: RevolveBot, settings: SimulationSettings, seconds: float | None = None
+) -> np.ndarray:
+    """The path of ``robot``'s core in its evaluation world over ``seconds`` (default: the
+    evaluation window, ``grace_time + evaluation_time``): rows (t, x, y, z), at the start,
+    every ``1 / pose_update_frequency`` s (when the evaluation's robot manager sampled it) and
+    at the end. Simulated without visuals, as evaluations are: the same positions."""
+    _, world = _world_of(robot, settings, visuals=False)
+    window = settings.grace_time + settings.evaluation_time if seconds is None else seconds
+    rows: list[tuple[float, float, float, float]] = []
+
+    def sample(w: World) -> None:
+        p = w.model_pose(ROBOT_MODEL).position
+        rows.append((w.time, p.x, p.y, p.z))
+
+    try:
+        sample(world)
+        world.add_callback(sample, 1.0 / settings.pose_update_frequency)
+        world.run_for(window)
+        if world.time > rows[-1][0] + 1e-9:  # and where it ended
+            sample(world)
+    finally:
+        world.close()
+    return np.array(rows, dtype=float).reshape(-1, 4)
+
+
+def trajectory_plot(
+    title: str, paths: Sequence[tuple[str, np.ndarray]], settings: SimulationSettings
+) -> Figure:
+    """Paths walked with ``settings`` (`walk_trajectory`'s) seen from above, over the ground
+    they were walked on: the experiment's terrain, its heights regenerated from its stored
+    spec (`pyrevolve.simulation.terrains.cached_heightfield`), or the world's own ground."""
+    from ..simulation.terrains import cached_heightfield
+    from .plots import trajectory_figure
+
+    terrain = cached_heightfield(settings.terrain)
+    return trajectory_figure(title, paths, terrain, ground=f"on {ground_label(settings)}")
+
+
+def ground_label(settings: SimulationSettings) -> str:
+    """What the robots walk on: ``crater terrain (seed 3, 20 × 20 m)``, or the world's own
+    ground (``the ground of plane.world``)."""
+    if settings.terrain is not None:
+        return settings.terrain.label
+    return f"the ground of {Path(settings.world).name}"
 
 
 def play(
@@ -173,6 +238,10 @@ class Replay:
     def world(self) -> World:
         """A fresh world with the robot (model `ROBOT_MODEL`) where its evaluation started."""
         return _world_of(self.robot(), self.settings)[1]
+
+    def trajectory(self, seconds: float | None = None) -> np.ndarray:
+        """Its path over the evaluation window (or ``seconds``): `walk_trajectory`."""
+        return walk_trajectory(self.robot(), self.settings, seconds)
 
     def record(self, path: str | Path, seconds: float | None = None, *, fps: float = 30.0) -> int:
         """Film the evaluation window (or ``seconds``, without starting over) to ``path``;

@@ -1,5 +1,6 @@
 """Experiment reports: fitness over generations (PNG), the best individuals (table), the best
-robot as YAML, SDF and pictures, and a video of it walking when headless rendering works.
+robot as YAML, SDF and pictures, the best robots' paths over the ground they walked on (PNG),
+and a video of the best walking when headless rendering works.
 
 Every file is written whole or not at all (`pyrevolve.experiment.safe_io.atomic_path`): on a
 full disk the report stops with an OSError naming the file, and no empty or cut-off file is
@@ -20,12 +21,16 @@ from .safe_io import atomic_path, remove_partials, storage_errors, write_text_at
 from .storage import ExperimentRow, ExperimentStore, SoftwareSession
 
 __all__ = [
+    "TRAJECTORIES",
     "open_store",
     "software_lines",
     "write_best_robot",
     "write_best_table",
     "write_report",
 ]
+
+
+TRAJECTORIES = 3  # the best robots whose paths the report draws (each simulated again)
 
 
 def open_store(output_dir: Path, database: str | None = None) -> ExperimentStore:
@@ -165,6 +170,35 @@ def write_best_robot(folder: Path, phenotype: str, files: dict[str, Path]) -> An
     return robot
 
 
+def _trajectories_plot(
+    store: ExperimentStore, ranked: list[Any], folder: Path, files: dict[str, Path]
+) -> None:
+    """``trajectories.png``: the `TRAJECTORIES` best robots' paths over their evaluation
+    window, simulated again as evaluated, over the experiment's terrain. Where that cannot be
+    simulated (the world file is not here), ``trajectories_unavailable.txt`` says why."""
+    from ..revolve_bot import RevolveBot
+    from .replay import simulation_settings, trajectory_plot, walk_trajectory
+
+    settings = simulation_settings(store.config)
+    paths = []
+    try:
+        for individual in ranked[:TRAJECTORIES]:
+            robot = RevolveBot()
+            robot.load_yaml(individual.phenotype)
+            label = f"#{individual.id} (fitness {individual.fitness:.4g})"
+            paths.append((label, walk_trajectory(robot, settings)))
+    except RevolveError as exc:
+        write_text_atomically(folder / "trajectories_unavailable.txt", f"{exc}\n")
+        return
+    window = settings.grace_time + settings.evaluation_time
+    title = f"{store.name}: the {len(paths)} best robots' paths over {window:g} s"
+    figure = trajectory_plot(title, paths, settings)
+    files["trajectories"] = folder / "trajectories.png"
+    with atomic_path(files["trajectories"]) as partial:
+        figure.savefig(partial, format="png")
+    (folder / "trajectories_unavailable.txt").unlink(missing_ok=True)  # an earlier report's
+
+
 def _write_report(
     store: ExperimentStore, output: Path, video: bool, video_seconds: float
 ) -> dict[str, Path]:
@@ -199,6 +233,7 @@ def _write_report(
     write_best_table(folder, sessions, lines, files)
     best = ranked[0]
     robot = write_best_robot(folder, best.phenotype, files)
+    _trajectories_plot(store, ranked, folder, files)
     summary = {
         "experiment": store.name,
         "best_id": best.id,

@@ -265,6 +265,7 @@ async function showIndividual() {
   keyValues(document.getElementById("behaviour"), individual.behaviour);
   document.getElementById("phenotype").textContent = individual.phenotype;
   showAncestry(individual);
+  showPath(individual);
   const button = document.getElementById("replay");
   if (individual.status === "rejected") {
     button.disabled = true;
@@ -276,6 +277,30 @@ async function showIndividual() {
   else if (new URLSearchParams(window.location.search).has("replay") && !button.disabled) {
     startReplay(id);  // the table's ▶: replay at once
   }
+}
+
+// its path seen from above over the experiment's terrain: simulated again, so it takes a moment
+async function showPath(individual) {
+  const panel = document.getElementById("path-panel");
+  if (individual.life || individual.status === "rejected") {  // an online robot: see the map
+    panel.hidden = true;
+    return;
+  }
+  getJSON("/api/terrain").then((ground) => {
+    document.getElementById("ground").textContent = `on ${ground.label}`;
+  }).catch(() => {});
+  const note = document.getElementById("path-state");
+  const response = await fetch(`/plot/trajectory/${individual.id}.svg`);
+  if (!response.ok) {
+    const body = await response.json().catch(() => ({}));
+    note.textContent = body.error || response.statusText;
+    return;
+  }
+  const image = document.getElementById("path");
+  image.src = URL.createObjectURL(await response.blob());
+  image.hidden = false;
+  note.textContent = "";
+  panel.dataset.shown = "1";
 }
 
 async function startReplay(id) {
