@@ -41,6 +41,7 @@ __all__ = [
     "WorldBattery",
     "birth_position",
     "choose_partner",
+    "clinic_spot",
     "cull",
     "initial_charge",
     "mating_candidates",
@@ -163,19 +164,45 @@ def birth_position(
             "the birth clinic needs a positive diameter, a minimum drop distance of at "
             f"least 0 and a try, got {clinic_diameter}, {min_drop_distance}, {tries}"
         )
+
+    def clear(x: float, y: float) -> bool:
+        return all(
+            math.sqrt((px - x) ** 2 + (py - y) ** 2) >= min_drop_distance for px, py in occupied
+        )
+
+    return clinic_spot(
+        rng, clear, clinic_diameter=clinic_diameter, tries=tries, area_uniform=area_uniform
+    )
+
+
+def clinic_spot(
+    rng: random.Random,
+    clear: Callable[[float, float], bool],
+    *,
+    clinic_diameter: float = 4.0,
+    tries: int = 5,
+    area_uniform: bool = False,
+) -> BirthSpot:
+    """The birth clinic's rejection rule with any test of a spot: draw a spot in the disc of
+    ``clinic_diameter`` at the origin (angle U(0, 2π), radius R·U(0, 1), or R·√U with
+    ``area_uniform``) until ``clear(x, y)``, up to ``tries`` times; after the last try the
+    spot is returned anyway, marked not clear. `birth_position` tests the distance to the
+    robots' cores; a scene (`pyrevolve.scenes`) tests the robots' and objects' footprints."""
+    if not clinic_diameter > 0 or tries < 1:
+        raise ValueError(
+            f"a clinic spot needs a positive diameter and a try, got {clinic_diameter}, {tries}"
+        )
     x = y = 0.0
-    clear = False
+    ok = False
     for _ in range(tries):
         angle = rng.random() * 2 * math.pi
         u = rng.random()
         radius = clinic_diameter * 0.5 * (math.sqrt(u) if area_uniform else u)
         x, y = radius * math.cos(angle), radius * math.sin(angle)
-        clear = all(
-            math.sqrt((px - x) ** 2 + (py - y) ** 2) >= min_drop_distance for px, py in occupied
-        )
-        if clear:
+        ok = clear(x, y)
+        if ok:
             break
-    return BirthSpot(x, y, clear)
+    return BirthSpot(x, y, ok)
 
 
 @dataclass(frozen=True)
