@@ -144,6 +144,10 @@ class ExperimentConfig:
             del data["learning"]["device"]
         if data["simulation"].get("terrain") is None:  # as runs stored before it existed
             data["simulation"].pop("terrain", None)
+        if self.simulation.scene is None:  # as runs stored before it existed
+            data["simulation"].pop("scene", None)
+        else:  # the mapping the experiment file gives (files by path)
+            data["simulation"]["scene"] = self.simulation.scene.to_dict()
         if self.online is None:  # as offline runs stored before it existed
             del data["online"]
         else:
@@ -197,6 +201,13 @@ def _typed(value: Any, annotation: Any, where: str) -> Any:
         try:
             return parse_terrain(value, where)
         except TerrainError as exc:
+            raise ExperimentError(str(exc)) from None
+    if text.startswith("SceneSpec"):  # simulation.scene
+        from ..scenes import SceneError, parse_scene
+
+        try:
+            return parse_scene(value, where)
+        except SceneError as exc:
             raise ExperimentError(str(exc)) from None
     if text.startswith("tuple"):
         if isinstance(value, str):
@@ -333,6 +344,39 @@ def _validate(config: ExperimentConfig) -> None:
             )
     if not config.environments and not Path(s.world).is_file():
         raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
+    if s.scene is not None:
+        _validate_scene(config)
+
+
+def _validate_scene(config: ExperimentConfig) -> None:
+    """``simulation.scene`` against the rest: no learning (a learner tunes one robot alone),
+    objects that load and whose names no world's model has."""
+    from ..scenes import SceneError, check_objects
+    from .evaluation import _parsed_world
+
+    s = config.simulation
+    assert s.scene is not None
+    if config.learning.type != "none":
+        raise ExperimentError(
+            f"simulation.scene: not with learning.type {config.learning.type!r} (a learner "
+            f"tunes each robot's weights alone, without companions or objects)"
+        )
+    worlds = [e.world for e in config.environments.values()] or [s.world]
+    for world in worlds:
+        try:
+            check_objects(s.scene, [str(Path(world).parent), *s.model_path], "simulation.scene")
+        except SceneError as exc:
+            raise ExperimentError(str(exc)) from None
+        try:
+            taken = {m.name for m in _parsed_world(str(Path(world)), tuple(s.model_path)).models}
+        except RevolveError as exc:
+            raise ExperimentError(f"simulation.world: {exc}") from None
+        for i, obj in enumerate(s.scene.objects):
+            if obj.name in taken:
+                raise ExperimentError(
+                    f"simulation.scene.objects[{i}].name: {world} has a model named "
+                    f"{obj.name!r} already; give the object another name"
+                )
 
 
 _ENVIRONMENT_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")

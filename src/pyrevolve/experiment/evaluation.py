@@ -1,5 +1,11 @@
 """One robot evaluation: a pure function of the robot's YAML and the simulation settings.
 
+With a scene (``simulation.scene``, `pyrevolve.scenes`) the world holds companion robots and
+objects too: every robot's brain drives it, each robot's fitness is computed on its own
+samples (`Evaluation.scene`, one `SceneResult` per robot and object), and the evaluated
+robot's is the evaluation's fitness. Companions drawn from the population come with the job
+(`SceneJob`); everything else a scene holds is in the settings.
+
 Each evaluation steps a world of its own, forked from its body's compiled world (built once
 per process and body; the parsed world file is cached per process too), so the result is
 bitwise the same in any process, in any order, on any worker, cached or not — which is what
@@ -29,11 +35,15 @@ if TYPE_CHECKING:
 
     from ..revolve_bot import RevolveBot
     from ..revolve_bot.analyzer import BodyAnalysis
+    from ..scenes import SceneSpec
+    from ..scenes.build import SceneMember
     from ..simulation.terrains import TerrainSpec
     from ..simulation.world import World
 
 __all__ = [
     "Evaluation",
+    "SceneJob",
+    "SceneResult",
     "SimulationSettings",
     "evaluate",
     "evaluate_robot",
@@ -57,15 +67,51 @@ class SimulationSettings:
     fitness: str = "displacement_velocity"
     seed: int = 0  # for fitness functions that draw random numbers
     terrain: TerrainSpec | None = None  # a generated ground (simulation/terrains); None: world's
+    scene: SceneSpec | None = None  # companions and objects (pyrevolve.scenes); None: alone
 
     @property
     def warmup_time(self) -> float:  # what RobotManager reads
         return self.grace_time
 
 
+@dataclass(frozen=True)
+class SceneResult:
+    """One robot's or object's part in a scene evaluation: ``slot`` 0 is the evaluated robot,
+    then the companions, then the objects; ``source`` where it came from (``individual N``,
+    a robot file, ``ball``, an SDF model); a robot's fitness and measures on its own samples;
+    where it started and ended."""
+
+    slot: int
+    name: str  # its model in the world
+    kind: str  # robot | object
+    source: str
+    start: tuple[float, float, float]
+    end: tuple[float, float, float]
+    fitness: float | None = None
+    behaviour: dict[str, Any] = field(default_factory=dict)
+    individual: int | None = None  # a companion from the population: its id
+
+
+class SceneJob(str):
+    """A job for a scene whose companions come from the population: the robot's YAML, which
+    evaluators pass on as any job, carrying the companions drawn for it as (individual id,
+    YAML) pairs."""
+
+    companions: tuple[tuple[int, str], ...]
+
+    def __new__(cls, robot_yaml: str, companions: tuple[tuple[int, str], ...]) -> SceneJob:
+        job = super().__new__(cls, robot_yaml)
+        job.companions = tuple((int(i), str(text)) for i, text in companions)
+        return job
+
+    def __reduce__(self) -> tuple[Any, ...]:  # to worker processes and Dask workers
+        return (SceneJob, (str(self), self.companions))
+
+
 @dataclass
 class Evaluation:
-    """What an evaluation gives: fitness (None if rejected or failed) and measures."""
+    """What an evaluation gives: fitness (None if rejected or failed) and measures; with a
+    scene, each robot's and object's result (``scene``)."""
 
     fitness: float | None
     status: str = "ok"  # ok | rejected (parts intersect) | failed
@@ -74,6 +120,7 @@ class Evaluation:
     seconds: float = 0.0  # wall-clock time of the evaluation
     message: str = ""
     phenotype: str | None = None  # the robot as evaluated, if it differs (learned weights)
+    scene: list[SceneResult] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -100,29 +147,42 @@ _BODY_WORLDS_KEPT = 32  # compiled bodies kept per process (a few hundred kB eac
 @dataclass(frozen=True)
 class _BodyWorld:
     """One body, analysed and (unless its parts intersect) compiled into the evaluation world,
-    never stepped: every evaluation of a robot with this body forks it."""
+    never stepped: every evaluation of a robot with this body forks it. With a scene,
+    ``members`` are the companions and objects the world holds as well."""
 
     analysis: BodyAnalysis
     world: World | None = None
     plugin: E.Plugin | None = None  # the controller plugin it was compiled with
+    members: tuple[SceneMember, ...] = ()
     # the data of finished evaluations, for the next forks (`World.fork`'s ``data``)
     spare: list[mujoco.MjData] = field(default_factory=list)
 
 
-_body_worlds: OrderedDict[tuple[str, bool, SimulationSettings], _BodyWorld] = OrderedDict()
+_body_worlds: OrderedDict[
+    tuple[str, bool, SimulationSettings, tuple[tuple[int, str], ...]], _BodyWorld
+] = OrderedDict()
 
 
-def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
+def _body_world(
+    robot: RevolveBot, settings: SimulationSettings, drawn: tuple[tuple[int, str], ...] = ()
+) -> _BodyWorld:
     """The compiled world of ``robot``'s body, from this process's cache when the body (same
-    modules, ids, orientations and colours) was seen with the same settings."""
+    modules, ids, orientations and colours) was seen with the same settings (and the same
+    companions ``drawn`` from the population). `SceneError` when its scene cannot be laid
+    out."""
     from ..revolve_bot.yaml_format import body_to_yaml
 
-    key = (json.dumps(body_to_yaml(robot.body), sort_keys=True), robot.self_collide, settings)
+    key = (
+        json.dumps(body_to_yaml(robot.body), sort_keys=True),
+        robot.self_collide,
+        settings,
+        drawn,
+    )
     cached = _body_worlds.get(key)
     if cached is not None:
         _body_worlds.move_to_end(key)
         return cached
-    entry = _BodyWorld(*evaluation_world(robot, settings))
+    entry = _BodyWorld(*_scene_world(robot, settings, drawn=drawn))
     _body_worlds[key] = entry
     while len(_body_worlds) > _BODY_WORLDS_KEPT:
         _body_worlds.popitem(last=False)
@@ -130,14 +190,30 @@ def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
 
 
 def evaluation_world(
-    robot: RevolveBot, settings: SimulationSettings, *, visuals: bool = False
+    robot: RevolveBot,
+    settings: SimulationSettings,
+    *,
+    visuals: bool = False,
+    drawn: tuple[tuple[int, str], ...] = (),
 ) -> tuple[BodyAnalysis, World | None, E.Plugin | None]:
     """``robot`` in the experiment's world as every evaluation places it: the model named
     `ROBOT_MODEL` at the origin, its lowest point ``z_start`` above the ground, its controller
-    at ``controller_update_rate``. Returns the body's analysis, the world (never stepped) and
-    the model's controller plugin; no world when the body's parts intersect (such robots are
-    rejected, never simulated). Evaluations leave out the visuals (``visuals=False``), which
-    change nothing in the simulation; a replay shows them."""
+    at ``controller_update_rate``; with a scene, its companions (those ``drawn`` from the
+    population, as (id, YAML) pairs) and objects too. Returns the body's analysis, the world
+    (never stepped) and the model's controller plugin; no world when the body's parts
+    intersect (such robots are rejected, never simulated). Evaluations leave out the visuals
+    (``visuals=False``), which change nothing in the simulation; a replay shows them."""
+    return _scene_world(robot, settings, visuals=visuals, drawn=drawn)[:3]  # type: ignore[return-value]
+
+
+def _scene_world(
+    robot: RevolveBot,
+    settings: SimulationSettings,
+    *,
+    visuals: bool = False,
+    drawn: tuple[tuple[int, str], ...] = (),
+) -> tuple[BodyAnalysis, World | None, E.Plugin | None, tuple[SceneMember, ...]]:
+    """`evaluation_world`, and the scene's members in that world."""
     from ..revolve_bot.analyzer import analyze
     from ..revolve_bot.sdf_builder import BodyLayout
     from ..simulation.world import World
@@ -145,7 +221,7 @@ def evaluation_world(
     layout = BodyLayout(robot)  # laid out once, for the analyzer and the SDF model
     analysis = analyze(robot, layout=layout)
     if analysis.has_intersections:
-        return analysis, None, None
+        return analysis, None, None, ()
     from ..simulation.terrains import ground_height, with_terrain
 
     box = analysis.bounding_box
@@ -157,18 +233,46 @@ def evaluation_world(
         ),
         name=ROBOT_MODEL,
     )
+    members = _scene_members(settings, box, drawn)
+    models = [model, *(m.model for m in members)]
     if not visuals:
-        model = _without_visuals(model)
+        models = [_without_visuals(m) for m in models]
     sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
     sdf_world = with_terrain(sdf_world, settings.terrain)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
         world = World(
-            replace(sdf_world, models=(*sdf_world.models, model)),
+            replace(sdf_world, models=(*sdf_world.models, *models)),
             model_path=settings.model_path,
             timestep=settings.timestep,
         )
-    return analysis, world, model.plugins[0]
+    return analysis, world, model.plugins[0], members
+
+
+def _scene_members(
+    settings: SimulationSettings, box: Any, drawn: tuple[tuple[int, str], ...]
+) -> tuple[SceneMember, ...]:
+    """The companions and objects of ``settings.scene`` around a robot of bounding box
+    ``box`` at the origin (none without a scene)."""
+    if settings.scene is None:
+        return ()
+    from ..scenes import companions_of, scene_members
+
+    world_folder = str(Path(settings.world).parent)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # e.g. brains without a controller
+        return tuple(
+            scene_members(
+                settings.scene,
+                companions_of(settings.scene, drawn),
+                box,
+                seed=settings.seed,
+                z_start=settings.z_start,
+                terrain=settings.terrain,
+                update_rate=settings.controller_update_rate,
+                model_path=(world_folder, *settings.model_path),
+            )
+        )
 
 
 def _without_visuals(model: E.Model) -> E.Model:
@@ -187,14 +291,16 @@ def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
 
     The body's compiled world is built once per process and forked for each evaluation
     (`World.fork`, with this robot's brain in the controller plugin): bitwise the same
-    simulation as building it afresh, without the ~25 ms build.
+    simulation as building it afresh, without the ~25 ms build. A `SceneJob` brings the
+    companions drawn for it from the population.
     """
     from ..revolve_bot import RevolveBot
 
     start = time.perf_counter()
     robot = RevolveBot()
-    robot.load_yaml(robot_yaml)
-    return evaluate_robot(robot, settings, started=start)
+    robot.load_yaml(str(robot_yaml))  # a plain str: YAML's C reader takes no subclass
+    drawn = robot_yaml.companions if isinstance(robot_yaml, SceneJob) else ()
+    return evaluate_robot(robot, settings, started=start, drawn=drawn)
 
 
 def evaluate_robot(
@@ -203,13 +309,19 @@ def evaluate_robot(
     *,
     measures: bool = True,
     started: float | None = None,
+    drawn: tuple[tuple[int, str], ...] = (),
 ) -> Evaluation:
     """`evaluate` for a robot already loaded (e.g. one whose CPG weights a learner sets);
-    ``measures=False`` skips the behavioural measures (only the fitness is wanted)."""
+    ``measures=False`` skips the behavioural measures (only the fitness is wanted);
+    ``drawn``: the companions drawn for it from the population, (id, YAML) pairs."""
     from ..revolve_bot.sdf_builder import plugin_with_brain
+    from ..scenes import SceneError
 
     start = time.perf_counter() if started is None else started
-    body = _body_world(robot, settings)
+    try:
+        body = _body_world(robot, settings, drawn)
+    except SceneError as exc:  # e.g. no spot clear of the others for a companion
+        return Evaluation(None, "failed", message=str(exc), seconds=time.perf_counter() - start)
     analysis = body.analysis
     if body.world is None or body.plugin is None:
         return Evaluation(
@@ -219,6 +331,7 @@ def evaluate_robot(
             seconds=time.perf_counter() - start,
         )
     robot.simulation_boundaries = analysis.bounding_box
+    robots = [(ROBOT_MODEL, robot), *_companion_robots(body.members)]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
         world = body.world.fork(
@@ -226,15 +339,21 @@ def evaluate_robot(
             share_model=True,  # an evaluation only steps it
             data=body.spare.pop() if body.spare else None,
         )
-        name = ROBOT_MODEL
-        manager = RobotManager(settings, robot, world.model_pose(name).position, world.time)
+        managers = [
+            (name, RobotManager(settings, bot, world.model_pose(name).position, world.time))
+            for name, bot in robots
+        ]
+        named = [ROBOT_MODEL, *(m.name for m in body.members)] if settings.scene else []
+        starts = {name: world.model_pose(name).position for name in named}
 
         def sample(w: World) -> None:  # pose and ground contacts, as Revolve's managers got
-            manager.update(w.time, w.model_pose(name), contacts=w.contact_count(name))
+            for name, manager in managers:
+                manager.update(w.time, w.model_pose(name), contacts=w.contact_count(name))
 
         world.add_callback(sample, 1.0 / settings.pose_update_frequency)
         world.run_for(settings.grace_time + settings.evaluation_time)
-    position = world.model_pose(name).position
+    position = world.model_pose(ROBOT_MODEL).position
+    ends = {m.name: world.model_pose(m.name).position for m in body.members}
     body.spare.append(world.data)  # the world is done with: the next fork overwrites it
     if not world.stable:
         return Evaluation(
@@ -243,18 +362,97 @@ def evaluate_robot(
             message="; ".join(map(str, world.instabilities)),
             seconds=time.perf_counter() - start,
         )
+    manager = managers[0][1]
     value = score(manager, robot, settings)
     behaviour: dict[str, Any] = {}
     if measures:
         robot.measure_body()
         behaviour = BehaviouralMeasurements(manager, robot).to_dict()
-    return Evaluation(
+    evaluation = Evaluation(
         value,
         "ok",
         behaviour=behaviour,
         final_position=(position.x, position.y, position.z),
-        seconds=time.perf_counter() - start,
+        seconds=0.0,
     )
+    if settings.scene is not None:
+        evaluation.scene = _scene_results(
+            evaluation, robots, managers, body.members, starts, ends, settings, measures
+        )
+    evaluation.seconds = time.perf_counter() - start
+    return evaluation
+
+
+def _companion_robots(members: tuple[SceneMember, ...]) -> list[tuple[str, RevolveBot]]:
+    """A fresh robot for each companion of a scene (each evaluation measures its own)."""
+    from ..scenes.robots import robot_from_yaml
+
+    return [(m.name, robot_from_yaml(m.robot_yaml)) for m in members if m.kind == "robot"]
+
+
+def _scene_results(
+    evaluation: Evaluation,
+    robots: list[tuple[str, RevolveBot]],
+    managers: list[tuple[str, RobotManager]],
+    members: tuple[SceneMember, ...],
+    starts: dict[str, Vector3],
+    ends: dict[str, Vector3],
+    settings: SimulationSettings,
+    measures: bool,
+) -> list[SceneResult]:
+    """Every robot's and object's `SceneResult`: the evaluated robot's (slot 0) is the
+    evaluation's; each companion is scored on its own samples."""
+    out = [
+        SceneResult(
+            0,
+            ROBOT_MODEL,
+            "robot",
+            "evaluated",
+            _xyz(starts[ROBOT_MODEL]),
+            evaluation.final_position or (0.0, 0.0, 0.0),
+            evaluation.fitness,
+            evaluation.behaviour,
+        )
+    ]
+    by_name = {m.name: m for m in members}
+    for slot, ((name, bot), (_, manager)) in enumerate(
+        zip(robots[1:], managers[1:], strict=True), start=1
+    ):
+        behaviour: dict[str, Any] = {}
+        if measures:
+            bot.measure_body()
+            behaviour = BehaviouralMeasurements(manager, bot).to_dict()
+        member = by_name[name]
+        out.append(
+            SceneResult(
+                slot,
+                name,
+                "robot",
+                member.source,
+                _xyz(starts[name]),
+                _xyz(ends[name]),
+                score(manager, bot, settings),
+                behaviour,
+                member.individual,
+            )
+        )
+    for member in members:
+        if member.kind == "object":
+            out.append(
+                SceneResult(
+                    len(out),
+                    member.name,
+                    "object",
+                    member.source,
+                    _xyz(starts[member.name]),
+                    _xyz(ends[member.name]),
+                )
+            )
+    return out
+
+
+def _xyz(v: Vector3) -> tuple[float, float, float]:
+    return (float(v.x), float(v.y), float(v.z))
 
 
 def score(manager: RobotManager, robot: RevolveBot, settings: SimulationSettings) -> float | None:
