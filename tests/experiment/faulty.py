@@ -6,7 +6,7 @@ import os
 import time
 from pathlib import Path
 
-from pyrevolve.experiment.evaluation import Evaluation, SimulationSettings
+from pyrevolve.experiment.evaluation import Evaluation, SimulationSettings, evaluate
 
 
 def fake(job: str, settings: SimulationSettings) -> Evaluation:
@@ -24,3 +24,21 @@ def fake(job: str, settings: SimulationSettings) -> Evaluation:
     if job == "raise":
         raise RuntimeError("broken robot")
     return Evaluation(float(len(job)), "ok")
+
+
+class Killed(BaseException):
+    """The process dies (not an evaluation's failure: nothing records it)."""
+
+
+def killing_after(evaluations: int):
+    """`evaluate` that lets ``evaluations`` evaluations through, then dies (`Killed`)."""
+    count = 0
+
+    def function(job: str, settings: SimulationSettings) -> Evaluation:
+        nonlocal count
+        if count == evaluations:
+            raise Killed
+        count += 1
+        return evaluate(job, settings)
+
+    return function

@@ -9,10 +9,10 @@ import csv
 from pathlib import Path
 
 import pytest
+from faulty import Killed, killing_after
 
 from pyrevolve.evolution.fronts import consolidate
 from pyrevolve.experiment.config import ExperimentError, parse_experiment
-from pyrevolve.experiment.evaluation import evaluate
 from pyrevolve.experiment.export import export_csv
 from pyrevolve.experiment.report import open_store, write_report
 from pyrevolve.experiment.runner import ExperimentRun
@@ -42,23 +42,6 @@ def experiment(output: Path, **simulation: object) -> dict:
         },
         "evaluator": {"type": "serial"},
     }
-
-
-class Killed(BaseException):
-    """The process dies (not an evaluation's failure: nothing records it)."""
-
-
-def killing_after(evaluations: int):
-    count = 0
-
-    def function(job: str, settings: object):
-        nonlocal count
-        if count == evaluations:
-            raise Killed
-        count += 1
-        return evaluate(job, settings)
-
-    return function
 
 
 def run(data: dict, **options: object) -> ExperimentRun:

@@ -41,6 +41,8 @@ from .storage import (
     IndividualRow,
     LifeRow,
     SampleRow,
+    SceneResult,
+    SceneRow,
     SoftwareRow,
     StoredIndividual,
     SummaryRow,
@@ -50,6 +52,7 @@ from .storage import (
     _stored,
     environment_results_of,
     online_log_columns,
+    scene_results_of,
 )
 
 __all__ = [
@@ -487,6 +490,22 @@ class ExperimentReader:
             results = environment_results_of(session, self._id)
             names = self.environments
             return {i: {e: by[e].fitness for e in names if e in by} for i, by in results.items()}
+
+        return self._read(read)
+
+    # --- runs with a scene (``simulation.scene``) ---------------------------------------
+
+    def scene_results(
+        self, individual_id: int | None = None
+    ) -> dict[tuple[int, str], list[SceneResult]]:
+        """`ExperimentStore.scene_results`: the scene evaluations by (individual id,
+        environment; "" in a one-world run), each robot and object in slot order (empty
+        without a scene, and for a database older than the ``individual_scene`` table)."""
+
+        def read(session: Session) -> dict[tuple[int, str], list[SceneResult]]:
+            if not inspect(session.connection()).has_table(SceneRow.__tablename__):
+                return {}
+            return scene_results_of(session, self._id, individual_id)
 
         return self._read(read)
 

@@ -25,7 +25,14 @@ if TYPE_CHECKING:
     from .reader import ExperimentReader
     from .storage import StoredIndividual
 
-__all__ = ["FRAME", "Replay", "play", "record_walk", "simulation_settings"]
+__all__ = [
+    "FRAME",
+    "Replay",
+    "drawn_companions",
+    "play",
+    "record_walk",
+    "simulation_settings",
+]
 
 FRAME = 1.0 / 60.0  # simulated seconds between the frames a live viewer is shown
 
@@ -39,14 +46,34 @@ def simulation_settings(config: Mapping[str, Any]) -> SimulationSettings:
     return replace(settings, seed=int(config.get("seed", 0)))
 
 
-def _world_of(robot: RevolveBot, settings: SimulationSettings) -> tuple[BodyAnalysis, World]:
-    """``robot`` placed in its evaluation world, with visuals, and its body's analysis."""
+def drawn_companions(source: Any, individual_id: int) -> tuple[tuple[int, str], ...]:
+    """The companions a scene drew from the population for individual ``individual_id``'s
+    evaluation (in the reference environment, the last, of a run with environments), as
+    (id, stored phenotype) pairs, from ``source`` (an `ExperimentStore` or
+    `ExperimentReader`); none without such a scene."""
+    given = source.config.get("environments") or []
+    environment = given[-1]["name"] if given else ""
+    rows = source.scene_results(individual_id).get((individual_id, environment), [])
+    out = []
+    for row in rows:
+        if row.individual is not None:
+            companion = source.individual(row.individual)
+            if companion is not None:
+                out.append((row.individual, companion.phenotype))
+    return tuple(out)
+
+
+def _world_of(
+    robot: RevolveBot, settings: SimulationSettings, drawn: tuple[tuple[int, str], ...] = ()
+) -> tuple[BodyAnalysis, World]:
+    """``robot`` placed in its evaluation world, with visuals (and the companions ``drawn``
+    for it from the population), and its body's analysis."""
     if not Path(settings.world).is_file():
         raise RevolveError(
             f"the experiment's world file {settings.world} is not here (a relative path is "
             f"relative to the folder the experiment ran in)"
         )
-    analysis, world, _plugin = evaluation_world(robot, settings, visuals=True)
+    analysis, world, _plugin = evaluation_world(robot, settings, visuals=True, drawn=drawn)
     if world is None:
         raise RevolveError(
             f"robot '{robot.id}' has {analysis.intersections} intersecting parts: it cannot be "
@@ -64,16 +91,18 @@ def record_walk(
     fps: float = 30.0,
     width: int = 640,
     height: int = 480,
+    drawn: tuple[tuple[int, str], ...] = (),
 ) -> int:
-    """Film ``seconds`` of ``robot`` in its evaluation world to the MP4 ``path``, the camera
-    following it; returns the number of frames (one at the start, then ``fps`` a second).
-    RenderingUnavailable (before anything is built) where headless rendering does not work."""
+    """Film ``seconds`` of ``robot`` in its evaluation world (with the companions ``drawn``
+    for it) to the MP4 ``path``, the camera following it; returns the number of frames (one
+    at the start, then ``fps`` a second). RenderingUnavailable (before anything is built)
+    where headless rendering does not work."""
     import mujoco
 
     from ..simulation.render import require_rendering
 
     require_rendering()
-    analysis, world = _world_of(robot, settings)
+    analysis, world = _world_of(robot, settings, drawn)
     try:
         camera = mujoco.MjvCamera()
         extent = float(analysis.bounding_box.size.norm())
@@ -128,11 +157,13 @@ def play(
 
 @dataclass(frozen=True)
 class Replay:
-    """A stored individual and the settings its experiment evaluated it with."""
+    """A stored individual and the settings its experiment evaluated it with (and, in a
+    scene with companions from the population, those drawn for it)."""
 
     experiment: str
     individual: StoredIndividual
     settings: SimulationSettings
+    drawn: tuple[tuple[int, str], ...] = ()
 
     @classmethod
     def load(cls, reader: ExperimentReader, individual_id: int, *, where: str = "") -> Replay:
@@ -155,7 +186,7 @@ class Replay:
             settings = simulation_settings(reader.config)
         except RevolveError as exc:
             raise RevolveError(f"{where}: the stored configuration: {exc}") from None
-        return cls(reader.name, individual, settings)
+        return cls(reader.name, individual, settings, drawn_companions(reader, individual_id))
 
     @property
     def window(self) -> float:
@@ -172,9 +203,11 @@ class Replay:
 
     def world(self) -> World:
         """A fresh world with the robot (model `ROBOT_MODEL`) where its evaluation started."""
-        return _world_of(self.robot(), self.settings)[1]
+        return _world_of(self.robot(), self.settings, self.drawn)[1]
 
     def record(self, path: str | Path, seconds: float | None = None, *, fps: float = 30.0) -> int:
         """Film the evaluation window (or ``seconds``, without starting over) to ``path``;
         returns the number of frames."""
-        return record_walk(self.robot(), self.settings, path, seconds or self.window, fps=fps)
+        return record_walk(
+            self.robot(), self.settings, path, seconds or self.window, fps=fps, drawn=self.drawn
+        )

@@ -213,12 +213,14 @@ def _write_report(
     files["summary"] = folder / "summary.json"
     write_text_atomically(files["summary"], json.dumps(summary, indent=2))
     if video:
-        from .replay import record_walk, simulation_settings
+        from .replay import drawn_companions, record_walk, simulation_settings
 
         path = folder / "best_robot.mp4"
+        drawn = drawn_companions(store, best.id)  # its scene's companions, if any
         try:
             with atomic_path(path) as partial:
-                record_walk(robot, simulation_settings(store.config), partial, video_seconds)
+                settings = simulation_settings(store.config)
+                record_walk(robot, settings, partial, video_seconds, drawn=drawn)
             files["video"] = path
         except RenderingUnavailable as exc:
             write_text_atomically(folder / "video_unavailable.txt", f"{exc}\n")

@@ -27,10 +27,10 @@ from sqlalchemy.exc import OperationalError
 
 from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
-from ..genotype.random_streams import call_with_rng
+from ..genotype.random_streams import call_with_rng, rng_for
 from ..software import software_versions, warn_on_resume
 from .config import ExperimentConfig
-from .evaluation import Evaluation, SimulationSettings
+from .evaluation import Evaluation, SceneJob, SimulationSettings
 from .evaluators import ClusterUnavailable, Evaluator, make_evaluator
 from .genotypes import genotype_operators
 from .interrupts import Interrupts, RunInterrupted
@@ -98,7 +98,13 @@ class StoredEvaluator:
     With ``environment`` (a run with ``simulation.environments``: one of these per
     environment, all on the same evaluator, ``settings`` with that environment's world) each
     result is the individual's evaluation there, stored as an `EnvironmentResult`; the
-    individual's own row follows with its generation (`ExperimentRun._finish_generation`)."""
+    individual's own row follows with its generation (`ExperimentRun._finish_generation`).
+
+    With a scene whose companions come from the population, each job is a `SceneJob`: the
+    robot with the companions drawn for it (stream ``(seed, "companions", id)``) from the
+    others the batch evaluates and the ``members`` the generation is bred from, in id order,
+    so a resumed run draws the same. A scene evaluation's rows (one per robot and object) are
+    committed with the individual's row or environment result."""
 
     def __init__(
         self,
@@ -118,6 +124,7 @@ class StoredEvaluator:
         self.on_result = on_result
         self.evaluated = 0
         self.reused = 0
+        self.members: Sequence[Any] = ()  # the population the generation is bred from
 
     async def evaluate_many(
         self, pairs: Sequence[tuple[Any, Any]]
@@ -133,7 +140,7 @@ class StoredEvaluator:
                     self.on_result(stored, True)
             else:
                 todo.append(i)
-        jobs = [pairs[i][1].to_yaml() for i in todo]
+        jobs = self._jobs(pairs, todo)
 
         def store_result(k: int, evaluation: Evaluation) -> None:
             i = todo[k]
@@ -146,7 +153,7 @@ class StoredEvaluator:
                 id=individual.id,
                 generation=self.generation,
                 genotype=individual.genotype.to_text(),
-                phenotype=evaluation.phenotype or jobs[k],
+                phenotype=evaluation.phenotype or str(jobs[k]),
                 parents=tuple(_parent_ids(individual)),
                 fitness=evaluation.fitness,
                 status=evaluation.status,
@@ -156,7 +163,8 @@ class StoredEvaluator:
                 seconds=evaluation.seconds,
             )
             with self.interrupts.deferred():  # Ctrl-C waits for the row to be committed
-                self.store.save_individual(row)  # committed before the next one is looked at
+                # committed (with its scene) before the next one is looked at
+                self.store.save_individual(row, evaluation.scene)
             self.evaluated += 1
             results[i] = (evaluation.fitness, _measures(evaluation.behaviour))
             if self.on_result is not None:
@@ -167,6 +175,29 @@ class StoredEvaluator:
         self.evaluator.evaluate_many(jobs, self.settings, store_result)
         return [r for r in results if r is not None]
 
+    def _jobs(self, pairs: Sequence[tuple[Any, Any]], todo: Sequence[int]) -> list[str]:
+        """The jobs of the pairs ``todo`` indexes: each robot's YAML, a `SceneJob` with its
+        companions when the scene draws them from the population."""
+        jobs = [pairs[i][1].to_yaml() for i in todo]
+        scene = self.settings.scene
+        if scene is None or scene.companions is None or not scene.companions.from_population:
+            return jobs
+        pool = {individual.id: robot for individual, robot in pairs}
+        for member in self.members:
+            pool.setdefault(member.id, member.phenotype)
+        ids = sorted(pool)
+        texts: dict[int, str] = {}
+        for k, i in enumerate(todo):
+            own = pairs[i][0].id
+            others = [j for j in ids if j != own]
+            rng = rng_for(self.settings.seed, "companions", own)
+            drawn = rng.sample(others, min(scene.companions.count, len(others)))
+            for j in drawn:
+                if j not in texts:
+                    texts[j] = pool[j].to_yaml()
+            jobs[k] = SceneJob(jobs[k], tuple((j, texts[j]) for j in drawn))
+        return jobs
+
     def _stored(self, individual_id: int) -> Any:
         if self.environment is None:
             return self.store.individual(individual_id)
@@ -176,9 +207,9 @@ class StoredEvaluator:
         self, k: int, individual_id: int, evaluation: Evaluation, robot: Any, job: str
     ) -> None:
         assert self.environment is not None
-        row = environment_result(individual_id, robot, self.environment, job, evaluation)
+        row = environment_result(individual_id, robot, self.environment, str(job), evaluation)
         with self.interrupts.deferred():
-            self.store.save_environment_result(row)
+            self.store.save_environment_result(row, evaluation.scene)
         self.evaluated += 1
         self._results[self._todo[k]] = (evaluation.fitness, _measures(evaluation.behaviour))
         if self.on_result is not None:
@@ -550,8 +581,10 @@ class ExperimentRun:
         while gen_num < c.population.generations - 1:
             gen_num += 1
             batch.generation = self.generation = gen_num
-            for each in batches.values():
+            batch.members = population.individuals  # companions may come from them too
+            for name, each in batches.items():
                 each.generation = gen_num
+                each.members = [member[name] for member in population.individuals]
             counter.start(gen_num, c.offspring_size * jobs)
             try:
                 population = await population.next_gen(gen_num)

@@ -8,10 +8,13 @@ YAML, parents, fitness, status, behavioural and morphological measures, timing),
 session of the run used: the start and every resume), ``individual_environment`` (an
 individual's evaluation in each environment of a run with ``simulation.environments``: its
 fitness there, status, phenotype as developed there, measures; the ``individual`` row's fitness
-is then the consolidated one) and, for an online run, ``online_life``, ``online_sample`` and
-``online_summary`` (`pyrevolve.online.store`). SQLite by default; any SQLAlchemy URL works
-(``postgresql+psycopg://...``). Each write is one transaction, so a process killed at any moment
-leaves either the whole row or none of it.
+is then the consolidated one), ``individual_scene`` (a run with ``simulation.scene``: one row
+per robot and object of each individual's scene evaluation, in each environment: where it
+came from, a robot's fitness and measures on its own samples, where it started and ended;
+committed with the individual's row or environment result) and, for an online run,
+``online_life``, ``online_sample`` and ``online_summary`` (`pyrevolve.online.store`). SQLite
+by default; any SQLAlchemy URL works (``postgresql+psycopg://...``). Each write is one
+transaction, so a process killed at any moment leaves either the whole row or none of it.
 """
 
 from __future__ import annotations
@@ -40,12 +43,14 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, Session, mapped_column
 
 from ..errors import RevolveError
 from ..software import SoftwareSession
+from .evaluation import SceneResult
 
 __all__ = [
     "EnvironmentResult",
     "ExperimentStore",
     "LifeRow",
     "SampleRow",
+    "SceneResult",
     "SoftwareSession",
     "StoredIndividual",
     "SummaryRow",
@@ -117,6 +122,26 @@ class EnvironmentRow(_Base):
     behaviour: Mapped[dict[str, Any]] = mapped_column(JSON)
     morphology: Mapped[dict[str, Any]] = mapped_column(JSON)
     seconds: Mapped[float] = mapped_column(Float, default=0.0)
+
+
+class SceneRow(_Base):
+    """One robot or object of an individual's scene evaluation (``simulation.scene``)."""
+
+    __tablename__ = "individual_scene"
+    __table_args__ = (UniqueConstraint("experiment_id", "individual_id", "environment", "slot"),)
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    environment: Mapped[str] = mapped_column(String(100), default="")  # "": one world
+    slot: Mapped[int] = mapped_column(Integer)  # 0: the individual, then companions, objects
+    name: Mapped[str] = mapped_column(String(200))
+    kind: Mapped[str] = mapped_column(String(20))
+    source: Mapped[str] = mapped_column(Text)
+    companion_id: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    fitness: Mapped[float | None] = mapped_column(Float, nullable=True)
+    behaviour: Mapped[dict[str, Any]] = mapped_column(JSON)
+    start: Mapped[list[float]] = mapped_column(JSON)
+    end: Mapped[list[float]] = mapped_column(JSON)
 
 
 class SoftwareRow(_Base):
@@ -235,6 +260,54 @@ def _environment_result(row: EnvironmentRow) -> EnvironmentResult:
 def _environment_row(experiment_id: int, result: EnvironmentResult) -> EnvironmentRow:
     columns = {_column(f.name): getattr(result, f.name) for f in fields(EnvironmentResult)}
     return EnvironmentRow(experiment_id=experiment_id, **columns)
+
+
+def _scene_row(
+    experiment_id: int, individual_id: int, environment: str, result: SceneResult
+) -> SceneRow:
+    return SceneRow(
+        experiment_id=experiment_id,
+        individual_id=individual_id,
+        environment=environment,
+        slot=result.slot,
+        name=result.name,
+        kind=result.kind,
+        source=result.source,
+        companion_id=result.individual,
+        fitness=result.fitness,
+        behaviour=result.behaviour,
+        start=list(result.start),
+        end=list(result.end),
+    )
+
+
+def _scene_result(row: SceneRow) -> SceneResult:
+    return SceneResult(
+        row.slot,
+        row.name,
+        row.kind,
+        row.source,
+        tuple(row.start),  # type: ignore[arg-type]
+        tuple(row.end),  # type: ignore[arg-type]
+        row.fitness,
+        dict(row.behaviour),
+        row.companion_id,
+    )
+
+
+def scene_results_of(
+    session: Session, experiment_id: int, individual_id: int | None = None
+) -> dict[tuple[int, str], list[SceneResult]]:
+    """Each scene evaluation's results in slot order, by (individual id, environment; "" in
+    a one-world run); only ``individual_id``'s when given."""
+    query = select(SceneRow).where(SceneRow.experiment_id == experiment_id)
+    if individual_id is not None:
+        query = query.where(SceneRow.individual_id == individual_id)
+    out: dict[tuple[int, str], list[SceneResult]] = {}
+    order = (SceneRow.individual_id, SceneRow.environment, SceneRow.slot)
+    for row in session.scalars(query.order_by(*order)):
+        out.setdefault((row.individual_id, row.environment), []).append(_scene_result(row))
+    return out
 
 
 def environment_results_of(session: Session, experiment_id: int) -> dict[int, dict[str, Any]]:
@@ -397,10 +470,29 @@ class ExperimentStore:
             )
             session.commit()
 
-    def save_individual(self, individual: StoredIndividual) -> None:
+    def save_individual(
+        self, individual: StoredIndividual, scene: Sequence[SceneResult] = ()
+    ) -> None:
+        """An individual's row, with its scene evaluation's rows (one transaction)."""
         with Session(self.engine) as session:
             session.add(self._individual_row(individual))
+            self._add_scene(session, individual.id, "", scene)
             session.commit()
+
+    def _add_scene(
+        self, session: Session, individual_id: int, environment: str, scene: Sequence[SceneResult]
+    ) -> None:
+        session.add_all(
+            _scene_row(self.experiment_id, individual_id, environment, r) for r in scene
+        )
+
+    def scene_results(
+        self, individual_id: int | None = None
+    ) -> dict[tuple[int, str], list[SceneResult]]:
+        """The scene evaluations' results by (individual id, environment): every robot and
+        object in slot order (empty for a run without a scene)."""
+        with Session(self.engine) as session:
+            return scene_results_of(session, self.experiment_id, individual_id)
 
     def _individual_row(self, individual: StoredIndividual) -> IndividualRow:
         return IndividualRow(
@@ -425,10 +517,14 @@ class ExperimentStore:
         given = self.config.get("environments") or []
         return [e["name"] for e in given]
 
-    def save_environment_result(self, result: EnvironmentResult) -> None:
-        """One evaluation in one environment, committed at once (a resume reuses it)."""
+    def save_environment_result(
+        self, result: EnvironmentResult, scene: Sequence[SceneResult] = ()
+    ) -> None:
+        """One evaluation in one environment (with its scene's rows), committed at once (a
+        resume reuses it)."""
         with Session(self.engine) as session:
             session.add(_environment_row(self.experiment_id, result))
+            self._add_scene(session, result.id, result.environment, scene)
             session.commit()
 
     def environment_result(self, individual_id: int, environment: str) -> EnvironmentResult | None:
@@ -497,6 +593,7 @@ class ExperimentStore:
             for table in (
                 IndividualRow,
                 EnvironmentRow,
+                SceneRow,
                 GenerationRow,
                 SoftwareRow,
                 LifeRow,
