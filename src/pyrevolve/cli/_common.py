@@ -202,6 +202,35 @@ TERRAIN_HELP = (
 )
 
 
+SCENE_HELP = (
+    "companions and objects besides the robot: a YAML file or mapping with the keys of an "
+    "experiment's simulation.scene, companions from robot files, e.g. '{companions: {from: "
+    "[gecko.yaml], placement: random}, objects: [{model: ball, pose: [0.5, 0, 0.1]}]}'"
+)
+
+
+def parse_scene_argument(text: str) -> Any:
+    """``--scene``'s value (a YAML file, or a YAML mapping) as a `SceneSpec` whose companions
+    come from robot files (argparse reports a bad one)."""
+    import yaml
+
+    from ..scenes import SceneError, parse_scene
+
+    try:
+        data = yaml.safe_load(Path(text).read_text() if Path(text).is_file() else text)
+    except (OSError, yaml.YAMLError) as exc:
+        raise argparse.ArgumentTypeError(f"not a readable YAML file or mapping: {exc}") from None
+    try:
+        scene = parse_scene(data, "--scene")
+    except SceneError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+    if scene is not None and scene.companions is not None and scene.companions.from_population:
+        raise argparse.ArgumentTypeError(
+            "--scene.companions.from: 'population' needs an experiment; give robot YAML files"
+        )
+    return scene
+
+
 def parse_terrain_argument(text: str) -> Any:
     """``--terrain``'s value as a `TerrainSpec` (argparse reports a bad one)."""
     from ..simulation.terrains import TerrainError, parse_terrain

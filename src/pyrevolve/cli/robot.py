@@ -16,6 +16,7 @@ from ._common import (
     EXIT_INTERRUPTED,
     EXIT_OK,
     EXIT_UNSTABLE,
+    SCENE_HELP,
     add_model_path_argument,
     add_terrain_argument,
     add_viewer_arguments,
@@ -24,6 +25,7 @@ from ._common import (
     fmt,
     non_negative_float,
     open_viewer,
+    parse_scene_argument,
     positive_float,
     show_live,
 )
@@ -56,7 +58,10 @@ Put the robot --z metres above the ground of a world (default: worlds/plane.worl
 exists, otherwise a ground plane), let its brain run for --duration simulated seconds, sample
 its core pose and ground contacts at 5 Hz into Revolve's RobotManager (evaluation_time =
 --duration, no warm-up) and print the requested fitness values, the contacts measure and a
-trajectory summary. Progress goes to stderr."""
+trajectory summary. With --scene, companion robots (each sampled and scored the same way, a
+fitness line each) and objects (where each ended) share the world, placed as an experiment's
+simulation.scene places them: a companion's lowest point 0.03 m above the ground. Progress
+goes to stderr."""
 
 VIEW_DESCRIPTION = """\
 Put the robot --z metres above the ground of a world, as simulate does, and show it walking in
@@ -87,6 +92,7 @@ SIMULATE_EPILOG = """\
 examples:
   revolve robot simulate experiments/examples/yaml/spider.yaml --duration 30
   revolve robot simulate spider.yaml --fitness displacement_velocity_hill --video spider.mp4
+  revolve robot simulate spider.yaml --scene '{objects: [{model: ball, pose: [0.5, 0, 0.1]}]}'
 
 exit status:
   0  the simulation ran and stayed stable
@@ -143,6 +149,13 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     )
     _placement_arguments(simulate)
     add_terrain_argument(simulate)
+    simulate.add_argument("--scene", metavar="SCENE", type=parse_scene_argument, help=SCENE_HELP)
+    simulate.add_argument(
+        "--seed",
+        type=int,
+        default=0,
+        help="seed of the scene's random placement (default: 0)",
+    )
     simulate.add_argument(
         "--fitness",
         metavar="NAME",
@@ -417,6 +430,7 @@ def run_simulate(args: argparse.Namespace) -> int:
     world = build_world(world_name, [], args.model_path, args.timestep, args.terrain)
     try:
         name = world.insert_model(model)
+        members = _add_scene(world, robot, args)
         conf = SimpleNamespace(
             evaluation_time=args.duration,
             pose_update_frequency=POSE_SAMPLE_RATE,
@@ -425,13 +439,25 @@ def run_simulate(args: argparse.Namespace) -> int:
         start = world.link_pose(name, "Core")
         manager = RobotManager(conf, robot, start.position, world.time)
         samples = [start.position]
+        companions = [
+            (m, bot, RobotManager(conf, bot, world.link_pose(m.name, "Core").position, world.time))
+            for m, bot in members
+            if bot is not None
+        ]
+        objects = {m.name: world.model_pose(m.name).position for m, bot in members if bot is None}
 
         def sample(w: Any) -> None:
             pose = w.link_pose(name, "Core")
             manager.update(w.time, pose, contacts=w.contact_count(name))
             samples.append(pose.position)
+            for member, _bot, other in companions:
+                there = w.link_pose(member.name, "Core")
+                other.update(w.time, there, contacts=w.contact_count(member.name))
 
         manager.update(world.time, start, contacts=world.contact_count(name))
+        for member, _bot, other in companions:
+            there = world.link_pose(member.name, "Core")
+            other.update(world.time, there, contacts=world.contact_count(member.name))
         world.add_callback(sample, 1.0 / POSE_SAMPLE_RATE)
         stop_video = None
         if args.video is not None:
@@ -450,6 +476,7 @@ def run_simulate(args: argparse.Namespace) -> int:
                 )
         simulated = world.time - start_time
         end = world.link_pose(name, "Core")
+        ends = {n: world.model_pose(n).position for n in objects}
         stable = world.stable
         events = len(world.instabilities)
     finally:
@@ -466,11 +493,50 @@ def run_simulate(args: argparse.Namespace) -> int:
         f"contacts: {measures.contacts(manager, robot):.4f} per module "
         f"({points} ground contact points in {reports} samples)"
     )
+    for member, bot, other in companions:
+        values = ", ".join(f"{f} {_value(function(other, bot))}" for f, function in functions)
+        print(f"{member.name} ({member.source}, robot '{bot.id}'): fitness {values}")
+    for object_name, first in objects.items():
+        last = ends[object_name]
+        print(
+            f"{object_name}: start {first.x:.4f} {first.y:.4f} {first.z:.4f} m, "
+            f"end {last.x:.4f} {last.y:.4f} {last.z:.4f} m"
+        )
     _print_trajectory(samples, end.position, stable, events)
     if interrupted:
         print("interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
     return EXIT_OK if stable else EXIT_UNSTABLE
+
+
+def _add_scene(world: Any, robot: RevolveBot, args: argparse.Namespace) -> list[tuple[Any, Any]]:
+    """``--scene``'s companions and objects, inserted into ``world`` around ``robot`` (at the
+    origin): each member with its robot (None for an object)."""
+    if args.scene is None:
+        return []
+    from ..experiment.evaluation import SimulationSettings
+    from ..revolve_bot.analyzer import analyze
+    from ..scenes import check_objects, companions_of, scene_members
+    from ..scenes.robots import robot_from_yaml
+
+    paths = [str(p) for p in world.model_path.paths]
+    check_objects(args.scene, paths, "--scene")  # names the object whose model is missing
+    members = scene_members(
+        args.scene,
+        companions_of(args.scene),
+        analyze(robot).bounding_box,
+        seed=args.seed,
+        z_start=SimulationSettings.z_start,
+        terrain=args.terrain,
+        update_rate=args.update_rate,
+        model_path=paths,
+    )
+    out = []
+    for member in members:
+        world.insert_model(member.model)
+        bot = robot_from_yaml(member.robot_yaml) if member.kind == "robot" else None
+        out.append((member, bot))
+    return out
 
 
 def _print_trajectory(samples: list[Vector3], end: Vector3, stable: bool, events: int) -> None:
