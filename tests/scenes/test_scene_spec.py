@@ -131,6 +131,11 @@ def test_a_scene_is_refused_with_learning_and_online() -> None:
         config(scene, learning={"type": "cmaes"})
     with pytest.raises(ExperimentError, match=r"simulation\.scene: not used by an online"):
         config(scene, online={"scheme": "managed"})
+    from pyrevolve.experiment.learning import evaluate_weights_batch
+
+    settings = config(scene).simulation  # and through the API: refused, not learned alone
+    with pytest.raises(ValueError, match="evaluates a robot alone"):
+        evaluate_weights_batch(Path(SPIDER).read_text(), settings, [[0.5] * 8])
 
 
 def test_the_example_experiment_reads(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -101,6 +101,10 @@ class _Setup:
 
         if device not in DEVICES:
             raise ValueError(f"learning device {device!r}: one of {', '.join(DEVICES)}")
+        if settings.scene is not None:  # its batches step this robot's controller alone
+            raise ValueError(
+                "CPG weight learning evaluates a robot alone: settings.scene must be None"
+            )
         self.settings = settings
         self.device = device
         robot = RevolveBot()
