@@ -177,7 +177,7 @@ def _trajectories_plot(
     window, simulated again as evaluated, over the experiment's terrain. Where that cannot be
     simulated (the world file is not here), ``trajectories_unavailable.txt`` says why."""
     from ..revolve_bot import RevolveBot
-    from .replay import simulation_settings, trajectory_plot, walk_trajectory
+    from .replay import drawn_companions, simulation_settings, trajectory_plot, walk_trajectory
 
     settings = simulation_settings(store.config)
     paths = []
@@ -186,7 +186,8 @@ def _trajectories_plot(
             robot = RevolveBot()
             robot.load_yaml(individual.phenotype)
             label = f"#{individual.id} (fitness {individual.fitness:.4g})"
-            paths.append((label, walk_trajectory(robot, settings)))
+            drawn = drawn_companions(store, individual.id)  # its scene's companions, if any
+            paths.append((label, walk_trajectory(robot, settings, drawn=drawn)))
     except RevolveError as exc:
         write_text_atomically(folder / "trajectories_unavailable.txt", f"{exc}\n")
         return
@@ -248,12 +249,14 @@ def _write_report(
     files["summary"] = folder / "summary.json"
     write_text_atomically(files["summary"], json.dumps(summary, indent=2))
     if video:
-        from .replay import record_walk, simulation_settings
+        from .replay import drawn_companions, record_walk, simulation_settings
 
         path = folder / "best_robot.mp4"
+        drawn = drawn_companions(store, best.id)  # its scene's companions, if any
         try:
             with atomic_path(path) as partial:
-                record_walk(robot, simulation_settings(store.config), partial, video_seconds)
+                settings = simulation_settings(store.config)
+                record_walk(robot, settings, partial, video_seconds, drawn=drawn)
             files["video"] = path
         except RenderingUnavailable as exc:
             write_text_atomically(folder / "video_unavailable.txt", f"{exc}\n")
