@@ -11,7 +11,7 @@ import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
@@ -19,6 +19,9 @@ from ..errors import RevolveError
 from ..online.settings import SCHEMES, OnlineSection
 from .evaluation import SimulationSettings
 from .learning import LearningSettings
+
+if TYPE_CHECKING:
+    from ..quality_diversity.settings import ArchiveSettings, NoveltySettings
 
 __all__ = ["ExperimentConfig", "load_experiment"]
 
@@ -54,6 +57,11 @@ class PopulationSection:
     ``random_offspring: true`` makes each generation's offspring new random robots instead of
     children (tol-revolve's ``--disable-evolution``: random search), the survivors still
     chosen by ``management``.
+
+    Quality diversity (`pyrevolve.quality_diversity`): ``algorithm: map_elites`` keeps the
+    best individual of every cell of ``archive`` (``size`` random individuals first, then
+    ``offspring`` children of elites per generation); ``selection: novelty`` makes the
+    steady-state EA select by ``novelty`` (alone or with the fitness).
     """
 
     size: int = 10
@@ -65,6 +73,10 @@ class PopulationSection:
     random_offspring: bool = False
     crossover_probability: float = 0.8
     mutation_probability: float = 0.8  # plasticoding (direct_tree has per-operator chances)
+    algorithm: str = "steady_state"  # or map_elites (`pyrevolve.quality_diversity`)
+    selection: str = "fitness"  # or novelty
+    archive: ArchiveSettings | None = None  # map_elites
+    novelty: NoveltySettings | None = None  # selection: novelty
 
 
 @dataclass(frozen=True)
@@ -152,6 +164,12 @@ class ExperimentConfig:
             del data["population"]["parent_selection"]
         if not data["population"]["random_offspring"]:  # as runs stored before it existed
             del data["population"]["random_offspring"]
+        for key, default in (("algorithm", "steady_state"), ("selection", "fitness")):
+            if data["population"][key] == default:  # as runs stored before they existed
+                del data["population"][key]
+        for key in ("archive", "novelty"):
+            if data["population"][key] is None:
+                del data["population"][key]
         return data
 
 
@@ -197,6 +215,14 @@ def _typed(value: Any, annotation: Any, where: str) -> Any:
         try:
             return parse_terrain(value, where)
         except TerrainError as exc:
+            raise ExperimentError(str(exc)) from None
+    if text.startswith(("ArchiveSettings", "NoveltySettings")):  # population.archive, .novelty
+        from ..quality_diversity import settings
+
+        parse = settings.parse_archive if text.startswith("Archive") else settings.parse_novelty
+        try:
+            return parse(value, where)
+        except settings.SettingsError as exc:
             raise ExperimentError(str(exc)) from None
     if text.startswith("tuple"):
         if isinstance(value, str):
@@ -333,6 +359,55 @@ def _validate(config: ExperimentConfig) -> None:
             )
     if not config.environments and not Path(s.world).is_file():
         raise ExperimentError(f"simulation.world: no such world file {s.world!r}")
+    _validate_quality_diversity(config)
+
+
+def _validate_quality_diversity(config: ExperimentConfig) -> None:
+    """``population.algorithm``, ``selection``, ``archive`` and ``novelty`` fit together."""
+    from ..quality_diversity import settings as qd
+
+    p = config.population
+    if p.algorithm not in qd.ALGORITHMS:
+        raise ExperimentError(
+            f"population.algorithm: unknown {p.algorithm!r} (one of {', '.join(qd.ALGORITHMS)})"
+        )
+    if p.selection not in qd.SELECTIONS:
+        raise ExperimentError(
+            f"population.selection: unknown {p.selection!r} (one of {', '.join(qd.SELECTIONS)})"
+        )
+    map_elites = p.algorithm == "map_elites"
+    problems = [
+        (map_elites and p.archive is None, "population.archive: required by map_elites (its "
+         "measures, bins and ranges)"),
+        (not map_elites and p.archive is not None, "population.archive: only for algorithm: "
+         "map_elites"),
+        (map_elites and p.selection != "fitness", "population.selection: map_elites keeps the "
+         "fittest of each cell (novelty selection is for the steady-state EA)"),
+        (p.selection == "novelty" and p.novelty is None, "population.novelty: required by "
+         "selection: novelty (its metric or measures)"),
+        (p.selection != "novelty" and p.novelty is not None, "population.novelty: only with "
+         "selection: novelty"),
+        ((map_elites or p.selection == "novelty") and bool(config.environments),
+         "simulation.environments: quality diversity runs in one world (simulation.world)"),
+    ]  # fmt: skip
+    for wrong, message in problems:
+        if wrong:
+            raise ExperimentError(message)
+    try:
+        for section, where in (
+            (p.archive, "population.archive"),
+            (p.novelty, "population.novelty"),
+        ):
+            if section is not None:
+                qd.check_measures_for_genotype(
+                    section.measures, config.genotype, f"{where}.measures"
+                )
+    except qd.SettingsError as exc:
+        raise ExperimentError(str(exc)) from None
+
+
+# steady-state settings that MAP-Elites, which draws parents from its archive, does not use
+_NOT_MAP_ELITES = ("tournament_size", "management", "parent_selection", "random_offspring")
 
 
 _ENVIRONMENT_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_-]*")
@@ -481,6 +556,13 @@ def parse_experiment(data: Mapping[str, Any], source: str = "") -> ExperimentCon
             raise ExperimentError("genotype_config: expected a mapping")
         values["genotype_config"] = dict(data["genotype_config"])
     values["population"] = _section(PopulationSection, data.get("population"), "population")
+    if values["population"].algorithm == "map_elites":
+        unused = [k for k in _NOT_MAP_ELITES if k in (data.get("population") or {})]
+        if unused:
+            raise ExperimentError(
+                f"population.{unused[0]}: not used by map_elites (its parents are elites drawn "
+                f"from the archive; population.archive.selection chooses how)"
+            )
     simulation, values["environments"], values["front"] = _environments(data.get("simulation"))
     values["simulation"] = _section(SimulationSettings, simulation, "simulation")
     values["evaluator"] = _section(EvaluatorSection, data.get("evaluator"), "evaluator")

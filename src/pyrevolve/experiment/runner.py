@@ -511,6 +511,11 @@ class ExperimentRun:
         }
         jobs = max(1, len(batches))  # evaluations per individual
         population = Population(self.population_config(batch), None, evaluator=batches or batch)
+        if c.population.algorithm == "map_elites":
+            from ..quality_diversity.map_elites import MapElites
+
+            await MapElites(self, population, batch, counter).run_to_the_end()
+            return
         generations = self.store.generations()
         if generations and batches:
             last = generations[-1]

@@ -8,7 +8,11 @@ YAML, parents, fitness, status, behavioural and morphological measures, timing),
 session of the run used: the start and every resume), ``individual_environment`` (an
 individual's evaluation in each environment of a run with ``simulation.environments``: its
 fitness there, status, phenotype as developed there, measures; the ``individual`` row's fitness
-is then the consolidated one) and, for an online run, ``online_life``, ``online_sample`` and
+is then the consolidated one), for quality diversity (`pyrevolve.quality_diversity`)
+``qd_elite`` (each individual that entered the MAP-Elites archive: its cell, fitness and
+measures, the generation it entered in), ``qd_generation`` (each generation's QD-score,
+coverage, elites and best fitness, or the novelty archive) and ``qd_archive`` (a CVT archive's
+centroids) and, for an online run, ``online_life``, ``online_sample`` and
 ``online_summary`` (`pyrevolve.online.store`). SQLite by default; any SQLAlchemy URL works
 (``postgresql+psycopg://...``). Each write is one transaction, so a process killed at any moment
 leaves either the whole row or none of it.
@@ -42,9 +46,12 @@ from ..errors import RevolveError
 from ..software import SoftwareSession
 
 __all__ = [
+    "CentroidsRow",
+    "EliteRow",
     "EnvironmentResult",
     "ExperimentStore",
     "LifeRow",
+    "QDGenerationRow",
     "SampleRow",
     "SoftwareSession",
     "StoredIndividual",
@@ -128,6 +135,49 @@ class SoftwareRow(_Base):
     started: Mapped[float] = mapped_column(Float)
     from_generation: Mapped[int] = mapped_column(Integer)
     versions: Mapped[dict[str, str]] = mapped_column(JSON)
+
+
+# quality diversity (`pyrevolve.quality_diversity` writes them; empty for other runs)
+
+
+class EliteRow(_Base):
+    """An individual entering the MAP-Elites archive as its cell's elite; a cell's elite is
+    the cell's latest row (by ``id``)."""
+
+    __tablename__ = "qd_elite"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    generation: Mapped[int] = mapped_column(Integer)
+    cell: Mapped[int] = mapped_column(Integer)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    fitness: Mapped[float] = mapped_column(Float)
+    measures: Mapped[list[float]] = mapped_column(JSON)
+
+
+class QDGenerationRow(_Base):
+    """A generation of a quality-diversity run: the archive's QD-score, coverage, elites,
+    cells and best fitness (MAP-Elites), or the novelty archive's ids (novelty search)."""
+
+    __tablename__ = "qd_generation"
+    __table_args__ = (UniqueConstraint("experiment_id", "number"),)
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    number: Mapped[int] = mapped_column(Integer)
+    qd_score: Mapped[float | None] = mapped_column(Float, nullable=True)
+    coverage: Mapped[float | None] = mapped_column(Float, nullable=True)
+    elites: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    cells: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    best: Mapped[float | None] = mapped_column(Float, nullable=True)
+    novelty_archive: Mapped[list[int] | None] = mapped_column(JSON, nullable=True)
+
+
+class CentroidsRow(_Base):
+    """A CVT archive's centroids, stored with generation 0 (a resume uses these)."""
+
+    __tablename__ = "qd_archive"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), unique=True)
+    centroids: Mapped[list[list[float]]] = mapped_column(JSON)
 
 
 # an online run (`pyrevolve.online.store` writes them; empty for an offline run)
@@ -465,14 +515,16 @@ class ExperimentStore:
         seconds: float,
         individuals: Sequence[StoredIndividual] = (),
         environment_results: Sequence[EnvironmentResult] = (),
+        records: Sequence[_Base] = (),
     ) -> None:
         """The generation's survivors and statistics, with (a run with environments) the
-        individuals it made and their evaluations not stored yet (rejected bodies), all in one
-        transaction."""
+        individuals it made and their evaluations not stored yet (rejected bodies) and (quality
+        diversity) its ``records`` (rows of the ``qd_*`` tables), all in one transaction."""
         values = [f for f in fitnesses if f is not None]
         with Session(self.engine) as session:
             session.add_all(self._individual_row(i) for i in individuals)
             session.add_all(_environment_row(self.experiment_id, r) for r in environment_results)
+            session.add_all(records)
             session.add(
                 GenerationRow(
                     experiment_id=self.experiment_id,
@@ -498,6 +550,9 @@ class ExperimentStore:
                 IndividualRow,
                 EnvironmentRow,
                 GenerationRow,
+                EliteRow,
+                QDGenerationRow,
+                CentroidsRow,
                 SoftwareRow,
                 LifeRow,
                 SampleRow,
