@@ -274,6 +274,13 @@ class ExperimentRun:
             crossover_probability=config.population.crossover_probability,
             mutation_probability=config.population.mutation_probability,
         )
+        self.novelty: Any = None  # selection: novelty (`pyrevolve.quality_diversity.novelty`)
+        if config.population.selection == "novelty":
+            from ..quality_diversity.novelty import NoveltySelection
+
+            self.novelty = NoveltySelection(
+                config.population.novelty, lambda i: self.store.individual(i)
+            )
         config.output_dir.mkdir(parents=True, exist_ok=True)
         self.lock = RunLock(config.database_url, config.name, config.output_dir)
         self.lock.acquire()  # before the database is touched: no second run writes to it
@@ -326,6 +333,8 @@ class ExperimentRun:
             "random": random_population_management,
         }.get(c.population.management, truncation_population_management)
         rules = (selection, parent_selection, management)
+        if self.novelty is not None:  # the rules compare scores (novelty, with the fitness)
+            rules = self.novelty.rules(*rules)
         constructor, mutation = ops.constructor, ops.mutation
         if c.environments:  # (new names: the rules above read `selection` when they run)
             rules = self._on_members(*rules)
@@ -539,6 +548,8 @@ class ExperimentRun:
                 individuals.append(individual)
             population.individuals = individuals
             population.next_robot_id = 1 + c.population.size + gen_num * c.offspring_size
+            if self.novelty is not None:
+                self.novelty.resume(self.store, generations)
             self.report(
                 f"resuming experiment '{c.name}' after generation {gen_num} "
                 f"({len(self.store.individuals())} individuals stored)"
@@ -642,10 +653,13 @@ class ExperimentRun:
         else:
             members = [ind.id for ind in population.individuals]
             fitnesses = [ind.fitness for ind in population.individuals]
+        records = []
+        if self.novelty is not None:
+            records = self.novelty.records(self.store.experiment_id, number, population.individuals)
         seconds = counter.stop()
         with self.interrupts.deferred():
             self.store.save_generation(
-                number, members, fitnesses, counter.evaluated, seconds, rows, missing
+                number, members, fitnesses, counter.evaluated, seconds, rows, missing, records
             )
         values = [f for f in fitnesses if f is not None]
         rate = counter.evaluated / seconds if seconds > 0 else 0.0
