@@ -60,6 +60,7 @@ class DashboardData:
         self._lock = threading.Lock()
         self._snapshot: _Snapshot | None = None
         self._figures: dict[tuple[str, ...], bytes] = {}
+        self._archives: dict[tuple[str, ...], dict[str, Any] | None] = {}
         self._pictures: OrderedDict[tuple[str, int], bytes] = OrderedDict()
 
     # --- the cached state ------------------------------------------------------------------
@@ -114,6 +115,8 @@ class DashboardData:
             "default_measures": list(DEFAULT_MEASURES),
             "environments": environments,
             "front": reader.config.get("front"),
+            "algorithm": population.get("algorithm", "steady_state"),
+            "selection": population.get("selection", "fitness"),
         }
         rows = [self._row(i, fitnesses.get(i.id)) for i in individuals.values()]
         members = {g.number: list(g.members) for g in generations}
@@ -255,6 +258,48 @@ class DashboardData:
             return measures_figure(per_generation, chosen)
 
         return self._figure((snapshot.version, "measures", *chosen), draw)
+
+    def archive(self) -> dict[str, Any] | None:
+        """A MAP-Elites run's archive for the page's heatmap: its first two measures, the cell
+        edges, each shown cell's elite (column, row, id, fitness) and the statistics of every
+        generation; None for other runs."""
+        snapshot = self.snapshot()
+        key = (snapshot.version, "archive")
+        with self._lock:
+            if key in self._archives:
+                return self._archives[key]
+        archive = self.reader.archive()
+        view = None
+        if archive is not None:
+            projection = archive.projection()
+            stats = archive.stats()
+            view = {
+                "measures": list(projection.measures),
+                "labels": [MEASURE_LABELS.get(m, m) for m in projection.measures],
+                "edges": [list(e) for e in projection.edges],
+                "exact": projection.exact,
+                "cells": [
+                    {"column": c, "row": r, "id": i, "fitness": _number(f)}
+                    for c, r, i, f in projection.cells
+                ],
+                "elites": stats.elites,
+                "total_cells": stats.cells,
+                "qd_score": _number(stats.qd_score),
+                "coverage": _number(stats.coverage),
+            }
+        with self._lock:
+            self._archives = {key: view}
+        return view
+
+    def qd_svg(self) -> bytes:
+        """A MAP-Elites run's QD-score and coverage over the generations."""
+        from ..quality_diversity.plots import qd_figure
+
+        snapshot = self.snapshot()
+        return self._figure(
+            (snapshot.version, "qd"),
+            lambda: qd_figure(self.reader.name, self.reader.qd_generations()),
+        )
 
     def _figure(self, key: tuple[str, ...], draw: Any) -> bytes:
         """A figure drawn once per database version (``key[0]``); older versions' are dropped."""

@@ -226,12 +226,19 @@ class _Plot(_Base):
             svg = await self.off_loop(data.fitness_svg, drawing=True)
         elif name == "environments":
             svg = await self.off_loop(data.environments_svg, drawing=True)
+        elif name == "qd":
+            svg = await self.off_loop(data.qd_svg, drawing=True)
         else:
             chosen = [m for m in self.get_argument("m", "").split(",") if m]
             svg = await self.off_loop(lambda: data.measures_svg(chosen), drawing=True)
         self.set_header("Content-Type", "image/svg+xml")
         self.set_header("Cache-Control", "no-cache")
         self.finish(svg)
+
+
+class _Archive(_Base):
+    async def get(self) -> None:
+        self.write_json({"archive": await self.off_loop(self.app.data.archive)})
 
 
 class _Picture(_Base):
@@ -412,9 +419,14 @@ def make_app(
             (r"/api/summary", _Summary, args),
             (r"/api/individuals", _Individuals, args),
             (r"/api/individual/(\d+)", _Individual, args),
+            (r"/api/archive", _Archive, args),
             (r"/api/replay", _Replay, args),
             (r"/api/replay/(\d+)", _Replay, args),
-            (r"/plot/(fitness|environments|measures|fitness_births|population)\.svg", _Plot, args),
+            (
+                r"/plot/(fitness|environments|qd|measures|fitness_births|population)\.svg",
+                _Plot,
+                args,
+            ),
             (r"/(body|brain)/(\d+)\.png", _Picture, args),
             (r"/replay/(\d+)\.mp4", _Video, args),
             (r"/replay/arena\.mp4", _ArenaVideo, args),

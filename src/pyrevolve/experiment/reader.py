@@ -490,6 +490,20 @@ class ExperimentReader:
 
         return self._read(read)
 
+    # --- quality diversity (`pyrevolve.quality_diversity`) ---------------------------------
+
+    def archive(self) -> Any:
+        """A MAP-Elites run's stored archive (an `EliteArchive`); None for any other run."""
+        from ..quality_diversity.records import read_archive
+
+        return self._read(lambda session: read_archive(session, self._id, self.config, self.seed))
+
+    def qd_generations(self) -> list[Any]:
+        """A quality-diversity run's records per generation (`QDGeneration`), in order."""
+        from ..quality_diversity.records import read_qd_generations
+
+        return self._read(lambda session: read_qd_generations(session, self._id))
+
     # --- online runs (`pyrevolve.online.store`; none in an offline experiment) -------------
 
     @property

@@ -210,6 +210,9 @@ def _write_report(
     if environments:
         summary["front"] = store.config.get("front")
         summary["best_per_environment"] = _best_per_environment(store)
+    from ..quality_diversity.report import write_qd_report
+
+    summary.update(write_qd_report(store, folder, files))  # archive.png, qd.png
     files["summary"] = folder / "summary.json"
     write_text_atomically(files["summary"], json.dumps(summary, indent=2))
     if video:

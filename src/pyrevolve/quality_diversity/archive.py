@@ -113,6 +113,15 @@ class EliteArchive:
         ids = {p[0] for p in placed}
         return [e for e in self.elites() if e.id in ids]
 
+    def restore(self, elites: Sequence[Elite]) -> None:
+        """Put stored elites back (one per cell, as stored)."""
+        if elites:
+            self.archive.add(
+                np.array([e.id for e in elites], dtype=np.int64),
+                np.array([e.fitness for e in elites], dtype=np.float64),
+                np.array([e.measures for e in elites], dtype=np.float64),
+            )
+
     def elites(self) -> list[Elite]:
         """Every elite, by id."""
         data = self.archive.data()

@@ -101,6 +101,77 @@ function refreshPlots() {
   refreshMeasures();
 }
 
+// --- a MAP-Elites run's archive: a heatmap of its cells, each a link to its elite ----------
+const VIRIDIS = [[68, 1, 84], [59, 82, 139], [33, 145, 140], [94, 201, 98], [253, 231, 37]];
+
+function viridis(t) {
+  const x = Math.min(Math.max(t, 0), 1) * (VIRIDIS.length - 1);
+  const i = Math.min(Math.floor(x), VIRIDIS.length - 2), f = x - i;
+  const c = VIRIDIS[i].map((v, k) => Math.round(v + (VIRIDIS[i + 1][k] - v) * f));
+  return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
+function svgEl(tag, attrs = {}, text = "") {
+  const node = document.createElementNS("http://www.w3.org/2000/svg", tag);
+  for (const [key, value] of Object.entries(attrs)) node.setAttribute(key, String(value));
+  if (text) node.textContent = text;
+  return node;
+}
+
+function drawArchive(archive) {
+  const svg = document.getElementById("archive-map");
+  const columns = archive.edges[0].length - 1;
+  const rows = archive.edges.length > 1 ? archive.edges[1].length - 1 : 1;
+  const size = Math.max(6, Math.floor(440 / Math.max(columns, rows)));
+  const left = 48, top = 8, bottom = 40;
+  const width = left + columns * size + 10, height = top + rows * size + bottom;
+  svg.setAttribute("viewBox", `0 0 ${width} ${height}`);
+  svg.setAttribute("width", width);
+  svg.setAttribute("height", height);
+  const values = archive.cells.map((c) => c.fitness).filter((f) => f !== null);
+  const low = Math.min(...values), high = Math.max(...values);
+  const shown = [svgEl("rect", { x: left, y: top, width: columns * size, height: rows * size, fill: "#f1f3f6", stroke: "#d0d5dd" })];
+  for (const cell of archive.cells) {
+    const t = high > low && cell.fitness !== null ? (cell.fitness - low) / (high - low) : 1;
+    const link = svgEl("a", { href: `/individual/${cell.id}`, class: "cell", "data-id": cell.id });
+    link.append(
+      svgEl("rect", {
+        x: left + cell.column * size, y: top + (rows - 1 - cell.row) * size,
+        width: size, height: size, fill: viridis(t), stroke: "#fff", "stroke-width": size > 8 ? 0.5 : 0,
+      }),
+      svgEl("title", {}, `elite #${cell.id} · fitness ${fmt(cell.fitness)}`),
+    );
+    shown.push(link);
+  }
+  const [x0, x1] = [archive.edges[0][0], archive.edges[0][columns]];
+  shown.push(
+    svgEl("text", { x: left, y: top + rows * size + 14, "font-size": 11 }, fmt(x0, 2)),
+    svgEl("text", { x: left + columns * size, y: top + rows * size + 14, "font-size": 11, "text-anchor": "end" }, fmt(x1, 2)),
+    svgEl("text", { x: left + columns * size / 2, y: top + rows * size + 32, "font-size": 12, "text-anchor": "middle" }, archive.labels[0]),
+  );
+  if (archive.edges.length > 1) {
+    const [y0, y1] = [archive.edges[1][0], archive.edges[1][rows]];
+    shown.push(
+      svgEl("text", { x: left - 4, y: top + rows * size, "font-size": 11, "text-anchor": "end" }, fmt(y0, 2)),
+      svgEl("text", { x: left - 4, y: top + 10, "font-size": 11, "text-anchor": "end" }, fmt(y1, 2)),
+      svgEl("text", { x: 14, y: top + rows * size / 2, "font-size": 12, "text-anchor": "middle",
+        transform: `rotate(-90 14 ${top + rows * size / 2})` }, archive.labels[1]),
+    );
+  }
+  svg.replaceChildren(...shown);
+}
+
+async function refreshArchive() {
+  const { archive } = await getJSON("/api/archive");
+  if (!archive) return;
+  document.getElementById("archive-panel").hidden = false;
+  document.getElementById("archive-stats").textContent =
+    `${archive.elites} of ${archive.total_cells} cells · coverage ${(100 * archive.coverage).toFixed(1)} % · QD-score ${fmt(archive.qd_score, 4)}` +
+    (archive.exact ? "" : " · shown over the first two measures (each shown cell: the best elite in it)");
+  drawArchive(archive);
+  document.getElementById("qd-plot").src = `/plot/qd.svg?v=${encodeURIComponent(state.version)}`;
+}
+
 function refreshMeasures() {
   const chosen = [...state.measures].join(",");
   document.getElementById("measures-plot").src =
@@ -197,6 +268,7 @@ async function pollExperiment() {
       state.lastMembers = last ? new Set(last.members) : null;
       state.rows = await getJSON("/api/individuals");
       refreshPlots();
+      if (summary.algorithm === "map_elites") await refreshArchive();
       showTable();
       document.body.dataset.version = summary.version;
     }
