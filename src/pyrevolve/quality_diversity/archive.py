@@ -1,10 +1,11 @@
 """The MAP-Elites archive: pyribs' `GridArchive` (1–3 measures) or `CVTArchive` (any number),
 each cell holding the fittest individual whose descriptor falls in it, stored by its id.
 
-An archive is a deterministic function of the batches added to it, in order: a run adds each
-generation's evaluations (sorted by id) as one batch, and a resumed run adds the stored
-generations' evaluations again to get the very same archive. Within a batch pyribs keeps the
-fittest of a cell; among equally fit ones the first, i.e. the lowest id. Descriptors outside
+An archive is a deterministic function of the individuals added to it, in order: a run adds
+each generation's evaluations one by one in id order, and a resumed run adds the stored
+generations' evaluations again to get the very same archive. A cell keeps the fittest; an
+equally fit newcomer does not replace its elite, so among equals the lowest id stays. (One at
+a time: pyribs' batch ``add`` compiles a numba kernel on its first call, seconds per run.) Descriptors outside
 the ranges fall into the nearest edge cell (pyribs clips them). A CVT's centroids are k-means
 clusters of uniform samples, seeded from the experiment's seed; the run stores them, so a
 resume on another machine uses the very same cells.
@@ -103,24 +104,19 @@ class EliteArchive:
             vector = descriptor(individual, self.settings.measures)
             if individual.fitness is not None and vector is not None:
                 placed.append((individual.id, float(individual.fitness), vector))
-        if not placed:
-            return []
-        self.archive.add(
-            np.array([p[0] for p in placed], dtype=np.int64),
-            np.array([p[1] for p in placed], dtype=np.float64),
-            np.array([p[2] for p in placed], dtype=np.float64),
-        )
+        self._put(placed)
         ids = {p[0] for p in placed}
         return [e for e in self.elites() if e.id in ids]
 
     def restore(self, elites: Sequence[Elite]) -> None:
         """Put stored elites back (one per cell, as stored)."""
-        if elites:
-            self.archive.add(
-                np.array([e.id for e in elites], dtype=np.int64),
-                np.array([e.fitness for e in elites], dtype=np.float64),
-                np.array([e.measures for e in elites], dtype=np.float64),
-            )
+        self._put([(e.id, e.fitness, e.measures) for e in elites])
+
+    def _put(self, entries: Sequence[tuple[int, float, Any]], archive: Any = None) -> None:
+        """Add ``(id, fitness, descriptor)`` entries one by one, in id order."""
+        archive = self.archive if archive is None else archive
+        for individual_id, fitness, vector in sorted(entries, key=lambda e: e[0]):
+            archive.add_single(np.int64(individual_id), fitness, np.asarray(vector, np.float64))
 
     def elites(self) -> list[Elite]:
         """Every elite, by id."""
@@ -161,13 +157,7 @@ class EliteArchive:
                 ranges=s.ranges[:2],
                 qd_score_offset=s.qd_score_offset,
             )
-            elites = self.elites()
-            if elites:
-                grid.add(
-                    np.array([e.id for e in elites], dtype=np.int64),
-                    np.array([e.fitness for e in elites]),
-                    np.array([e.measures[:2] for e in elites]),
-                )
+            self._put([(e.id, e.fitness, e.measures[:2]) for e in self.elites()], grid)
         data = grid.data()
         where = grid.int_to_grid_index(data["index"]) if len(data["index"]) else []
         cells = sorted(
