@@ -5,10 +5,10 @@ An archive is a deterministic function of the individuals added to it, in order:
 each generation's evaluations one by one in id order, and a resumed run adds the stored
 generations' evaluations again to get the very same archive. A cell keeps the fittest; an
 equally fit newcomer does not replace its elite, so among equals the lowest id stays. (One at
-a time: pyribs' batch ``add`` compiles a numba kernel on its first call, seconds per run.) Descriptors outside
-the ranges fall into the nearest edge cell (pyribs clips them). A CVT's centroids are k-means
-clusters of uniform samples, seeded from the experiment's seed; the run stores them, so a
-resume on another machine uses the very same cells.
+a time: pyribs' batch ``add`` compiles a numba kernel on its first call, seconds per run.)
+Descriptors outside the ranges fall into the nearest edge cell (pyribs clips them). A CVT's
+centroids are k-means clusters of uniform samples, seeded from the experiment's seed; the run
+stores them, so a resume on another machine uses the very same cells.
 """
 
 from __future__ import annotations
