@@ -305,6 +305,13 @@ class ExperimentRun:
             crossover_probability=config.population.crossover_probability,
             mutation_probability=config.population.mutation_probability,
         )
+        self.novelty: Any = None  # selection: novelty (`pyrevolve.quality_diversity.novelty`)
+        if config.population.selection == "novelty":
+            from ..quality_diversity.novelty import NoveltySelection
+
+            self.novelty = NoveltySelection(
+                config.population.novelty, lambda i: self.store.individual(i)
+            )
         config.output_dir.mkdir(parents=True, exist_ok=True)
         self.lock = RunLock(config.database_url, config.name, config.output_dir)
         self.lock.acquire()  # before the database is touched: no second run writes to it
@@ -357,6 +364,8 @@ class ExperimentRun:
             "random": random_population_management,
         }.get(c.population.management, truncation_population_management)
         rules = (selection, parent_selection, management)
+        if self.novelty is not None:  # the rules compare scores (novelty, with the fitness)
+            rules = self.novelty.rules(*rules)
         constructor, mutation = ops.constructor, ops.mutation
         if c.environments:  # (new names: the rules above read `selection` when they run)
             rules = self._on_members(*rules)
@@ -542,6 +551,11 @@ class ExperimentRun:
         }
         jobs = max(1, len(batches))  # evaluations per individual
         population = Population(self.population_config(batch), None, evaluator=batches or batch)
+        if c.population.algorithm == "map_elites":
+            from ..quality_diversity.map_elites import MapElites
+
+            await MapElites(self, population, batch, counter).run_to_the_end()
+            return
         generations = self.store.generations()
         if generations and batches:
             last = generations[-1]
@@ -565,6 +579,8 @@ class ExperimentRun:
                 individuals.append(individual)
             population.individuals = individuals
             population.next_robot_id = 1 + c.population.size + gen_num * c.offspring_size
+            if self.novelty is not None:
+                self.novelty.resume(self.store, generations)
             self.report(
                 f"resuming experiment '{c.name}' after generation {gen_num} "
                 f"({len(self.store.individuals())} individuals stored)"
@@ -670,10 +686,13 @@ class ExperimentRun:
         else:
             members = [ind.id for ind in population.individuals]
             fitnesses = [ind.fitness for ind in population.individuals]
+        records = []
+        if self.novelty is not None:
+            records = self.novelty.records(self.store.experiment_id, number, population.individuals)
         seconds = counter.stop()
         with self.interrupts.deferred():
             self.store.save_generation(
-                number, members, fitnesses, counter.evaluated, seconds, rows, missing
+                number, members, fitnesses, counter.evaluated, seconds, rows, missing, records
             )
         values = [f for f in fitnesses if f is not None]
         rate = counter.evaluated / seconds if seconds > 0 else 0.0
