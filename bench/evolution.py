@@ -302,8 +302,9 @@ def throughput(before: Path | None = None, rounds: int = ROUNDS) -> float:
     return statistics.mean(eval_seconds)
 
 
-def breakdown(repeat: int = 3) -> None:
-    """``--breakdown``: mean µs per evaluation in each part, and its share of the evaluation."""
+def breakdown(repeat: int = 3, jobs: list[str] | None = None) -> None:
+    """``--breakdown``: mean µs per evaluation in each part, and its share of the evaluation
+    (of 20 random-weight spiders unless ``jobs`` names the robots)."""
     import collections
     import gc
 
@@ -352,7 +353,7 @@ def breakdown(repeat: int = 3) -> None:
         else:
             spent["garbage collector (inside the others)"] += clock() - collecting[0]
 
-    jobs = spiders()
+    jobs = spiders() if jobs is None else jobs
     for job in jobs[:3]:
         evaluation.evaluate(job, SETTINGS)
     freeze = getattr(evaluators, "_freeze_long_lived", None)
