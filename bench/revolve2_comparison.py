@@ -183,10 +183,11 @@ class Revolve2Worker:
     """The Revolve2 side in its worker process. It starts with one untimed evaluation whose
     model, start and control changes (step, ctrl) it records, for the engine-alone replay."""
 
-    def __init__(self) -> None:
+    def __init__(self, seed: int) -> None:
         import mujoco
 
         loop, _, handler = _revolve2_parts()
+        self.seed = seed
         self.changes: list[tuple[int, Any]] = []
         self.steps = self.ticks = 0
         seen: dict[str, Any] = {}
@@ -209,18 +210,18 @@ class Revolve2Worker:
 
         recorder = _Module(mujoco, mj_forward=forward, mj_step=step)
         with _patched((loop, "mujoco", recorder), (handler, "handle", tick)):
-            self.fitness, self.samples = revolve2_evaluation()
+            self.fitness, self.samples = revolve2_evaluation(seed)
         self.model, self.final = seen["model"], seen["data"].qpos.copy()
 
     def evaluate(self) -> dict[str, Any]:
         """One timed standard evaluation (and whether it scored as the recorded one)."""
         fitness: list[float] = []
-        times = timed(lambda: fitness.append(revolve2_evaluation()[0]))
+        times = timed(lambda: fitness.append(revolve2_evaluation(self.seed)[0]))
         return times | {"same": fitness == [self.fitness]}
 
     def build(self) -> dict[str, Any]:
         """Revolve2's scene → MjModel alone, as every evaluation does it."""
-        _, scene = _revolve2_scene(SEED)
+        _, scene = _revolve2_scene(self.seed)
         return timed(lambda: _revolve2_model(scene))
 
     def replay(self) -> dict[str, Any]:
@@ -234,7 +235,7 @@ class Revolve2Worker:
         (for stepping its model on another mujoco)."""
         import mujoco
 
-        model = _revolve2_model(_revolve2_scene(SEED)[1])
+        model = _revolve2_model(_revolve2_scene(self.seed)[1])
         with tempfile.TemporaryDirectory() as folder:
             path = Path(folder) / "scene.xml"
             mujoco.mj_saveLastXML(str(path), model)  # the last XML compiled: this scene's
@@ -267,6 +268,7 @@ class Revolve2Worker:
             "ticks": self.ticks,
             "samples": self.samples,
             "fitness": self.fitness,
+            "seed": self.seed,
         }
 
     def breakdown(self, repeat: int = 3) -> dict[str, float]:
@@ -297,7 +299,7 @@ class Revolve2Worker:
             (simulator, "simulate_scene", timer(simulator.simulate_scene, "simulate_scene")),
         ):
             for _ in range(repeat):
-                timer(revolve2_evaluation, "evaluation")()
+                timer(revolve2_evaluation, "evaluation")(self.seed)
         return {label: seconds / repeat for label, seconds in spent.items()}
 
     def profile(self, lines: int = 22) -> dict[str, Any]:
@@ -308,7 +310,7 @@ class Revolve2Worker:
         import pstats
 
         profiler = cProfile.Profile()
-        profiler.runcall(revolve2_evaluation)
+        profiler.runcall(revolve2_evaluation, self.seed)
         text = io.StringIO()
         stats = pstats.Stats(profiler, stream=text)
         stats.sort_stats("tottime").print_stats(lines)
@@ -351,9 +353,9 @@ def _sizes(model: Any) -> str:
     )
 
 
-def serve_revolve2() -> None:
+def serve_revolve2(seed: int) -> None:
     """``--revolve2-worker``: answer one JSON line per command line on stdin."""
-    worker = Revolve2Worker()
+    worker = Revolve2Worker(seed)
     commands = {
         "evaluate": worker.evaluate,
         "build": worker.build,
@@ -368,7 +370,7 @@ def serve_revolve2() -> None:
         print(json.dumps(commands[line.strip()]()), flush=True)
 
 
-def once(side: str) -> None:
+def once(side: str, seed: int) -> None:
     """``--once SIDE``: import the framework, run one evaluation, print its times (a fresh
     process's row)."""
     start = time.perf_counter()
@@ -378,7 +380,7 @@ def once(side: str) -> None:
         import revolve2.standards  # noqa: F401
 
         imported = time.perf_counter()
-        revolve2_evaluation()
+        revolve2_evaluation(seed)
     else:
         from pyrevolve.experiment.evaluation import evaluate
 
@@ -416,7 +418,9 @@ def ensure_venv(path: Path, python: str) -> Path:
             [str(interpreter), "-c", probe, *PINS], check=True, capture_output=True, text=True
         ).stdout
     )
+    print(f"Revolve2 venv: {path}", end="", flush=True)
     if found != PINS:
+        start = time.perf_counter()
         pins = [f"{name}=={version}" for name, version in PINS.items()]
         done = subprocess.run(
             [str(interpreter), "-m", "pip", "install", "-q", *pins],
@@ -426,6 +430,8 @@ def ensure_venv(path: Path, python: str) -> Path:
         if done.returncode != 0:
             tail = done.stderr.strip().splitlines()[-1:] or ["(no output)"]
             raise SystemExit(f"{path}: pip could not install {' '.join(pins)}: {tail[0]}")
+        print(f" (pip installed {' '.join(pins)} in {time.perf_counter() - start:.0f} s)", end="")
+    print()
     return interpreter
 
 
@@ -437,9 +443,9 @@ def _child_env() -> dict[str, str]:
 class Revolve2Process:
     """`serve_revolve2` in the venv's interpreter, for rounds interleaved with ours."""
 
-    def __init__(self, interpreter: Path, errors: Any):
+    def __init__(self, interpreter: Path, errors: Any, seed: int):
         self.process = subprocess.Popen(
-            [str(interpreter), __file__, "--revolve2-worker"],
+            [str(interpreter), __file__, "--revolve2-worker", "--seed", str(seed)],
             stdin=subprocess.PIPE,
             stdout=subprocess.PIPE,
             stderr=errors,
@@ -528,7 +534,7 @@ def engine_versions(revolve2: Revolve2Process, rounds: int = 3) -> tuple[float, 
     return 1e6 * median(theirs) / steps, 1e6 * median(ours) / steps
 
 
-def run(interpreter: Path, rounds: int, profile: bool) -> None:
+def run(interpreter: Path, rounds: int, profile: bool, seed: int) -> None:
     import mujoco
 
     from _common import StealMeter, machine_note
@@ -553,8 +559,9 @@ def run(interpreter: Path, rounds: int, profile: bool) -> None:
     rows: collections.defaultdict[str, list[dict[str, float]]] = collections.defaultdict(list)
     checks = {"same fitness": True, "exact replays": True}
     r2_env, ours_once = _child_env(), [sys.executable, __file__, "--once", "ours"]
+    r2_once = [str(interpreter), __file__, "--once", "revolve2", "--seed", str(seed)]
     with tempfile.NamedTemporaryFile("w+", suffix=".log") as errors:
-        revolve2 = Revolve2Process(interpreter, errors)
+        revolve2 = Revolve2Process(interpreter, errors, seed)
         try:
             info = revolve2.ask("info")
             for command in ("evaluate", "build", "replay"):
@@ -580,7 +587,7 @@ def run(interpreter: Path, rounds: int, profile: bool) -> None:
                     checks["exact replays"] &= answer["exact"] and bare.replays_exactly()
                     rows["Revolve2, model build alone"].append(revolve2.ask("build"))
                     answer = around(
-                        lambda: fresh([str(interpreter), __file__, "--once", "revolve2"], r2_env),
+                        lambda: fresh(r2_once, r2_env),
                         {"ours, fresh process": lambda: fresh(ours_once, dict(os.environ))},
                         rows,
                         repeat=1,
@@ -647,9 +654,9 @@ def report(
         f"Hz, {SETTINGS.evaluation_time:g} s = {steps} steps; spider.yaml: {_sizes(model)}"
     )
     print(
-        f"  fitness: Revolve2 xy displacement {info['fitness']:.4f} m (CPG seed {SEED}); ours "
-        f"{SETTINGS.fitness} {our_fitness:.5f}; the same in every round: "
-        f"{checks['same fitness']}"
+        f"  fitness: Revolve2 xy displacement {info['fitness']:.4f} m (CPG seed "
+        f"{info['seed']}); ours {SETTINGS.fitness} {our_fitness:.5f}; the same in every "
+        f"round: {checks['same fitness']}"
     )
     rounds = len(rows["ours"])
     print(
@@ -723,18 +730,20 @@ def main() -> None:
     parser.add_argument("--venv", type=Path, help="keep the Revolve2 venv here (reused)")
     parser.add_argument("--python", default=sys.executable, help="interpreter for a new venv")
     parser.add_argument("--profile", action="store_true", help="profile both sides too")
+    parser.add_argument("--seed", type=int, default=SEED, help="of Revolve2's CPG weights")
     parser.add_argument("--revolve2-worker", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--once", choices=("revolve2", "ours"), help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.rounds < 1:
+        parser.error(f"--rounds {args.rounds}: at least 1")
     if args.revolve2_worker:
-        serve_revolve2()
+        serve_revolve2(args.seed)
     elif args.once:
-        once(args.once)
-    elif args.venv is not None:
-        run(ensure_venv(args.venv.resolve(), args.python), args.rounds, args.profile)
+        once(args.once, args.seed)
     else:
-        with tempfile.TemporaryDirectory(prefix="revolve2-venv-") as folder:
-            run(ensure_venv(Path(folder), args.python), args.rounds, args.profile)
+        with tempfile.TemporaryDirectory(prefix="revolve2-") as scratch:  # the venv if no --venv
+            venv = args.venv.resolve() if args.venv is not None else Path(scratch)
+            run(ensure_venv(venv, args.python), args.rounds, args.profile, args.seed)
 
 
 if __name__ == "__main__":
