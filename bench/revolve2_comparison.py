@@ -57,6 +57,7 @@ import resource
 import statistics
 import subprocess
 import sys
+import sysconfig
 import tempfile
 import time
 from collections.abc import Callable, Iterator
@@ -302,7 +303,7 @@ class Revolve2Worker:
                 timer(revolve2_evaluation, "evaluation")(self.seed)
         return {label: seconds / repeat for label, seconds in spent.items()}
 
-    def profile(self, lines: int = 22) -> dict[str, Any]:
+    def profile(self, lines: int = 15) -> dict[str, Any]:
         """cProfile of one evaluation: the functions by own time, and the cumulative time of
         the parts that explain it."""
         import cProfile
@@ -314,6 +315,9 @@ class Revolve2Worker:
         text = io.StringIO()
         stats = pstats.Stats(profiler, stream=text)
         stats.sort_stats("tottime").print_stats(lines)
+        table = text.getvalue()
+        for folder in {sysconfig.get_path("purelib"), sysconfig.get_path("stdlib")}:
+            table = table.replace(folder + os.sep, "")  # paths relative to site-packages
         parts = {
             "simulate_scene": ("_simulate_scene.py", "simulate_scene"),
             "scene_to_model": ("_scene_to_model.py", "scene_to_model"),
@@ -328,7 +332,7 @@ class Revolve2Worker:
                     cumulative[label] = total
             if name == "<built-in method mujoco._functions.mj_step>":
                 cumulative[f"mj_step ({calls} calls, own time)"] = row[2]
-        return {"table": text.getvalue(), "cumulative": cumulative}
+        return {"table": table.strip("\n"), "cumulative": cumulative}
 
 
 def replay(model: Any, changes: list[tuple[int, Any]], steps: int) -> tuple[dict[str, float], Any]:
