@@ -409,7 +409,10 @@ def ensure_venv(path: Path, python: str) -> Path:
     """The venv at ``path`` with the pinned packages (created or completed with pip)."""
     interpreter = path / "bin" / "python"
     if not interpreter.exists():
-        subprocess.run([python, "-m", "venv", str(path)], check=True)
+        made = subprocess.run([python, "-m", "venv", str(path)], capture_output=True, text=True)
+        if made.returncode != 0:
+            tail = made.stderr.strip().splitlines()[-1:] or ["(no output)"]
+            raise SystemExit(f"{path}: {python} -m venv failed: {tail[0]}")
     probe = (
         "import importlib.metadata as m, json, sys\n"
         "def v(n):\n"
