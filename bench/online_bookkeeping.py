@@ -14,7 +14,9 @@ as it is. Then, on the same model from the same state:
   controllers gave over the same stretch.
 
 Rounds are interleaved (ours, bare, ours, ...) and each is timed in process CPU seconds;
-it prints the medians and ``ours/bare``, whose excess over 1 is the bookkeeping's cost.
+it prints the medians and ``ours/bare``, whose excess over 1 is the bookkeeping's cost, and
+the median and quartiles of each round's own ratio (ours and bare of one round ran within a
+second of each other, so a load that comes and goes weighs on both alike).
 """
 
 from __future__ import annotations
@@ -93,10 +95,13 @@ def main() -> None:
     parser.add_argument("--sizes", default="10,30")
     parser.add_argument("--seconds", type=float, default=10.0)
     parser.add_argument("--timesteps", default="0.003,0.005")
-    parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--rounds", type=int, default=7)
     args = parser.parse_args()
     print(f"machine: {machine_note()}; mujoco {mujoco.__version__}; {args.seconds:g} s each")
-    print(" step  robots   RTF ours   RTF bare   ours/bare (median of rounds)")
+    print(
+        " step  robots   RTF ours   RTF bare   ours/bare  (paired: median, quartiles of the"
+        " rounds' own ratios)"
+    )
     for timestep in (float(v) for v in args.timesteps.split(",")):
         for n in (int(v) for v in args.sizes.split(",")):
             with tempfile.TemporaryDirectory() as scratch:
@@ -121,9 +126,12 @@ def main() -> None:
                 timed.close()
                 twin.close()
             ours_m, bare_m = statistics.median(ours_s), statistics.median(bare_s)
+            paired = sorted(o / b for o, b in zip(ours_s, bare_s, strict=True))
+            quartiles = statistics.quantiles(paired, n=4) if len(paired) > 1 else paired * 3
             print(
                 f"{timestep * 1000:4g}ms {n:7d} {args.seconds / ours_m:10.2f} "
-                f"{args.seconds / bare_m:10.2f} {ours_m / bare_m:11.3f}"
+                f"{args.seconds / bare_m:10.2f} {ours_m / bare_m:11.3f} "
+                f"{statistics.median(paired):10.3f}   {quartiles[0]:.3f}–{quartiles[2]:.3f}"
             )
 
 
