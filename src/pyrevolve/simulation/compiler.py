@@ -56,9 +56,15 @@ __all__ = [
     "CompiledModel",
     "add_light",
     "add_model",
+    "apply_axis",
     "assign_friction_priorities",
+    "inertia_warning",
     "new_spec",
     "remove_model",
+    "set_explicit_inertial",
+    "set_pose",
+    "set_surface",
+    "set_visual_look",
     "tune_compiled",
 ]
 
@@ -177,7 +183,8 @@ def _quat_between(a: Vector3, b: Vector3) -> Quaternion:
     return Quaternion(1 + d, c.x, c.y, c.z).normalized()
 
 
-def _set_pose(element: object, pose: Pose) -> None:
+def set_pose(element: object, pose: Pose) -> None:
+    """Place a spec body, geom or site at ``pose`` in its parent's frame."""
     p, q = pose.position, pose.rotation  # MuJoCo normalises quaternions when it compiles
     element.pos = [p.x, p.y, p.z]  # type: ignore[attr-defined]
     element.quat = [q.w, q.x, q.y, q.z]  # type: ignore[attr-defined]
@@ -310,9 +317,9 @@ class _Builder:
         x_m_child = self.pose_in_model(scoped)
         body = parent_body.add_body(name=self.body_name(scoped))
         if parent == "world":
-            _set_pose(body, self.x_wm * x_m_child)
+            set_pose(body, self.x_wm * x_m_child)
         else:  # X_WP⁻¹·X_WC, in which the model's world pose cancels
-            _set_pose(body, self.pose_in_model(parent).inverse() * x_m_child)
+            set_pose(body, self.pose_in_model(parent).inverse() * x_m_child)
         if parent == "world":
             self.record.root_bodies.append(body.name)
         self.record.bodies[scoped] = body.name
@@ -343,19 +350,9 @@ class _Builder:
                     f"needs at least one collision"
                 )
             return  # MuJoCo computes it from the collision geoms (their density is set)
-        body.explicitinertial = True
-        body.mass = inertial.mass
-        i = inertial.inertia
-        balanced = balanced_inertia(i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz)
-        body.fullinertia = list(balanced.fullinertia)
-        if balanced.note and not self.links[scoped][2]:
-            warnings.warn(
-                f"model '{self.model.name}' link '{scoped}': inertia violates the "
-                f"triangle inequality (A + B >= C, which MuJoCo requires); {balanced.note}",
-                SDFWarning,
-                stacklevel=3,
-            )
-        _set_pose_inertial(body, inertial.pose.transform)
+        note = set_explicit_inertial(body, inertial)
+        if note and not self.links[scoped][2]:
+            warnings.warn(inertia_warning(self.model.name, scoped, note), SDFWarning, stacklevel=3)
 
     def _make_free(self, scoped: str, link: E.Link, body: mujoco.MjsBody) -> None:
         if link.kinematic:
@@ -411,7 +408,7 @@ class _Builder:
             j = body.add_joint(
                 name=name, type=jtype, pos=pos, axis=self._axis_in_child(scoped, scope, axis, child)
             )
-            self._apply_axis(j, axis, limited=kind != "continuous")
+            apply_axis(j, axis, limited=kind != "continuous")
             self.record.joints[scoped] = [name]
             if axis.initial_position:
                 self.record.initial_positions[name] = axis.initial_position
@@ -429,7 +426,7 @@ class _Builder:
                     pos=pos,
                     axis=self._axis_in_child(scoped, scope, axis_k, child),
                 )
-                self._apply_axis(j, axis_k, limited=True)
+                apply_axis(j, axis_k, limited=True)
                 names.append(name_k)
             self.record.joints[scoped] = names  # only the hinges that exist
             return
@@ -438,7 +435,7 @@ class _Builder:
             hinge = body.add_joint(
                 name=name, type=mujoco.mjtJoint.mjJNT_HINGE, pos=pos, axis=direction
             )
-            self._apply_axis(hinge, axis, limited=True)
+            apply_axis(hinge, axis, limited=True)
             slide = body.add_joint(
                 name=f"{name}::slide", type=mujoco.mjtJoint.mjJNT_SLIDE, pos=pos, axis=direction
             )
@@ -480,21 +477,6 @@ class _Builder:
             stacklevel=3,
         )
         return axis1, E.JointAxis(xyz=perpendicular.normalized(), expressed_in=axis1.expressed_in)
-
-    @staticmethod
-    def _apply_axis(j: mujoco.MjsJoint, axis: E.JointAxis, *, limited: bool) -> None:
-        if limited and axis.limited:
-            j.limited = mujoco.mjtLimited.mjLIMITED_TRUE
-            j.range = [axis.lower, axis.upper]
-        else:
-            j.limited = mujoco.mjtLimited.mjLIMITED_FALSE
-        j.damping = [axis.damping, 0.0, 0.0]
-        j.frictionloss = axis.friction
-        j.stiffness = [axis.spring_stiffness, 0.0, 0.0]
-        j.springref = axis.spring_reference
-        if 0 < axis.effort < math.inf:
-            j.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
-            j.actfrcrange = [-axis.effort, axis.effort]
 
     def _add_loop_closure(self, scoped: str, parent: str, child: str, joint: E.Joint) -> None:
         """A joint whose child is already in the tree: equality constraints instead (a weld
@@ -599,7 +581,7 @@ class _Builder:
             parent_body = self.spec.body(self.body_name(parent))
             pose = self.pose_in_model(parent).inverse() * self.pose_in_model(child)
         body = parent_body.add_body(name=f"{name}::__loop__")
-        _set_pose(body, pose)  # at rest (qpos0) its frame is the child's
+        set_pose(body, pose)  # at rest (qpos0) its frame is the child's
         if parent == "world":
             self.record.root_bodies.append(body.name)  # so that remove_model deletes it
         # a body of the model but no link: World counts its DOFs as the model's (to reset them)
@@ -693,20 +675,8 @@ class _Builder:
         )
         if geom is None:
             return
-        geom.group = COLLISION_GROUP
-        geom.rgba = [0.5, 0.5, 0.5, 0.0]
         s = collision.surface
-        mu = INFINITE_FRICTION if s.mu < 0 else s.mu
-        geom.friction = [mu, 0.005, 0.0001]
-        if s.collide_without_contact:
-            geom.contype = 0
-            geom.conaffinity = 0
-        else:
-            geom.contype = s.category_bitmask
-            geom.conaffinity = s.collide_bitmask
-        solref = _soft_contact_solref(s.kp, s.kd, link.inertial.mass, self.spec.option.timestep)
-        if solref is not None and not static:
-            geom.solref = solref
+        set_surface(geom, s, link.inertial.mass, self.spec.option.timestep, static=static)
         if link.inertial.auto:
             geom.density = link.inertial.density
         if s.restitution > 0:
@@ -731,13 +701,7 @@ class _Builder:
         )
         if geom is None:
             return
-        geom.group = VISUAL_GROUP
-        geom.contype = 0
-        geom.conaffinity = 0
-        geom.density = 0
-        rgba = list(_visual_rgba(visual.material))
-        rgba[3] *= 1.0 - visual.transparency
-        geom.rgba = rgba
+        set_visual_look(geom, visual)
         if isinstance(visual.geometry, E.Plane) and not _has_colour(visual.material):
             geom.material = _ground_material(self.spec)  # a checker shows motion in videos
 
@@ -810,7 +774,7 @@ class _Builder:
             pose = pose * Pose(Vector3(geometry.pos.x, geometry.pos.y, geometry.pos.z + low * sz))
         else:  # pragma: no cover - the parser only produces the types above
             raise SDFError(f"{where}: unsupported geometry {type(geometry).__name__}")
-        _set_pose(geom, pose)
+        set_pose(geom, pose)
         return geom
 
     def _heightmap_image(self, geometry: E.Heightmap, where: str) -> np.ndarray:
@@ -913,9 +877,75 @@ def _is_convex(outline: tuple[tuple[float, float], ...]) -> bool:
     return bool(np.all(cross > 0) or np.all(cross < 0))
 
 
-def _set_pose_inertial(body: mujoco.MjsBody, pose: Pose) -> None:
+def set_explicit_inertial(body: mujoco.MjsBody, inertial: E.Inertial) -> str | None:
+    """Give a spec body the SDF ``<inertial>`` (not ``auto``), its tensor moved inside the
+    triangle inequality where MuJoCo would reject it; returns what was changed, if anything."""
+    body.explicitinertial = True
+    body.mass = inertial.mass
+    i = inertial.inertia
+    balanced = balanced_inertia(i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz)
+    body.fullinertia = list(balanced.fullinertia)
+    pose = inertial.pose.transform
     body.ipos = list(pose.position)
     body.iquat = list(pose.rotation.normalized())
+    return balanced.note
+
+
+def inertia_warning(model: str, link: str, note: str) -> str:
+    return (
+        f"model '{model}' link '{link}': inertia violates the triangle inequality "
+        f"(A + B >= C, which MuJoCo requires); {note}"
+    )
+
+
+def apply_axis(j: mujoco.MjsJoint, axis: E.JointAxis, *, limited: bool) -> None:
+    """Give a spec joint an SDF axis's limits (``limited``: if it has any), damping, friction,
+    spring and effort limit."""
+    if limited and axis.limited:
+        j.limited = mujoco.mjtLimited.mjLIMITED_TRUE
+        j.range = [axis.lower, axis.upper]
+    else:
+        j.limited = mujoco.mjtLimited.mjLIMITED_FALSE
+    j.damping = [axis.damping, 0.0, 0.0]
+    j.frictionloss = axis.friction
+    j.stiffness = [axis.spring_stiffness, 0.0, 0.0]
+    j.springref = axis.spring_reference
+    if 0 < axis.effort < math.inf:
+        j.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        j.actfrcrange = [-axis.effort, axis.effort]
+
+
+def set_surface(
+    geom: mujoco.MjsGeom, surface: E.Surface, mass: float, timestep: float, *, static: bool
+) -> None:
+    """Make a spec geom the collision geom of an SDF ``<surface>`` on a link of ``mass``:
+    group, friction (negative μ: infinite), bitmasks and, for a moving link, Gazebo's soft
+    contact."""
+    geom.group = COLLISION_GROUP
+    geom.rgba = [0.5, 0.5, 0.5, 0.0]
+    mu = INFINITE_FRICTION if surface.mu < 0 else surface.mu
+    geom.friction = [mu, 0.005, 0.0001]
+    if surface.collide_without_contact:
+        geom.contype = 0
+        geom.conaffinity = 0
+    else:
+        geom.contype = surface.category_bitmask
+        geom.conaffinity = surface.collide_bitmask
+    solref = _soft_contact_solref(surface.kp, surface.kd, mass, timestep)
+    if solref is not None and not static:
+        geom.solref = solref
+
+
+def set_visual_look(geom: mujoco.MjsGeom, visual: E.Visual) -> None:
+    """Make a spec geom the visual geom of ``visual``: drawn in its colour, never colliding
+    nor weighing."""
+    geom.group = VISUAL_GROUP
+    geom.contype = 0
+    geom.conaffinity = 0
+    geom.density = 0
+    rgba = list(_visual_rgba(visual.material))
+    rgba[3] *= 1.0 - visual.transparency
+    geom.rgba = rgba
 
 
 def _soft_contact_solref(kp: float, kd: float, mass: float, timestep: float) -> list[float] | None:

@@ -28,12 +28,12 @@ from ..SDF.resolver import ModelPath
 from .compiler import (
     CompiledModel,
     add_light,
-    add_model,
     assign_friction_priorities,
     new_spec,
     remove_model,
     tune_compiled,
 )
+from .flat_compiler import add_model_fast
 from .plugins import ModelPlugin, plugin_class
 from .render import ClosesOnExit
 
@@ -401,7 +401,7 @@ class World(ClosesOnExit):
 
     def _add_to_spec(self, model: E.Model, pose: Pose | None) -> CompiledModel:
         """Compile ``model`` into the spec and let its plugins add what they need."""
-        record = add_model(self.spec, model, pose=pose, model_path=self.model_path)
+        record = add_model_fast(self.spec, model, pose=pose, model_path=self.model_path)
         try:
             for _scope, plugin in record.plugins:
                 cls = plugin_class(plugin.filename)
