@@ -13,17 +13,50 @@ These functions compute the same products with numpy's element-wise multiply and
 order fixed by the array's shape (numpy's pairwise summation), the same on every processor
 and under any BLAS setting. For the small matrices of a robot (at most a few dozen rows) they
 cost a few microseconds, next to the milliseconds of a physics step batch.
+
+`float_bits` and `Remembered` keep the results of such exact computations for inputs that
+repeat (a population's links), keyed by the inputs' bits so that a remembered result is the
+very one the computation would give.
 """
 
 from __future__ import annotations
 
 import contextlib
 import math
+import struct
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Hashable, Iterable, Iterator
+from typing import Generic, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+_T = TypeVar("_T")
+
+
+def float_bits(values: Iterable[float]) -> bytes:
+    """The floats' bit patterns, as a key for remembering results: unlike the floats
+    themselves it keeps 0.0 and −0.0 apart (they compare equal, but the sign of a zero can
+    carry on into a result)."""
+    flat = tuple(values)
+    return struct.pack(f"{len(flat)}d", *flat)
+
+
+class Remembered(Generic[_T]):
+    """Results of a pure function by key (e.g. `float_bits` of its arguments), at most
+    ``size`` of them (all are forgotten when full: the callers' keys repeat within a run)."""
+
+    def __init__(self, size: int = 4096):
+        self._values: dict[Hashable, _T] = {}
+        self._size = size
+
+    def get(self, key: Hashable, compute: Callable[[], _T]) -> _T:
+        value = self._values.get(key)
+        if value is None:
+            if len(self._values) >= self._size:
+                self._values.clear()
+            value = self._values[key] = compute()
+        return value
 
 
 def matvec(matrix: ArrayLike, vector: ArrayLike) -> NDArray[np.float64]:

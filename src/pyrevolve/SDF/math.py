@@ -3,6 +3,11 @@
 `Vector3`, `Quaternion` and `Pose` keep Revolve's names (`pyrevolve.SDF.math`) and
 behave as values: they compare equal by components and can be hashed. Rotations follow
 SDFormat: a pose's roll/pitch/yaw is the extrinsic X-Y-Z rotation Rz(yaw)·Ry(pitch)·Rx(roll).
+
+The arithmetic is written once, in functions on plain tuples (``vec_*``, ``quat_*``,
+``pose_*``), which the classes' methods call: code that composes many poses (a robot's
+layout, its compilation) uses the functions directly and skips building an object for every
+intermediate result, with the very same floating-point operations.
 """
 
 from __future__ import annotations
@@ -13,7 +18,135 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Pose", "Quaternion", "Vector3"]
+__all__ = [
+    "Pose",
+    "Quat",
+    "Quaternion",
+    "Vec",
+    "Vector3",
+    "pose_inverse",
+    "pose_mul",
+    "pose_transform",
+    "quat_conjugate",
+    "quat_from_rpy",
+    "quat_matrix",
+    "quat_mul",
+    "quat_normalized",
+    "quat_rotate",
+    "quat_rpy",
+    "vec_add",
+    "vec_sub",
+]
+
+Vec = tuple[float, float, float]
+Quat = tuple[float, float, float, float]  # (w, x, y, z)
+
+
+def vec_add(a: Vec, b: Vec) -> Vec:
+    return (a[0] + b[0], a[1] + b[1], a[2] + b[2])
+
+
+def vec_sub(a: Vec, b: Vec) -> Vec:
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def quat_mul(a: Quat, b: Quat) -> Quat:
+    """The Hamilton product ``a·b``."""
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b
+    return (
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+    )
+
+
+def quat_conjugate(q: Quat) -> Quat:
+    return (q[0], -q[1], -q[2], -q[3])
+
+
+def quat_normalized(q: Quat) -> Quat:
+    w, x, y, z = q
+    n = math.sqrt(w**2 + x**2 + y**2 + z**2)
+    if n == 0.0:
+        raise ValueError("cannot normalize a zero quaternion")
+    return (w / n, x / n, y / n, z / n)
+
+
+def quat_rotate(q: Quat, v: Vec) -> Vec:
+    """Rotate a vector by a unit quaternion: v + w·t + q×t with t = 2·q×v."""
+    w, qx, qy, qz = q
+    vx, vy, vz = v
+    tx = 2.0 * (qy * vz - qz * vy)
+    ty = 2.0 * (qz * vx - qx * vz)
+    tz = 2.0 * (qx * vy - qy * vx)
+    return (
+        vx + w * tx + (qy * tz - qz * ty),
+        vy + w * ty + (qz * tx - qx * tz),
+        vz + w * tz + (qx * ty - qy * tx),
+    )
+
+
+def quat_from_rpy(roll: float, pitch: float, yaw: float) -> Quat:
+    """The SDF/URDF rotation Rz(yaw)·Ry(pitch)·Rx(roll)."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    )
+
+
+def quat_rpy(q: Quat) -> tuple[float, float, float]:
+    """Roll, pitch, yaw such that ``quat_from_rpy(*quat_rpy(q))`` is the rotation ``q``.
+
+    Pitch and yaw come from the rotation matrix; roll is then taken from the rotation that
+    remains, so the three stay consistent at and near pitch = ±90° (gimbal lock), where roll
+    and yaw are not separately determined.
+    """
+    w, x, y, z = quat_normalized(q)
+    r00 = 1.0 - 2.0 * (y * y + z * z)
+    r10 = 2.0 * (x * y + w * z)
+    r20 = 2.0 * (x * z - w * y)
+    r21 = 2.0 * (y * z + w * x)
+    r22 = 1.0 - 2.0 * (x * x + y * y)
+    pitch = math.atan2(-r20, math.hypot(r21, r22))
+    # at gimbal lock r10 and r00 are rounding noise: put the whole turn into roll instead
+    yaw = math.atan2(r10, r00) if math.hypot(r10, r00) > 1e-14 else 0.0
+    rest = quat_mul(quat_conjugate(quat_from_rpy(0.0, pitch, yaw)), (w, x, y, z))  # = Rx(roll)
+    rw, rx = (-rest[0], -rest[1]) if rest[0] < 0.0 else (rest[0], rest[1])
+    roll = 2.0 * math.atan2(rx, rw)
+    return roll, pitch, yaw
+
+
+def quat_matrix(q: Quat) -> tuple[Vec, Vec, Vec]:
+    """The rotation matrix, row by row."""
+    w, x, y, z = q
+    return (
+        (1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)),
+        (2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)),
+        (2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)),
+    )
+
+
+def pose_mul(pa: Vec, qa: Quat, pb: Vec, qb: Quat) -> tuple[Vec, Quat]:
+    """The pose (position, rotation) X_a·X_b."""
+    return vec_add(pa, quat_rotate(qa, pb)), quat_normalized(quat_mul(qa, qb))
+
+
+def pose_inverse(p: Vec, q: Quat) -> tuple[Vec, Quat]:
+    inv = quat_conjugate(q)
+    x, y, z = quat_rotate(inv, p)
+    return (-x, -y, -z), inv
+
+
+def pose_transform(p: Vec, q: Quat, point: Vec) -> Vec:
+    """A point of the pose's frame in the parent frame."""
+    return vec_add(p, quat_rotate(q, point))
 
 
 @dataclass(frozen=True, slots=True)
@@ -98,15 +231,7 @@ class Quaternion:
     @classmethod
     def from_rpy(cls, roll: float, pitch: float, yaw: float) -> Quaternion:
         """The SDF/URDF rotation Rz(yaw)·Ry(pitch)·Rx(roll)."""
-        cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-        cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-        cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-        return cls(
-            cr * cp * cy + sr * sp * sy,
-            sr * cp * cy - cr * sp * sy,
-            cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy,
-        )
+        return cls(*quat_from_rpy(roll, pitch, yaw))
 
     @classmethod
     def from_angle_axis(cls, angle: float, axis: Vector3) -> Quaternion:
@@ -158,6 +283,11 @@ class Quaternion:
         """Revolve's name for the scalar part."""
         return self.w
 
+    @property
+    def wxyz(self) -> Quat:
+        """(w, x, y, z), for the ``quat_*`` functions."""
+        return (self.w, self.x, self.y, self.z)
+
     def __iter__(self) -> Iterator[float]:
         yield self.w
         yield self.x
@@ -165,14 +295,7 @@ class Quaternion:
         yield self.z
 
     def __mul__(self, other: Quaternion) -> Quaternion:
-        w1, x1, y1, z1 = self.w, self.x, self.y, self.z
-        w2, x2, y2, z2 = other.w, other.x, other.y, other.z
-        return Quaternion(
-            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-        )
+        return Quaternion(*quat_mul(self.wxyz, other.wxyz))
 
     def conjugate(self) -> Quaternion:
         return Quaternion(self.w, -self.x, -self.y, -self.z)
@@ -181,56 +304,18 @@ class Quaternion:
         return math.sqrt(self.w**2 + self.x**2 + self.y**2 + self.z**2)
 
     def normalized(self) -> Quaternion:
-        n = self.norm()
-        if n == 0.0:
-            raise ValueError("cannot normalize a zero quaternion")
-        return Quaternion(self.w / n, self.x / n, self.y / n, self.z / n)
+        return Quaternion(*quat_normalized(self.wxyz))
 
     def rotate(self, v: Vector3) -> Vector3:
         """Rotate a vector by this (unit) quaternion: v + w·t + q×t with t = 2·q×v."""
-        w, qx, qy, qz = self.w, self.x, self.y, self.z
-        vx, vy, vz = v.x, v.y, v.z
-        tx = 2.0 * (qy * vz - qz * vy)
-        ty = 2.0 * (qz * vx - qx * vz)
-        tz = 2.0 * (qx * vy - qy * vx)
-        return Vector3(
-            vx + w * tx + (qy * tz - qz * ty),
-            vy + w * ty + (qz * tx - qx * tz),
-            vz + w * tz + (qx * ty - qy * tx),
-        )
+        return Vector3(*quat_rotate(self.wxyz, (v.x, v.y, v.z)))
 
     def get_rpy(self) -> tuple[float, float, float]:
-        """Roll, pitch, yaw such that ``from_rpy(*q.get_rpy())`` equals ``q``.
-
-        Pitch and yaw come from the rotation matrix; roll is then taken from the rotation that
-        remains, so the three stay consistent at and near pitch = ±90° (gimbal lock), where roll
-        and yaw are not separately determined.
-        """
-        q = self.normalized()
-        w, x, y, z = q
-        r00 = 1.0 - 2.0 * (y * y + z * z)
-        r10 = 2.0 * (x * y + w * z)
-        r20 = 2.0 * (x * z - w * y)
-        r21 = 2.0 * (y * z + w * x)
-        r22 = 1.0 - 2.0 * (x * x + y * y)
-        pitch = math.atan2(-r20, math.hypot(r21, r22))
-        # at gimbal lock r10 and r00 are rounding noise: put the whole turn into roll instead
-        yaw = math.atan2(r10, r00) if math.hypot(r10, r00) > 1e-14 else 0.0
-        rest = Quaternion.from_rpy(0.0, pitch, yaw).conjugate() * q  # = Rx(roll)
-        if rest.w < 0.0:
-            rest = Quaternion(-rest.w, -rest.x, -rest.y, -rest.z)
-        roll = 2.0 * math.atan2(rest.x, rest.w)
-        return roll, pitch, yaw
+        """Roll, pitch, yaw such that ``from_rpy(*q.get_rpy())`` equals ``q`` (`quat_rpy`)."""
+        return quat_rpy(self.wxyz)
 
     def to_matrix(self) -> np.ndarray:
-        w, x, y, z = self.w, self.x, self.y, self.z
-        return np.array(
-            [
-                [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-            ]
-        )
+        return np.array(quat_matrix(self.wxyz))
 
     def to_array(self) -> np.ndarray:
         return np.array([self.w, self.x, self.y, self.z])
@@ -274,18 +359,23 @@ class Pose:
         return self.rotation.get_rpy()
 
     def __mul__(self, other: Pose) -> Pose:
-        return Pose(
-            self.position + self.rotation.rotate(other.position),
-            (self.rotation * other.rotation).normalized(),
+        p, q = self.position, other.position
+        position, rotation = pose_mul(
+            (p.x, p.y, p.z), self.rotation.wxyz, (q.x, q.y, q.z), other.rotation.wxyz
         )
+        return Pose(Vector3(*position), Quaternion(*rotation))
 
     def inverse(self) -> Pose:
-        inv = self.rotation.conjugate()
-        return Pose(-inv.rotate(self.position), inv)
+        p = self.position
+        position, rotation = pose_inverse((p.x, p.y, p.z), self.rotation.wxyz)
+        return Pose(Vector3(*position), Quaternion(*rotation))
 
     def transform(self, point: Vector3) -> Vector3:
         """Map a point from this pose's frame into the parent frame."""
-        return self.position + self.rotation.rotate(point)
+        p = self.position
+        return Vector3(
+            *pose_transform((p.x, p.y, p.z), self.rotation.wxyz, (point.x, point.y, point.z))
+        )
 
     def is_close(self, other: Pose, tol: float = 1e-9) -> bool:
         return (self.position - other.position).norm() <= tol and self.rotation.is_close(

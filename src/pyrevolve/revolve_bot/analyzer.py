@@ -24,9 +24,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..numerics import dot, matmul, matvec
-from ..SDF.math import Vector3
+from ..SDF.math import Vector3, quat_matrix
 from .modules import SLOT_LETTERS, BrickModule, RevolveModule
-from .sdf_builder import BodyLayout, PartBox, collision_boxes
+from .sdf_builder import BodyLayout, box_frames
 
 if TYPE_CHECKING:
     from .revolve_bot import RevolveBot
@@ -84,14 +84,6 @@ def module_of_part(name: str) -> str:
     return name.split("_")[1]
 
 
-def _box_arrays(box: PartBox, size: Vector3) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    return (
-        np.array(tuple(box.pose.position)),
-        box.pose.rotation.to_matrix(),
-        np.array(tuple(size)) / 2.0,
-    )
-
-
 def penetration(
     a: tuple[np.ndarray, np.ndarray, np.ndarray], b: tuple[np.ndarray, np.ndarray, np.ndarray]
 ) -> float:
@@ -111,20 +103,21 @@ def penetration(
     return float(np.min(reach - np.abs(matvec(axes, d))))
 
 
-def _mating_size(module: RevolveModule, box: PartBox) -> Vector3:
+def _mating_size(module: RevolveModule, size: Vector3) -> Vector3:
     if isinstance(module, BrickModule):
         pitch = 2.0 * module.SLOTS[1].position.y  # 2 × 19 mm
-        return Vector3(min(box.size.x, pitch), min(box.size.y, pitch), box.size.z)
-    return box.size
+        return Vector3(min(size.x, pitch), min(size.y, pitch), size.z)
+    return size
 
 
-def _bounding_box(boxes: list[PartBox]) -> BoundingBox:
-    signs = np.array(list(itertools.product((-1.0, 1.0), repeat=3)))
-    corners = []
-    for box in boxes:
-        centre, rotation, half = _box_arrays(box, box.size)
-        corners.append(centre + matmul(signs * half, rotation.T))
-    points = np.concatenate(corners)
+_CORNERS = np.array(list(itertools.product((-1.0, 1.0), repeat=3)))  # the 8 corner signs
+
+
+def _bounding_box(centres: np.ndarray, rotations: np.ndarray, halves: np.ndarray) -> BoundingBox:
+    """Of the boxes (centres (n, 3), rotation matrices (n, 3, 3), half sizes (n, 3)): every
+    corner centre + R·(±half), for all boxes at once."""
+    offsets = matmul(_CORNERS[None, :, :] * halves[:, None, :], np.swapaxes(rotations, 1, 2))
+    points = (centres[:, None, :] + offsets).reshape(-1, 3)
     return BoundingBox(Vector3.of(points.min(axis=0)), Vector3.of(points.max(axis=0)))
 
 
@@ -136,23 +129,24 @@ def analyze(
     A pair counts when its boxes overlap by more than ``tolerance`` metres and the two parts
     are not attached (not one module, not a module and its parent).
     """
-    boxes = collision_boxes(robot, layout)
+    frames = box_frames(BodyLayout.of(robot, layout))
     chains = _chains(robot)
-    names = [module_of_part(box.name) for box in boxes]
-    geoms = [
-        _box_arrays(box, _mating_size(chains[chain][0], box))
-        for box, chain in zip(boxes, names, strict=True)
-    ]
+    names = [module_of_part(name) for name, *_ in frames]
+    centres = np.array([position for *_, position, _ in frames])
+    rotations = np.array([quat_matrix(rotation) for *_, rotation in frames])
+    sizes = [size for _, _, size, _, _ in frames]
+    halves = np.array([(s.x, s.y, s.z) for s in sizes]) / 2.0
     pairs = []
-    if len(boxes) > 1:
+    if len(frames) > 1:
         # Attached pairs and pairs whose bounding spheres are apart (most of them) are sorted
         # out for all pairs at once; the separating-axis test runs on the few that are left.
+        mating = [_mating_size(chains[c][0], s) for c, s in zip(names, sizes, strict=True)]
+        reach = np.array([(s.x, s.y, s.z) for s in mating]) / 2.0
         index = {chain: k for k, chain in enumerate(chains)}
         module = np.array([index[c] for c in names])
         parent = np.array([index.get(chains[c][1], -1) for c in names])  # type: ignore[arg-type]
-        centres = np.array([g[0] for g in geoms])
-        radii = np.sqrt(np.array([dot(g[2], g[2]) for g in geoms]))
-        first, second = np.triu_indices(len(boxes), k=1)
+        radii = np.sqrt(np.multiply(reach, reach).sum(axis=1))
+        first, second = np.triu_indices(len(frames), k=1)
         attached = (
             (module[first] == module[second])
             | (parent[first] == module[second])
@@ -161,6 +155,7 @@ def analyze(
         d = centres[second] - centres[first]
         near = np.einsum("ij,ij->i", d, d) < (radii[first] + radii[second]) ** 2
         for i, j in zip(first[near & ~attached], second[near & ~attached], strict=True):
-            if penetration(geoms[i], geoms[j]) > tolerance:
-                pairs.append((boxes[i].name, boxes[j].name))
-    return BodyAnalysis(len(pairs), _bounding_box(boxes), tuple(pairs))
+            a = (centres[i], rotations[i], reach[i])
+            if penetration(a, (centres[j], rotations[j], reach[j])) > tolerance:
+                pairs.append((frames[i][0], frames[j][0]))
+    return BodyAnalysis(len(pairs), _bounding_box(centres, rotations, halves), tuple(pairs))

@@ -137,13 +137,20 @@ class RevolveBot:
         *,
         update_rate: float = 8.0,
         layout: BodyLayout | None = None,
+        visuals: bool = True,
     ) -> E.Model:
         """The robot as an SDF object model (no XML on the way to the simulator); ``layout``:
-        the body laid out already (`sdf_builder.BodyLayout`), e.g. for the analyzer."""
+        the body laid out already (`sdf_builder.BodyLayout`), e.g. for the analyzer; without
+        visual elements if not ``visuals``."""
         from .sdf_builder import robot_to_model
 
         return robot_to_model(
-            self, pose, update_rate=update_rate, self_collide=self.self_collide, layout=layout
+            self,
+            pose,
+            update_rate=update_rate,
+            self_collide=self.self_collide,
+            layout=layout,
+            visuals=visuals,
         )
 
     def to_sdf(

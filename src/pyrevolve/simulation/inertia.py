@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..numerics import matmul
+from ..numerics import Remembered, float_bits, matmul
 
 __all__ = ["MARGIN", "BalancedInertia", "balanced_inertia"]
 
@@ -60,6 +60,9 @@ def _moved_inside(moments: np.ndarray, margin: float) -> np.ndarray:
     return np.array([a, b, c])
 
 
+_remembered: Remembered[BalancedInertia] = Remembered()
+
+
 def balanced_inertia(
     ixx: float,
     iyy: float,
@@ -75,9 +78,15 @@ def balanced_inertia(
     Unchanged when it is valid with ``margin`` to spare (exactly valid, for a diagonal one);
     otherwise its principal moments are moved inside the triangle inequality by ``margin`` of
     the largest one, keeping the principal axes. Tensors with a negative or zero moment are
-    returned unchanged, for MuJoCo to report (they are not a rounding matter).
+    returned unchanged, for MuJoCo to report (they are not a rounding matter). Results are
+    remembered by the values' bits: a population's links repeat.
     """
     full = (ixx, iyy, izz, ixy, ixz, iyz)
+    return _remembered.get(float_bits((*full, margin)), lambda: _balanced(full, margin))
+
+
+def _balanced(full: tuple[float, ...], margin: float) -> BalancedInertia:
+    ixx, iyy, izz, ixy, ixz, iyz = full
     diagonal = not (ixy or ixz or iyz)
     if diagonal:
         if _exactly_valid(ixx, iyy, izz):

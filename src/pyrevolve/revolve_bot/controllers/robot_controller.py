@@ -125,9 +125,10 @@ class RobotController:
                 if joint.actfrclimited == mujoco.mjtLimited.mjLIMITED_TRUE
                 else 0.0
             )
-            actuator = spec.add_actuator(
-                name=motor.actuator, target=motor.joint, trntype=mujoco.mjtTrn.mjTRN_JOINT
-            )
+            actuator = spec.add_actuator()  # (attributes set one by one: keywords cost more)
+            actuator.name = motor.actuator
+            actuator.target = motor.joint
+            actuator.trntype = mujoco.mjtTrn.mjTRN_JOINT
             actuator.set_to_velocity(kv=MOTOR_GAIN)
             if effort > 0:
                 actuator.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
