@@ -126,20 +126,24 @@ def test_a_cached_body_gives_the_same_evaluation_as_a_fresh_build() -> None:
 def test_evaluation_worlds_without_visuals_simulate_the_same(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    from dataclasses import replace
+    import functools
 
     from pyrevolve.experiment import evaluation
+
+    def visual_geoms() -> list[str]:
+        (world,) = {id(e.world): e.world for e in evaluation._body_worlds.values()}.values()
+        assert world is not None
+        return [g.name for g in world.spec.geoms if g.name.endswith("_visual")]
 
     job = robots()[2]  # gecko
     evaluation._body_worlds.clear()
     lean = evaluate(job, SETTINGS)
-    (world,) = {id(e.world): e.world for e in evaluation._body_worlds.values()}.values()
-    assert world is not None
-    visual_geoms = [g for g in world.spec.geoms if g.name.endswith("_visual")]
-    assert not visual_geoms
+    assert not visual_geoms()
     evaluation._body_worlds.clear()
-    monkeypatch.setattr(evaluation, "_without_visuals", lambda m: replace(m, name="robot"))
+    with_visuals = functools.partial(evaluation.evaluation_world, visuals=True)
+    monkeypatch.setattr(evaluation, "evaluation_world", with_visuals)
     full = evaluate(job, SETTINGS)
+    assert visual_geoms()
     evaluation._body_worlds.clear()
     assert full.to_dict() | {"seconds": 0} == lean.to_dict() | {"seconds": 0}
 

@@ -89,6 +89,28 @@ def _parsed_world(path: str, model_path: tuple[str, ...]) -> E.World:
     return load_world(world_file, model_path=search)
 
 
+def _experiment_world(settings: SimulationSettings) -> World:
+    """The experiment's world with no robot in it yet (its file, terrain and step), built once
+    per process: each body's world is this world extended by the robot (`World.extended`)."""
+    path = str(Path(settings.world))
+    return _world_without_robot(
+        path, tuple(settings.model_path), settings.terrain, settings.timestep
+    )
+
+
+@functools.lru_cache(maxsize=8)
+def _world_without_robot(
+    path: str, model_path: tuple[str, ...], terrain: TerrainSpec | None, timestep: float | None
+) -> World:
+    from ..simulation.terrains import with_terrain
+    from ..simulation.world import World
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        sdf_world = with_terrain(_parsed_world(path, model_path), terrain)
+        return World(sdf_world, model_path=model_path, timestep=timestep)
+
+
 def _stable_seed(*keys: object) -> int:
     return int.from_bytes(hashlib.sha256(repr(keys).encode()).digest()[:8], "big")
 
@@ -122,7 +144,7 @@ def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
     if cached is not None:
         _body_worlds.move_to_end(key)
         return cached
-    entry = _BodyWorld(*evaluation_world(robot, settings))
+    entry = _BodyWorld(*evaluation_world(robot, settings, template=True))
     _body_worlds[key] = entry
     while len(_body_worlds) > _BODY_WORLDS_KEPT:
         _body_worlds.popitem(last=False)
@@ -130,52 +152,46 @@ def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
 
 
 def evaluation_world(
-    robot: RevolveBot, settings: SimulationSettings, *, visuals: bool = False
+    robot: RevolveBot,
+    settings: SimulationSettings,
+    *,
+    visuals: bool = False,
+    template: bool = False,
 ) -> tuple[BodyAnalysis, World | None, E.Plugin | None]:
     """``robot`` in the experiment's world as every evaluation places it: the model named
     `ROBOT_MODEL` at the origin, its lowest point ``z_start`` above the ground, its controller
     at ``controller_update_rate``. Returns the body's analysis, the world (never stepped) and
     the model's controller plugin; no world when the body's parts intersect (such robots are
-    rejected, never simulated). Evaluations leave out the visuals (``visuals=False``), which
-    change nothing in the simulation; a replay shows them."""
+    rejected, never simulated). Evaluations leave out the visuals (``visuals=False``): visuals
+    neither collide nor weigh, so the simulation is bitwise the same (tested) at 4 % less cost
+    (half the geoms to place at every step); a replay shows them. A ``template`` is a world
+    to fork (`World.extended`): forks start from its state, but it starts no controller and
+    makes no MuJoCo data until something asks for them."""
     from ..revolve_bot.analyzer import analyze
     from ..revolve_bot.sdf_builder import BodyLayout
-    from ..simulation.world import World
 
     layout = BodyLayout(robot)  # laid out once, for the analyzer and the SDF model
     analysis = analyze(robot, layout=layout)
     if analysis.has_intersections:
         return analysis, None, None
-    from ..simulation.terrains import ground_height, with_terrain
+    from ..simulation.terrains import ground_height
 
     box = analysis.bounding_box
     z = settings.z_start - float(box.min.z)
     z += ground_height(settings.terrain, box.min.x, box.max.x, box.min.y, box.max.y)
     model = replace(
         robot.to_sdf_model(
-            Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate, layout=layout
+            Vector3(0.0, 0.0, z),
+            update_rate=settings.controller_update_rate,
+            layout=layout,
+            visuals=visuals,
         ),
         name=ROBOT_MODEL,
     )
-    if not visuals:
-        model = _without_visuals(model)
-    sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
-    sdf_world = with_terrain(sdf_world, settings.terrain)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
-        world = World(
-            replace(sdf_world, models=(*sdf_world.models, model)),
-            model_path=settings.model_path,
-            timestep=settings.timestep,
-        )
+        world = _experiment_world(settings).extended(model, template=template)
     return analysis, world, model.plugins[0]
-
-
-def _without_visuals(model: E.Model) -> E.Model:
-    """The model without visual geoms: nothing renders an evaluation, and visuals neither
-    collide nor weigh, so the simulation is bitwise the same (tested) at 4 % less cost (half
-    the geoms to place at every step)."""
-    return replace(model, links=tuple(replace(link, visuals=()) for link in model.links))
 
 
 def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:

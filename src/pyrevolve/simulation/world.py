@@ -192,20 +192,84 @@ class World(ClosesOnExit):
                 raise SDFError(f"world '{sdf_world.name}': duplicate model name '{model.name}'")
             # relative_to another model or a world <frame>, and placement_frame, resolved
             self._records[model.name] = self._add_to_spec(model, frames.resolve(model.name))
+        self._compile_afresh(template=False)
+
+    def _compile_afresh(self, *, template: bool) -> None:
+        """Compile the spec into a new model, with every model at rest where it was put, at
+        time 0; start the models' plugins, or for a ``template`` leave them and the data to
+        be made when first needed."""
         assign_friction_priorities(self.spec)
         try:
             self.model: mujoco.MjModel = self.spec.compile()
         except ValueError as exc:
-            raise SimulationError(f"world '{sdf_world.name}' does not compile: {exc}") from None
+            raise SimulationError(f"world '{self.sdf.name}' does not compile: {exc}") from None
         tune_compiled(self.model)
-        self.data = mujoco.MjData(self.model)
+        self._data: mujoco.MjData | None = None
         self._init_runtime()
-        for record in self._records.values():
-            self._apply_initial_positions(record)
-        mujoco.mj_forward(self.model, self.data)
-        self._warning_counts = self._read_warnings()
+        if template:
+            self._pending = set(self._records)
+            return
+        self._set_up(mujoco.MjData(self.model))
         for name in self._records:
             self._start_plugins(name)
+
+    def _set_up(self, data: mujoco.MjData) -> None:
+        """Make ``data`` (new, or reset) this world's, in its initial state: every model at
+        rest where it was put, at time 0."""
+        self._data = data
+        for record in self._records.values():
+            self._apply_initial_positions(record)
+        mujoco.mj_forward(self.model, data)
+        self._warning_counts = self._read_warnings()
+
+    @property
+    def data(self) -> mujoco.MjData:
+        """The simulation's state (MuJoCo's data); a template world makes it when first asked
+        for it (`extended`)."""
+        data = self._data
+        if data is None:
+            self._set_up(mujoco.MjData(self.model))
+            data = self._data
+            assert data is not None
+        return data
+
+    @data.setter
+    def data(self, data: mujoco.MjData) -> None:
+        self._data = data
+
+    def extended(self, model: E.Model, *, template: bool = False) -> World:
+        """A new world of this world's spec and ``model``, compiled afresh: every model at
+        rest where it was put, at time 0; ``model`` placed as a world file places its models.
+        For a world built from a world file this is ``World`` of that world with ``model``
+        added to its models, bit for bit, without putting the world's own models into a spec
+        again: an evaluation builds each new body's world from its experiment's world so.
+
+        A ``template`` is a world to fork (a body's world, which evaluations fork): its
+        plugins start when first needed (`plugins`, a step, a reset) and its MuJoCo data is
+        made when first asked for; until then its forks set up their own initial state, bit
+        for bit the state they would copy, and a robot's controller and a data allocation
+        (about 0.5 ms) are saved."""
+        if model.name in self._records or model.name in self._lights:
+            raise SimulationError(f"a model or light named '{model.name}' is already in the world")
+        world = World.__new__(World)
+        world.model_path = self.model_path
+        world.sdf = replace(self.sdf, models=(*self.sdf.models, model))
+        world.timestep, world.real_time_factor = self.timestep, self.real_time_factor
+        world.spec = self.spec.copy()
+        world._lights = dict(self._lights)
+        world._records = {
+            name: replace(record, actuators=list(record.actuators))
+            for name, record in self._records.items()
+        }
+        # where the world file's frame graph puts the model: only its own frame is needed,
+        # unless a placement_frame inside it says which of its frames the pose places
+        shallow = model
+        if not model.placement_frame:
+            shallow = replace(model, links=(), joints=(), models=(), frames=())
+        frames = world_frame_graph(replace(self.sdf, models=(*self.sdf.models, shallow)))
+        world._records[model.name] = world._add_to_spec(model, frames.resolve(model.name))
+        world._compile_afresh(template=template)
+        return world
 
     def _init_runtime(self, index: World | None = None) -> None:
         """The state a world has besides its model and data: clocks, callbacks, indices (those
@@ -220,6 +284,7 @@ class World(ClosesOnExit):
         self._callbacks: list[_Callback] = []
         self._renderer = None
         self._plugins: dict[str, list[ModelPlugin]] = {}
+        self._pending: set[str] = set()  # models whose plugins start when first needed
         if index is None:
             self._reindex()
         else:
@@ -260,12 +325,11 @@ class World(ClosesOnExit):
         world.real_time_factor = self.real_time_factor
         world.spec = self.spec.copy()
         world.model = self.model if share_model else copy.copy(self.model)
+        fresh = data is None
         if data is None:
             data = mujoco.MjData(world.model)
-        elif data.model is not world.model or data is self.data:
+        elif data.model is not world.model or data is self._data:
             raise SimulationError("fork: the spare data must be another of the model it steps")
-        world.data = data
-        mujoco.mj_copyData(world.data, world.model, self.data)
         world._lights = dict(self._lights)
         world._records = {}
         for name, record in self._records.items():
@@ -278,9 +342,16 @@ class World(ClosesOnExit):
                 )
             world._records[name] = replace(record, actuators=list(record.actuators))
         world._init_runtime(index=self)
-        world._stale, world._kinematics_stale = self._stale, self._kinematics_stale
-        world._contacts_stale = self._contacts_stale
-        world._warning_counts = world._read_warnings()
+        if self._data is None:  # a template not set up: the fork sets up its initial state
+            if not fresh:
+                mujoco.mj_resetData(world.model, data)
+            world._set_up(data)
+        else:
+            world._data = data
+            mujoco.mj_copyData(data, world.model, self._data)
+            world._stale, world._kinematics_stale = self._stale, self._kinematics_stale
+            world._contacts_stale = self._contacts_stale
+            world._warning_counts = world._read_warnings()
         for name in world._records:
             world._start_plugins(name)
         return world
@@ -412,6 +483,12 @@ class World(ClosesOnExit):
             raise
         return record
 
+    def _start_pending(self) -> None:
+        pending, self._pending = self._pending, set()
+        for name in self._records:
+            if name in pending:
+                self._start_plugins(name)
+
     def _start_plugins(self, name: str) -> None:
         record = self._records[name]
         started = self._plugins.setdefault(name, [])
@@ -423,6 +500,8 @@ class World(ClosesOnExit):
     def plugins(self, name: str) -> list[ModelPlugin]:
         """The running plugins of model ``name`` (e.g. its robot controller)."""
         self.record(name)
+        if self._pending:
+            self._start_pending()
         return list(self._plugins.get(name, []))
 
     def delete_model(self, name: str) -> None:
@@ -431,6 +510,7 @@ class World(ClosesOnExit):
             self.delete_light(name)
             return
         record = self.record(name)
+        self._pending.discard(name)
         for plugin in self._plugins.pop(name, []):
             plugin.detach()
         remove_model(self.spec, record)
@@ -522,6 +602,8 @@ class World(ClosesOnExit):
         """Advance ``n`` physics steps, running due callbacks (controllers, video frames)."""
         if n < 0:
             raise SimulationError(f"cannot step a negative number of steps ({n})")
+        if self._pending:
+            self._start_pending()
         remaining = n
         model = None
         while remaining > 0:  # in C between callbacks: a few µs of Python a chunk
@@ -599,6 +681,8 @@ class World(ClosesOnExit):
     def reset(self, *, time: bool = True, models: bool = True) -> None:
         """Revolve's reset: ``models`` puts every model back where it was inserted (at rest),
         ``time`` sets the clock to zero (``rall`` = both)."""
+        if self._pending:
+            self._start_pending()
         saved_time = self.data.time
         self._realtime_anchor = None
         if models:
