@@ -21,6 +21,8 @@ from pyrevolve.experiment.evaluation import ROBOT_MODEL, SimulationSettings, eva
 from pyrevolve.revolve_bot import RevolveBot
 from pyrevolve.revolve_bot.analyzer import analyze
 from pyrevolve.revolve_bot.yaml_format import body_to_yaml
+from pyrevolve.SDF import elements as E
+from pyrevolve.SDF import parse_string
 from pyrevolve.SDF.math import Vector3
 from pyrevolve.simulation import compiler
 from pyrevolve.simulation import world as world_module
@@ -152,3 +154,38 @@ def test_a_template_world_steps_as_the_world_it_stands_for() -> None:
         np.testing.assert_array_equal(world.data.qpos, built.data.qpos)
         np.testing.assert_array_equal(world.data.ctrl, built.data.ctrl)
     assert len(template.plugins(ROBOT_MODEL)) == 1  # its controller, started at its first step
+
+
+BALL = """<sdf version="1.7"><model name="ball"><pose>-0.5 0 1 0 0 0</pose>
+  <link name="link"><inertial><mass>0.5</mass><inertia><ixx>0.002</ixx><iyy>0.002</iyy>
+  <izz>0.002</izz></inertia></inertial>
+  <collision name="c"><geometry><sphere><radius>0.1</radius></sphere></geometry></collision>
+  </link></model></sdf>"""
+
+
+def test_an_extended_world_is_the_world_file_with_the_model_in_it() -> None:
+    ball = parse_string(BALL).models[0]  # not flat, and placed relative to another model:
+    ball = replace(ball, pose=E.FramedPose(-0.5, 0.0, 1.0, yaw=0.3, relative_to="tol_ground"))
+    sdf_world = evaluation._parsed_world(SETTINGS.world, SETTINGS.model_path)
+    base = World(sdf_world, model_path=SETTINGS.model_path)
+    extended = base.extended(ball)
+    whole = World(
+        replace(sdf_world, models=(*sdf_world.models, ball)), model_path=SETTINGS.model_path
+    )
+    assert_same(extended.model, whole.model, "model")
+    assert_same(extended.data, whole.data, "state")
+    assert extended.model_names() == whole.model_names() == ["tol_ground", "ball"]
+    assert base.model_names() == ["tol_ground"]  # the world extended is left as it was
+    with pytest.raises(world_module.SimulationError, match="'ball' is already in the world"):
+        extended.extended(ball)
+
+
+def test_forks_share_the_spec_until_one_of_them_changes_it() -> None:
+    world = World()
+    fork = world.fork()
+    assert fork._spec is world._spec  # nothing copied for a fork that only runs
+    fork.insert_model(parse_string(BALL).models[0])
+    assert fork._spec is not world._spec and world.model_names() == ["ground_plane"]
+    other = world.fork()
+    world.delete_model("ground_plane")  # the original copies before it changes
+    assert other.model_names() == ["ground_plane"] and other.spec.body("ground_plane::link")

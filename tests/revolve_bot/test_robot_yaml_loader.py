@@ -85,3 +85,38 @@ def test_what_pyyaml_refuses_is_refused_with_its_error(text: str) -> None:
     with pytest.raises(yaml.YAMLError) as theirs:
         by_pyyaml(text)
     assert str(ours.value) == str(theirs.value)
+
+
+def test_a_body_key_is_the_same_exactly_when_the_body_documents_are() -> None:
+    from pyrevolve.revolve_bot import RevolveBot
+    from pyrevolve.revolve_bot.yaml_format import body_key, body_to_yaml
+
+    def body(orientation: str, red: str = "0.5") -> RevolveBot:
+        robot = RevolveBot()
+        robot.load_yaml(
+            "body: {id: Core, type: Core, children: {0: {id: h, type: ActiveHinge,"
+            f" orientation: {orientation}, params: {{red: {red}, green: 0, blue: 1}}}}}}}}\n"
+        )
+        return robot
+
+    robots = [body("90"), body("90.0"), body("0.0"), body("-0.0"), body("90", "0.25")]
+    keys = [body_key(r.body) for r in robots]
+    documents = [repr(body_to_yaml(r.body)) for r in robots]
+    for i, key in enumerate(keys):  # the same key exactly for the same document
+        assert [k == key for k in keys] == [d == documents[i] for d in documents]
+    assert len(set(keys)) == 4  # 90 and 90.0 read as one orientation; 0.0 and -0.0 do not
+
+
+def test_a_plugin_built_in_code_has_the_canonical_text_of_its_pretty_printed_self() -> None:
+    from lxml import etree
+
+    from pyrevolve.revolve_bot import RevolveBot
+    from pyrevolve.SDF.parser import canonical_xml
+
+    robot = RevolveBot()
+    robot.load_file(ROOT / "experiments" / "examples" / "yaml" / "spider.yaml")
+    built = robot.to_sdf_model().plugins[0].element  # no whitespace: its text as it is
+    pretty = etree.fromstring(etree.tostring(built, pretty_print=True))
+    pretty.insert(0, etree.Comment("a comment"))
+    assert canonical_xml(built) == canonical_xml(pretty)
+    assert canonical_xml(built) == etree.tostring(built, encoding="unicode")

@@ -348,6 +348,8 @@ def _floats(text: str, count: int | None) -> tuple[float, ...]:
 
 def canonical_xml(el: etree._Element) -> str:
     """The element as text with comments and whitespace-only text removed (stable round trip)."""
+    if _clean(el):  # (an element built in code, as a robot's plugin: its text as it is)
+        return etree.tostring(el, encoding="unicode", with_tail=False)
     copy = etree.fromstring(etree.tostring(el))
     for node in copy.iter():
         if not isinstance(node.tag, str):
@@ -363,6 +365,21 @@ def canonical_xml(el: etree._Element) -> str:
     if copy.tail is not None:
         copy.tail = None
     return etree.tostring(copy, encoding="unicode")
+
+
+def _clean(el: etree._Element) -> bool:
+    """Whether `canonical_xml` has nothing to remove below ``el``: no comments or processing
+    instructions, no whitespace-only (or empty) text or tails."""
+    for node in el.iter():
+        if not isinstance(node.tag, str):
+            return False
+        text = node.text
+        if text is not None and not text.strip():
+            return False
+        tail = node.tail
+        if tail is not None and node is not el and not tail.strip():
+            return False
+    return True
 
 
 # --- geometry, surface, material ----------------------------------------------------------------

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import json
 import time
 import warnings
 from collections import OrderedDict
@@ -129,6 +128,8 @@ class _BodyWorld:
     plugin: E.Plugin | None = None  # the controller plugin it was compiled with
     # the data of finished evaluations, for the next forks (`World.fork`'s ``data``)
     spare: list[mujoco.MjData] = field(default_factory=list)
+    # the robot it was built from, until the next lookup: its plugin has that robot's brain
+    built_for: list[RevolveBot] = field(default_factory=list)
 
 
 _body_worlds: OrderedDict[tuple[str, bool, SimulationSettings], _BodyWorld] = OrderedDict()
@@ -137,14 +138,15 @@ _body_worlds: OrderedDict[tuple[str, bool, SimulationSettings], _BodyWorld] = Or
 def _body_world(robot: RevolveBot, settings: SimulationSettings) -> _BodyWorld:
     """The compiled world of ``robot``'s body, from this process's cache when the body (same
     modules, ids, orientations and colours) was seen with the same settings."""
-    from ..revolve_bot.yaml_format import body_to_yaml
+    from ..revolve_bot.yaml_format import body_key
 
-    key = (json.dumps(body_to_yaml(robot.body), sort_keys=True), robot.self_collide, settings)
+    key = (body_key(robot.body), robot.self_collide, settings)
     cached = _body_worlds.get(key)
     if cached is not None:
         _body_worlds.move_to_end(key)
+        cached.built_for.clear()
         return cached
-    entry = _BodyWorld(*evaluation_world(robot, settings, template=True))
+    entry = _BodyWorld(*evaluation_world(robot, settings, template=True), built_for=[robot])
     _body_worlds[key] = entry
     while len(_body_worlds) > _BODY_WORLDS_KEPT:
         _body_worlds.popitem(last=False)
@@ -235,10 +237,12 @@ def evaluate_robot(
             seconds=time.perf_counter() - start,
         )
     robot.simulation_boundaries = analysis.bounding_box
+    built_now = any(r is robot for r in body.built_for)  # from this very robot: its brain
+    body.built_for.clear()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
         world = body.world.fork(
-            plugins={ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]},
+            plugins=None if built_now else {ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]},
             share_model=True,  # an evaluation only steps it
             data=body.spare.pop() if body.spare else None,
         )

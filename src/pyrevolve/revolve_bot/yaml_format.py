@@ -14,7 +14,7 @@ from ..errors import RobotWarning
 from .brain.base import clean_value, number
 from .modules import MODULE_TYPES, CoreModule, RevolveModule, RobotError
 
-__all__ = ["body_from_yaml", "body_to_yaml"]
+__all__ = ["body_from_yaml", "body_key", "body_to_yaml"]
 
 _MODULE_KEYS = {"id", "type", "orientation", "params", "children", "slot"}  # `slot` is ignored
 
@@ -81,3 +81,15 @@ def body_to_yaml(module: RevolveModule) -> dict[str, Any]:
     if module.children:
         out["children"] = {slot: body_to_yaml(child) for slot, child in module.iter_children()}
     return out
+
+
+def body_key(module: RevolveModule) -> str:
+    """A text naming the module tree exactly (ids, types, orientations and colours as the
+    values they are, so 90 and 90.0, or 0.0 and -0.0, differ): the same for two trees exactly
+    when `body_to_yaml` gives them the same document, at a third of the cost (a cache key)."""
+    return repr(_key(module))
+
+
+def _key(module: RevolveModule) -> tuple[object, ...]:
+    children = tuple((slot, _key(child)) for slot, child in module.iter_children())
+    return (module.id, module.TYPE, module.orientation, module.rgb, children)

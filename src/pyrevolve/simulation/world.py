@@ -175,9 +175,10 @@ class World(ClosesOnExit):
         self.sdf = sdf_world
         self.timestep = timestep or sdf_world.physics.max_step_size
         self.real_time_factor = sdf_world.physics.real_time_factor
-        self.spec = new_spec(
+        self._spec = new_spec(
             timestep=self.timestep, gravity=sdf_world.gravity, scene=sdf_world.scene
         )
+        self._spec_shared = False
         self.spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
         self._lights: dict[str, E.Light] = {}  # world lights: the file's and inserted ones
         for light in sdf_world.lights:
@@ -223,6 +224,16 @@ class World(ClosesOnExit):
         self._warning_counts = self._read_warnings()
 
     @property
+    def spec(self) -> mujoco.MjSpec:
+        """The world's `mujoco.MjSpec`: its models as added, before compiling. A fork shares
+        its source's until either of them asks for it (it is copied then), so that forks
+        which only run (evaluations) never copy it."""
+        if self._spec_shared:
+            self._spec = self._spec.copy()
+            self._spec_shared = False
+        return self._spec
+
+    @property
     def data(self) -> mujoco.MjData:
         """The simulation's state (MuJoCo's data); a template world makes it when first asked
         for it (`extended`)."""
@@ -255,7 +266,7 @@ class World(ClosesOnExit):
         world.model_path = self.model_path
         world.sdf = replace(self.sdf, models=(*self.sdf.models, model))
         world.timestep, world.real_time_factor = self.timestep, self.real_time_factor
-        world.spec = self.spec.copy()
+        world._spec, world._spec_shared = self._spec.copy(), False
         world._lights = dict(self._lights)
         world._records = {
             name: replace(record, actuators=list(record.actuators))
@@ -323,7 +334,8 @@ class World(ClosesOnExit):
         world.model_path = self.model_path
         world.sdf, world.timestep = self.sdf, self.timestep
         world.real_time_factor = self.real_time_factor
-        world.spec = self.spec.copy()
+        world._spec, world._spec_shared = self._spec, True
+        self._spec_shared = True
         world.model = self.model if share_model else copy.copy(self.model)
         fresh = data is None
         if data is None:

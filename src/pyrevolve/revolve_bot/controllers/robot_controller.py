@@ -303,13 +303,12 @@ class RobotController:
         """Look up MuJoCo ids (again after every recompile: ids shift when models change)."""
         m = self.world.model
         self._model = m
-        self._qpos = np.array(
-            [m.jnt_qposadr[m.joint(mt.joint).id] for mt in self.motors], dtype=int
-        )
+        joints = np.array([m.joint(mt.joint).id for mt in self.motors], dtype=int)
+        self._qpos = m.jnt_qposadr[joints].astype(int)
         self._ctrl = np.array([m.actuator(mt.actuator).id for mt in self.motors], dtype=int)
         self._gain = np.array([mt.gain for mt in self.motors])
-        ranges = np.array([m.jnt_range[m.joint(mt.joint).id] for mt in self.motors]).reshape(-1, 2)
-        limited = np.array([m.jnt_limited[m.joint(mt.joint).id] for mt in self.motors], dtype=bool)
+        ranges = m.jnt_range[joints].reshape(-1, 2)
+        limited = m.jnt_limited[joints].astype(bool)
         ranges[~limited] = (-np.pi, np.pi)  # Revolve clips motor limits to [−π, π]
         self._low, self._span = ranges[:, 0], ranges[:, 1] - ranges[:, 0]
         self._bodies = [
