@@ -4,6 +4,7 @@ out of the garbage collector's later passes, and still frees what later evaluati
 from __future__ import annotations
 
 import gc
+import weakref
 
 from pyrevolve.experiment.evaluation import Evaluation, SimulationSettings
 from pyrevolve.experiment.evaluators import ProcessEvaluator
@@ -16,10 +17,13 @@ class _Cycle:
 
 def frozen_objects(job: str, settings: SimulationSettings) -> Evaluation:
     """Fitness: the objects the worker's collector leaves alone; message: whether the cycles
-    this evaluation leaves are still collected."""
-    for _ in range(100):
-        _Cycle()
-    return Evaluation(float(gc.get_freeze_count()), "ok", message=str(gc.collect() >= 100))
+    this evaluation leaves are still collected (whichever collection, automatic or this one,
+    finds them: how many an automatic one took first depends on the allocations before)."""
+    cycles = [weakref.ref(_Cycle()) for _ in range(100)]
+    gc.collect()
+    return Evaluation(
+        float(gc.get_freeze_count()), "ok", message=str(all(c() is None for c in cycles))
+    )
 
 
 def test_a_worker_freezes_what_its_first_evaluation_left_alive() -> None:
