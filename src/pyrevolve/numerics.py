@@ -50,6 +50,10 @@ class Remembered(Generic[_T]):
         self._values: dict[Hashable, _T] = {}
         self._size = size
 
+    def clear(self) -> None:
+        """Forget every result (a benchmark's worst case: nothing seen before)."""
+        self._values.clear()
+
     def get(self, key: Hashable, compute: Callable[[], _T]) -> _T:
         value = self._values.get(key)
         if value is None:

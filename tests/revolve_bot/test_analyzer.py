@@ -151,3 +151,27 @@ def test_penetration_of_oriented_boxes() -> None:
     # at the corner: the two boxes overlap along x and y, but the turned box's own axis
     # separates them
     assert penetration(box((0, 0, 0), 0.5), box((1.2, 1.2, 0), 0.5, math.pi / 4)) < 0
+
+
+def test_the_separating_axis_test_of_many_pairs_at_once_is_each_pairs_own() -> None:
+    from pyrevolve.revolve_bot.analyzer import _least_overlaps
+    from pyrevolve.SDF.math import Quaternion
+
+    rng = np.random.default_rng(3)
+    n = 200
+    turns = rng.integers(0, 4, (n, 3)) * (math.pi / 2)  # half of them axis-aligned: parallel
+    rotations = [  # edges, which add no axis
+        Quaternion.from_rpy(*turn).to_matrix()
+        if k % 2
+        else Quaternion(*rng.normal(size=4)).normalized().to_matrix()
+        for k, turn in enumerate(turns)
+    ]
+    ra, rb = np.array(rotations), np.array(rotations[::-1])
+    ca, cb = rng.normal(0, 0.02, (n, 3)), rng.normal(0, 0.02, (n, 3))
+    ha, hb = rng.uniform(0.005, 0.02, (n, 3)), rng.uniform(0.005, 0.02, (n, 3))
+    together = _least_overlaps(ca, ra, ha, cb, rb, hb)
+    alone = [penetration((ca[k], ra[k], ha[k]), (cb[k], rb[k], hb[k])) for k in range(n)]
+    for k in range(n):
+        if alone[k] != -1.0:  # (apart bounding spheres: penetration stops early)
+            assert together[k] == alone[k]
+    assert 20 < sum(v > 0 for v in alone) < n - 20

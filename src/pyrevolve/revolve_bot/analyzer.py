@@ -95,12 +95,26 @@ def penetration(
     d = cb - ca
     if dot(d, d) >= (dot(ha, ha) ** 0.5 + dot(hb, hb) ** 0.5) ** 2:
         return -1.0  # the bounding spheres are apart (most pairs): no need for the axes
-    edges = np.cross(ra.T[:, None, :], rb.T[None, :, :]).reshape(9, 3)
-    norms = np.linalg.norm(edges, axis=1)
-    edges = edges[norms > 1e-9] / norms[norms > 1e-9, None]  # parallel edges add no new axis
-    axes = np.concatenate([ra.T, rb.T, edges])
+    return float(_least_overlaps(ca[None], ra[None], ha[None], cb[None], rb[None], hb[None])[0])
+
+
+def _least_overlaps(
+    ca: np.ndarray, ra: np.ndarray, ha: np.ndarray, cb: np.ndarray, rb: np.ndarray, hb: np.ndarray
+) -> np.ndarray:
+    """`penetration`'s overlap along the least-overlapping of the 15 axes, for n pairs of
+    boxes at once (centres (n, 3), rotation matrices (n, 3, 3), half sizes (n, 3)): each
+    pair's number is the one it gives alone, the same operations on the same values."""
+    d = cb - ca
+    rows_a, rows_b = np.swapaxes(ra, 1, 2), np.swapaxes(rb, 1, 2)  # each box's axes, as rows
+    edges = np.cross(rows_a[:, :, None, :], rows_b[:, None, :, :]).reshape(-1, 9, 3)
+    norms = np.linalg.norm(edges, axis=2)
+    parallel = ~(norms > 1e-9)  # parallel edges add no new axis
+    edges = edges / np.where(parallel, 1.0, norms)[:, :, None]
+    axes = np.concatenate([rows_a, rows_b, edges], axis=1)
     reach = matvec(np.abs(matmul(axes, ra)), ha) + matvec(np.abs(matmul(axes, rb)), hb)
-    return float(np.min(reach - np.abs(matvec(axes, d))))
+    overlaps = reach - np.abs(matvec(axes, d))
+    overlaps[:, 6:][parallel] = np.inf
+    return overlaps.min(axis=1)
 
 
 def _mating_size(module: RevolveModule, size: Vector3) -> Vector3:
@@ -154,8 +168,20 @@ def analyze(
         )
         d = centres[second] - centres[first]
         near = np.einsum("ij,ij->i", d, d) < (radii[first] + radii[second]) ** 2
-        for i, j in zip(first[near & ~attached], second[near & ~attached], strict=True):
-            a = (centres[i], rotations[i], reach[i])
-            if penetration(a, (centres[j], rotations[j], reach[j])) > tolerance:
-                pairs.append((frames[i][0], frames[j][0]))
+        left, right = first[near & ~attached], second[near & ~attached]
+        overlaps = _least_overlaps(
+            centres[left],
+            rotations[left],
+            reach[left],
+            centres[right],
+            rotations[right],
+            reach[right],
+        )
+        for i, j, overlap in zip(left, right, overlaps, strict=True):
+            # the overlap `penetration` gives the pair, unless its bounding spheres are apart
+            # (then it is -1): the same pairs count, the test of the spheres only where needed
+            if overlap > tolerance:
+                a, b = (centres[i], rotations[i], reach[i]), (centres[j], rotations[j], reach[j])
+                if penetration(a, b) > tolerance:
+                    pairs.append((frames[i][0], frames[j][0]))
     return BodyAnalysis(len(pairs), _bounding_box(centres, rotations, halves), tuple(pairs))
