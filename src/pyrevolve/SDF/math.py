@@ -35,6 +35,7 @@ __all__ = [
     "quat_rotate",
     "quat_rpy",
     "vec_add",
+    "vec_normalized",
     "vec_sub",
 ]
 
@@ -48,6 +49,14 @@ def vec_add(a: Vec, b: Vec) -> Vec:
 
 def vec_sub(a: Vec, b: Vec) -> Vec:
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def vec_normalized(v: Vec) -> Vec:
+    x, y, z = v
+    n = math.sqrt(x * x + y * y + z * z)
+    if n == 0.0:
+        raise ValueError("cannot normalize a zero vector")
+    return (x / n, y / n, z / n)
 
 
 def quat_mul(a: Quat, b: Quat) -> Quat:
@@ -205,10 +214,7 @@ class Vector3:
         return math.sqrt(self.dot(self))
 
     def normalized(self) -> Vector3:
-        n = self.norm()
-        if n == 0.0:
-            raise ValueError("cannot normalize a zero vector")
-        return self / n
+        return Vector3(*vec_normalized((self.x, self.y, self.z)))
 
     def to_array(self) -> np.ndarray:
         return np.array([self.x, self.y, self.z])

@@ -22,7 +22,16 @@ import mujoco
 from ..errors import SDFWarning
 from ..SDF import elements as E
 from ..SDF.frames import is_reserved, model_placement
-from ..SDF.math import Pose
+from ..SDF.math import (
+    Pose,
+    Quat,
+    Vec,
+    pose_inverse,
+    pose_mul,
+    quat_conjugate,
+    quat_rotate,
+    vec_normalized,
+)
 from ..SDF.resolver import ModelPath
 from .compiler import (
     CompiledModel,
@@ -140,18 +149,21 @@ def add_flat_model(
     bodies: dict[str, mujoco.MjsBody] = {}
     geom_names: set[str] = set()
     try:
+        placed = _values(pose)
         for link, parent, joint in plan.order:
             body_name = prefix + link.name
-            x_mc = link.pose.transform
+            x_mc = _values(link.pose.transform)
             # (the spec's element adders take keywords at several times the cost of setting
             # the attributes one by one)
             if parent is None:
                 body = spec.worldbody.add_body()
-                set_pose(body, pose * x_mc)
+                body.pos, body.quat = pose_mul(*placed, *x_mc)
                 record.root_bodies.append(body_name)
             else:  # X_MP⁻¹·X_MC
                 body = bodies[parent.name].add_body()
-                set_pose(body, parent.pose.transform.inverse() * x_mc)
+                body.pos, body.quat = pose_mul(
+                    *pose_inverse(*_values(parent.pose.transform)), *x_mc
+                )
             body.name = body_name
             bodies[link.name] = body
             record.bodies[link.name] = body_name
@@ -197,20 +209,26 @@ def _add_box(
     return geom
 
 
+def _values(pose: Pose) -> tuple[Vec, Quat]:
+    p = pose.position
+    return (p.x, p.y, p.z), pose.rotation.wxyz
+
+
 def _add_hinge(
-    body: mujoco.MjsBody, prefix: str, joint: E.Joint, x_mc: Pose, record: CompiledModel
+    body: mujoco.MjsBody, prefix: str, joint: E.Joint, x_mc: tuple[Vec, Quat], record: CompiledModel
 ) -> None:
     """A revolute joint on its child's body: position and axis in the child's frame, from the
-    joint's pose in the model frame (X_MC·X_CJ)."""
-    x_mj = x_mc * joint.pose.transform
+    joint's pose in the model frame (X_MC·X_CJ), composed as the compiler composes them."""
+    p_mj, q_mj = pose_mul(*x_mc, *_values(joint.pose.transform))
     axis = joint.axis or E.JointAxis()
-    direction = x_mj.rotation.rotate(axis.xyz.normalized())
+    xyz = axis.xyz
+    direction = quat_rotate(q_mj, vec_normalized((xyz.x, xyz.y, xyz.z)))
     name = prefix + joint.name
     hinge = body.add_joint()
     hinge.name = name
     hinge.type = _HINGE
-    hinge.pos = list((x_mc.inverse() * x_mj).position)
-    hinge.axis = x_mc.rotation.conjugate().rotate(direction).to_array()
+    hinge.pos = pose_mul(*pose_inverse(*x_mc), p_mj, q_mj)[0]
+    hinge.axis = quat_rotate(quat_conjugate(x_mc[1]), direction)
     apply_axis(hinge, axis, limited=True)
     record.joints[joint.name] = [name]
     if axis.initial_position:
