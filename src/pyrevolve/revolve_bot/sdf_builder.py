@@ -125,11 +125,10 @@ class _Part:
     position: Vec  # of the part frame in the link frame; the box centre is at
     rotation: Quat  # (position, rotation) * box.offset
     rgb: tuple[float, float, float]
+    centre: Vec = field(init=False)  # the box centre in the link frame (axes: the part's)
 
-    @property
-    def centre(self) -> Vec:
-        """The box centre in the link frame (the box's axes are the part frame's)."""
-        return pose_transform(self.position, self.rotation, _point(self.box.offset))
+    def __post_init__(self) -> None:
+        self.centre = pose_transform(self.position, self.rotation, _point(self.box.offset))
 
 
 @dataclass
