@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import functools
 import hashlib
-import json
 import time
 import warnings
 from collections import OrderedDict
@@ -136,6 +135,28 @@ def _parsed_world(path: str, model_path: tuple[str, ...]) -> E.World:
     return load_world(world_file, model_path=search)
 
 
+def _experiment_world(settings: SimulationSettings) -> World:
+    """The experiment's world with no robot in it yet (its file, terrain and step), built once
+    per process: each body's world is this world extended by the robot (`World.extended`)."""
+    path = str(Path(settings.world))
+    return _world_without_robot(
+        path, tuple(settings.model_path), settings.terrain, settings.timestep
+    )
+
+
+@functools.lru_cache(maxsize=8)
+def _world_without_robot(
+    path: str, model_path: tuple[str, ...], terrain: TerrainSpec | None, timestep: float | None
+) -> World:
+    from ..simulation.terrains import with_terrain
+    from ..simulation.world import World
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        sdf_world = with_terrain(_parsed_world(path, model_path), terrain)
+        return World(sdf_world, model_path=model_path, timestep=timestep)
+
+
 def _stable_seed(*keys: object) -> int:
     return int.from_bytes(hashlib.sha256(repr(keys).encode()).digest()[:8], "big")
 
@@ -156,6 +177,8 @@ class _BodyWorld:
     members: tuple[SceneMember, ...] = ()
     # the data of finished evaluations, for the next forks (`World.fork`'s ``data``)
     spare: list[mujoco.MjData] = field(default_factory=list)
+    # the robot it was built from, until the next lookup: its plugin has that robot's brain
+    built_for: list[RevolveBot] = field(default_factory=list)
 
 
 _body_worlds: OrderedDict[
@@ -170,19 +193,17 @@ def _body_world(
     modules, ids, orientations and colours) was seen with the same settings (and the same
     companions ``drawn`` from the population). `SceneError` when its scene cannot be laid
     out."""
-    from ..revolve_bot.yaml_format import body_to_yaml
+    from ..revolve_bot.yaml_format import body_key
 
-    key = (
-        json.dumps(body_to_yaml(robot.body), sort_keys=True),
-        robot.self_collide,
-        settings,
-        drawn,
-    )
+    key = (body_key(robot.body), robot.self_collide, settings, drawn)
     cached = _body_worlds.get(key)
     if cached is not None:
         _body_worlds.move_to_end(key)
+        cached.built_for.clear()
         return cached
-    entry = _BodyWorld(*_scene_world(robot, settings, drawn=drawn))
+    entry = _BodyWorld(
+        *_scene_world(robot, settings, drawn=drawn, template=True), built_for=[robot]
+    )
     _body_worlds[key] = entry
     while len(_body_worlds) > _BODY_WORLDS_KEPT:
         _body_worlds.popitem(last=False)
@@ -194,6 +215,7 @@ def evaluation_world(
     settings: SimulationSettings,
     *,
     visuals: bool = False,
+    template: bool = False,
     drawn: tuple[tuple[int, str], ...] = (),
 ) -> tuple[BodyAnalysis, World | None, E.Plugin | None]:
     """``robot`` in the experiment's world as every evaluation places it: the model named
@@ -202,8 +224,11 @@ def evaluation_world(
     population, as (id, YAML) pairs) and objects too. Returns the body's analysis, the world
     (never stepped) and the model's controller plugin; no world when the body's parts
     intersect (such robots are rejected, never simulated). Evaluations leave out the visuals
-    (``visuals=False``), which change nothing in the simulation; a replay shows them."""
-    return _scene_world(robot, settings, visuals=visuals, drawn=drawn)[:3]  # type: ignore[return-value]
+    (``visuals=False``): visuals neither collide nor weigh, so the simulation is bitwise the
+    same (tested) at 4 % less cost (half the geoms to place at every step); a replay shows
+    them. A ``template`` is a world to fork (`World.extended`): forks start from its state,
+    but it starts no controller and makes no MuJoCo data until something asks for them."""
+    return _scene_world(robot, settings, visuals=visuals, template=template, drawn=drawn)[:3]  # type: ignore[return-value]
 
 
 def _scene_world(
@@ -211,9 +236,12 @@ def _scene_world(
     settings: SimulationSettings,
     *,
     visuals: bool = False,
+    template: bool = False,
     drawn: tuple[tuple[int, str], ...] = (),
 ) -> tuple[BodyAnalysis, World | None, E.Plugin | None, tuple[SceneMember, ...]]:
-    """`evaluation_world`, and the scene's members in that world."""
+    """`evaluation_world`, and the scene's members in that world. Alone, the robot extends
+    the experiment's world (`World.extended`); with a scene, the world file's models, the
+    robot and the scene's members are compiled together."""
     from ..revolve_bot.analyzer import analyze
     from ..revolve_bot.sdf_builder import BodyLayout
     from ..simulation.world import World
@@ -229,20 +257,24 @@ def _scene_world(
     z += ground_height(settings.terrain, box.min.x, box.max.x, box.min.y, box.max.y)
     model = replace(
         robot.to_sdf_model(
-            Vector3(0.0, 0.0, z), update_rate=settings.controller_update_rate, layout=layout
+            Vector3(0.0, 0.0, z),
+            update_rate=settings.controller_update_rate,
+            layout=layout,
+            visuals=visuals,
         ),
         name=ROBOT_MODEL,
     )
     members = _scene_members(settings, box, drawn)
-    models = [model, *(m.model for m in members)]
-    if not visuals:
-        models = [_without_visuals(m) for m in models]
-    sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
-    sdf_world = with_terrain(sdf_world, settings.terrain)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
+        if not members:
+            world = _experiment_world(settings).extended(model, template=template)
+            return analysis, world, model.plugins[0], members
+        others = [m.model if visuals else _without_visuals(m.model) for m in members]
+        sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
+        sdf_world = with_terrain(sdf_world, settings.terrain)
         world = World(
-            replace(sdf_world, models=(*sdf_world.models, *models)),
+            replace(sdf_world, models=(*sdf_world.models, model, *others)),
             model_path=settings.model_path,
             timestep=settings.timestep,
         )
@@ -276,9 +308,7 @@ def _scene_members(
 
 
 def _without_visuals(model: E.Model) -> E.Model:
-    """The model without visual geoms: nothing renders an evaluation, and visuals neither
-    collide nor weigh, so the simulation is bitwise the same (tested) at 4 % less cost (half
-    the geoms to place at every step)."""
+    """A scene member's model without visual geoms (evaluations render nothing)."""
     return replace(model, links=tuple(replace(link, visuals=()) for link in model.links))
 
 
@@ -291,7 +321,7 @@ def evaluate(robot_yaml: str, settings: SimulationSettings) -> Evaluation:
 
     The body's compiled world is built once per process and forked for each evaluation
     (`World.fork`, with this robot's brain in the controller plugin): bitwise the same
-    simulation as building it afresh, without the ~25 ms build. A `SceneJob` brings the
+    simulation as building it afresh, without the build. A `SceneJob` brings the
     companions drawn for it from the population.
     """
     from ..revolve_bot import RevolveBot
@@ -332,10 +362,12 @@ def evaluate_robot(
         )
     robot.simulation_boundaries = analysis.bounding_box
     robots = [(ROBOT_MODEL, robot), *_companion_robots(body.members)]
+    built_now = any(r is robot for r in body.built_for)  # from this very robot: its brain
+    body.built_for.clear()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
         world = body.world.fork(
-            plugins={ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]},
+            plugins=None if built_now else {ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]},
             share_model=True,  # an evaluation only steps it
             data=body.spare.pop() if body.spare else None,
         )
