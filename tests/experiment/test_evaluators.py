@@ -140,8 +140,8 @@ def test_evaluation_worlds_without_visuals_simulate_the_same(
     lean = evaluate(job, SETTINGS)
     assert not visual_geoms()
     evaluation._body_worlds.clear()
-    with_visuals = functools.partial(evaluation.evaluation_world, visuals=True)
-    monkeypatch.setattr(evaluation, "evaluation_world", with_visuals)
+    with_visuals = functools.partial(evaluation._scene_world, visuals=True)
+    monkeypatch.setattr(evaluation, "_scene_world", with_visuals)  # what a body's world is
     full = evaluate(job, SETTINGS)
     assert visual_geoms()
     evaluation._body_worlds.clear()
