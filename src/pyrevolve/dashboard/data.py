@@ -16,6 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..experiment import aggregates
 from ..experiment.aggregates import IndividualSummary
 from ..experiment.plots import MEASURE_LABELS, fitness_figure, measures_figure, svg_bytes
@@ -24,10 +26,11 @@ from ..experiment.storage import StoredIndividual
 from .online import OnlineData, _thin
 from .rows import number, table_row
 
-__all__ = ["BOXES", "DEFAULT_MEASURES", "DashboardData"]
+__all__ = ["BOXES", "DEFAULT_MEASURES", "TERRAIN_POINTS", "DashboardData"]
 
 DEFAULT_MEASURES = ("absolute_size", "limbs", "symmetry", "joints", "branching", "coverage")
 BOXES = 20  # generations in the measures' box plots at most (each a box per measure)
+TERRAIN_POINTS = 128  # the terrain's heights served at most this many points a side
 _PICTURES_KEPT = 512  # body/brain PNGs kept in memory (about 30 kB each)
 
 
@@ -60,7 +63,9 @@ class DashboardData:
         self._snapshot: _Snapshot | None = None
         self._figures: dict[tuple[str, ...], bytes] = {}
         self._drawing: dict[tuple[str, ...], threading.Lock] = {}  # a figure's, while drawn
+        self._archives: dict[tuple[str, ...], dict[str, Any] | None] = {}
         self._pictures: OrderedDict[tuple[str, int], bytes] = OrderedDict()
+        self._terrain: dict[str, Any] | None = None
 
     # --- the cached state ------------------------------------------------------------------
     def snapshot(self) -> _Snapshot:
@@ -110,6 +115,8 @@ class DashboardData:
             "environments": environments,
             "front": reader.config.get("front"),
             "table_keys": [*aggregates.TABLE_KEYS, *(f"env:{e}" for e in environments)],
+            "algorithm": population.get("algorithm", "steady_state"),
+            "selection": population.get("selection", "fitness"),
         }
         plots = f"{len(generations)}-{hash(tuple(generations)):x}"
         encoded = json.dumps(summary, allow_nan=False).encode()
@@ -258,6 +265,48 @@ class DashboardData:
 
         return self._figure((snapshot.plots, "measures", *chosen), draw)
 
+    def archive(self) -> dict[str, Any] | None:
+        """A MAP-Elites run's archive for the page's heatmap: its first two measures, the cell
+        edges, each shown cell's elite (column, row, id, fitness) and the statistics of every
+        generation; None for other runs."""
+        snapshot = self.snapshot()
+        key = (snapshot.version, "archive")
+        with self._lock:
+            if key in self._archives:
+                return self._archives[key]
+        archive = self.reader.archive()
+        view = None
+        if archive is not None:
+            projection = archive.projection()
+            stats = archive.stats()
+            view = {
+                "measures": list(projection.measures),
+                "labels": [MEASURE_LABELS.get(m, m) for m in projection.measures],
+                "edges": [list(e) for e in projection.edges],
+                "exact": projection.exact,
+                "cells": [
+                    {"column": c, "row": r, "id": i, "fitness": number(f)}
+                    for c, r, i, f in projection.cells
+                ],
+                "elites": stats.elites,
+                "total_cells": stats.cells,
+                "qd_score": number(stats.qd_score),
+                "coverage": number(stats.coverage),
+            }
+        with self._lock:
+            self._archives = {key: view}
+        return view
+
+    def qd_svg(self) -> bytes:
+        """A MAP-Elites run's QD-score and coverage over the generations."""
+        from ..quality_diversity.plots import qd_figure
+
+        snapshot = self.snapshot()
+        return self._figure(
+            (snapshot.version, "qd"),
+            lambda: qd_figure(self.reader.name, self.reader.qd_generations()),
+        )
+
     def _figure(self, key: tuple[str, ...], draw: Any) -> bytes:
         """A figure drawn once per state of the generations (``key[0]``); older ones' are
         dropped. A request for a figure being drawn waits for that drawing."""
@@ -290,6 +339,57 @@ class DashboardData:
         self.measures_svg(DEFAULT_MEASURES)
         if self.snapshot().environments:
             self.environments_svg()
+
+    def terrain(self) -> dict[str, Any]:
+        """The ground the experiment's robots were evaluated on, for ``/api/terrain``:
+        ``terrain`` (its stored spec; null for the world's own ground), ``label`` and
+        ``world``; for a terrain also its ``size`` (m), lowest and highest point (``low``,
+        ``high``, m) and every k-th grid point's ``x``, ``y`` and ``heights`` (m, ``[i][j]``
+        at (x[i], y[j])), at most `TERRAIN_POINTS` a side. Its heights are regenerated from
+        the spec once (the terrain cache), then kept: the configuration never changes."""
+        with self._lock:
+            if self._terrain is not None:
+                return self._terrain
+        from dataclasses import asdict
+
+        from ..experiment.replay import ground_label, simulation_settings
+        from ..simulation.terrains import cached_heightfield
+
+        settings = simulation_settings(self.reader.config)
+        spec = settings.terrain
+        answer: dict[str, Any] = {
+            "terrain": None if spec is None else asdict(spec),
+            "label": ground_label(settings),
+            "world": settings.world,
+        }
+        field = cached_heightfield(spec)
+        if field is not None:
+            xs, ys, heights = field.sampled(TERRAIN_POINTS)
+            answer.update(
+                size=list(field.size[:2]),
+                low=float(field.heights.min()),
+                high=float(field.heights.max()),
+                x=np.round(xs, 6).tolist(),
+                y=np.round(ys, 6).tolist(),
+                heights=np.round(heights, 6).tolist(),
+            )
+        with self._lock:
+            self._terrain = answer
+        return answer
+
+    def trajectory_svg(self, individual_id: int, rows: np.ndarray) -> bytes:
+        """The plot of individual ``individual_id``'s path (``rows``, from
+        `pyrevolve.dashboard.replay.ReplayManager.trajectory`) over the experiment's
+        terrain: the report's trajectory figure, for one robot."""
+        from ..experiment.replay import simulation_settings, trajectory_plot
+
+        settings = simulation_settings(self.reader.config)
+        individual = self.reader.individual(individual_id)
+        fitness = None if individual is None else individual.fitness
+        label = f"#{individual_id}" + ("" if fitness is None else f" (fitness {fitness:.4g})")
+        window = settings.grace_time + settings.evaluation_time
+        title = f"individual {individual_id}: its path over {window:g} s"
+        return svg_bytes(trajectory_plot(title, [(label, rows)], settings))
 
     def picture(self, kind: str, individual_id: int) -> bytes | None:
         """The PNG of an individual's ``body`` or ``brain`` (None: no such individual)."""

@@ -43,6 +43,8 @@ from .storage import (
     IndividualRow,
     LifeRow,
     SampleRow,
+    SceneResult,
+    SceneRow,
     SoftwareRow,
     StoredIndividual,
     SummaryRow,
@@ -51,6 +53,7 @@ from .storage import (
     _individuals_of,
     _stored,
     online_log_columns,
+    scene_results_of,
 )
 
 __all__ = [
@@ -460,6 +463,36 @@ class ExperimentReader:
             )
 
         return self._read(read)
+
+    # --- runs with a scene (``simulation.scene``) ---------------------------------------
+
+    def scene_results(
+        self, individual_id: int | None = None
+    ) -> dict[tuple[int, str], list[SceneResult]]:
+        """`ExperimentStore.scene_results`: the scene evaluations by (individual id,
+        environment; "" in a one-world run), each robot and object in slot order (empty
+        without a scene, and for a database older than the ``individual_scene`` table)."""
+
+        def read(session: Session) -> dict[tuple[int, str], list[SceneResult]]:
+            if not inspect(session.connection()).has_table(SceneRow.__tablename__):
+                return {}
+            return scene_results_of(session, self._id, individual_id)
+
+        return self._read(read)
+
+    # --- quality diversity (`pyrevolve.quality_diversity`) ---------------------------------
+
+    def archive(self) -> Any:
+        """A MAP-Elites run's stored archive (an `EliteArchive`); None for any other run."""
+        from ..quality_diversity.records import read_archive
+
+        return self._read(lambda session: read_archive(session, self._id, self.config, self.seed))
+
+    def qd_generations(self) -> list[Any]:
+        """A quality-diversity run's records per generation (`QDGeneration`), in order."""
+        from ..quality_diversity.records import read_qd_generations
+
+        return self._read(lambda session: read_qd_generations(session, self._id))
 
     # --- online runs (`pyrevolve.online.store`; none in an offline experiment) -------------
 

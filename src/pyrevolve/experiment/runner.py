@@ -27,11 +27,11 @@ from sqlalchemy.exc import OperationalError
 
 from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
-from ..genotype.random_streams import call_with_rng
+from ..genotype.random_streams import call_with_rng, rng_for
 from ..software import software_versions, warn_on_resume
 from . import aggregates
 from .config import ExperimentConfig
-from .evaluation import Evaluation, SimulationSettings
+from .evaluation import Evaluation, SceneJob, SimulationSettings
 from .evaluators import ClusterUnavailable, Evaluator, make_evaluator
 from .genotypes import genotype_operators
 from .interrupts import Interrupts, RunInterrupted
@@ -99,7 +99,13 @@ class StoredEvaluator:
     With ``environment`` (a run with ``simulation.environments``: one of these per
     environment, all on the same evaluator, ``settings`` with that environment's world) each
     result is the individual's evaluation there, stored as an `EnvironmentResult`; the
-    individual's own row follows with its generation (`ExperimentRun._finish_generation`)."""
+    individual's own row follows with its generation (`ExperimentRun._finish_generation`).
+
+    With a scene whose companions come from the population, each job is a `SceneJob`: the
+    robot with the companions drawn for it (stream ``(seed, "companions", id)``) from the
+    others the batch evaluates and the ``members`` the generation is bred from, in id order,
+    so a resumed run draws the same. A scene evaluation's rows (one per robot and object) are
+    committed with the individual's row or environment result."""
 
     def __init__(
         self,
@@ -119,6 +125,7 @@ class StoredEvaluator:
         self.on_result = on_result
         self.evaluated = 0
         self.reused = 0
+        self.members: Sequence[Any] = ()  # the population the generation is bred from
 
     async def evaluate_many(
         self, pairs: Sequence[tuple[Any, Any]]
@@ -134,7 +141,7 @@ class StoredEvaluator:
                     self.on_result(stored, True)
             else:
                 todo.append(i)
-        jobs = [pairs[i][1].to_yaml() for i in todo]
+        jobs = self._jobs(pairs, todo)
 
         def store_result(k: int, evaluation: Evaluation) -> None:
             i = todo[k]
@@ -147,7 +154,7 @@ class StoredEvaluator:
                 id=individual.id,
                 generation=self.generation,
                 genotype=individual.genotype.to_text(),
-                phenotype=evaluation.phenotype or jobs[k],
+                phenotype=evaluation.phenotype or str(jobs[k]),
                 parents=tuple(_parent_ids(individual)),
                 fitness=evaluation.fitness,
                 status=evaluation.status,
@@ -157,7 +164,8 @@ class StoredEvaluator:
                 seconds=evaluation.seconds,
             )
             with self.interrupts.deferred():  # Ctrl-C waits for the row to be committed
-                self.store.save_individual(row)  # committed before the next one is looked at
+                # committed (with its scene) before the next one is looked at
+                self.store.save_individual(row, evaluation.scene)
             self.evaluated += 1
             results[i] = (evaluation.fitness, _measures(evaluation.behaviour))
             if self.on_result is not None:
@@ -168,6 +176,29 @@ class StoredEvaluator:
         self.evaluator.evaluate_many(jobs, self.settings, store_result)
         return [r for r in results if r is not None]
 
+    def _jobs(self, pairs: Sequence[tuple[Any, Any]], todo: Sequence[int]) -> list[str]:
+        """The jobs of the pairs ``todo`` indexes: each robot's YAML, a `SceneJob` with its
+        companions when the scene draws them from the population."""
+        jobs = [pairs[i][1].to_yaml() for i in todo]
+        scene = self.settings.scene
+        if scene is None or scene.companions is None or not scene.companions.from_population:
+            return jobs
+        pool = {individual.id: robot for individual, robot in pairs}
+        for member in self.members:
+            pool.setdefault(member.id, member.phenotype)
+        ids = sorted(pool)
+        texts: dict[int, str] = {}
+        for k, i in enumerate(todo):
+            own = pairs[i][0].id
+            others = [j for j in ids if j != own]
+            rng = rng_for(self.settings.seed, "companions", own)
+            drawn = rng.sample(others, min(scene.companions.count, len(others)))
+            for j in drawn:
+                if j not in texts:
+                    texts[j] = pool[j].to_yaml()
+            jobs[k] = SceneJob(jobs[k], tuple((j, texts[j]) for j in drawn))
+        return jobs
+
     def _stored(self, individual_id: int) -> Any:
         if self.environment is None:
             return self.store.individual(individual_id)
@@ -177,9 +208,9 @@ class StoredEvaluator:
         self, k: int, individual_id: int, evaluation: Evaluation, robot: Any, job: str
     ) -> None:
         assert self.environment is not None
-        row = environment_result(individual_id, robot, self.environment, job, evaluation)
+        row = environment_result(individual_id, robot, self.environment, str(job), evaluation)
         with self.interrupts.deferred():
-            self.store.save_environment_result(row)
+            self.store.save_environment_result(row, evaluation.scene)
         self.evaluated += 1
         self._results[self._todo[k]] = (evaluation.fitness, _measures(evaluation.behaviour))
         if self.on_result is not None:
@@ -275,6 +306,13 @@ class ExperimentRun:
             crossover_probability=config.population.crossover_probability,
             mutation_probability=config.population.mutation_probability,
         )
+        self.novelty: Any = None  # selection: novelty (`pyrevolve.quality_diversity.novelty`)
+        if config.population.selection == "novelty":
+            from ..quality_diversity.novelty import NoveltySelection
+
+            self.novelty = NoveltySelection(
+                config.population.novelty, lambda i: self.store.individual(i)
+            )
         config.output_dir.mkdir(parents=True, exist_ok=True)
         self.lock = RunLock(config.database_url, config.name, config.output_dir)
         self.lock.acquire()  # before the database is touched: no second run writes to it
@@ -327,6 +365,8 @@ class ExperimentRun:
             "random": random_population_management,
         }.get(c.population.management, truncation_population_management)
         rules = (selection, parent_selection, management)
+        if self.novelty is not None:  # the rules compare scores (novelty, with the fitness)
+            rules = self.novelty.rules(*rules)
         constructor, mutation = ops.constructor, ops.mutation
         if c.environments:  # (new names: the rules above read `selection` when they run)
             rules = self._on_members(*rules)
@@ -502,6 +542,11 @@ class ExperimentRun:
         }
         jobs = max(1, len(batches))  # evaluations per individual
         population = Population(self.population_config(batch), None, evaluator=batches or batch)
+        if c.population.algorithm == "map_elites":
+            from ..quality_diversity.map_elites import MapElites
+
+            await MapElites(self, population, batch, counter).run_to_the_end()
+            return
         generations = self.store.generations()
         if generations and batches:
             last = generations[-1]
@@ -525,6 +570,8 @@ class ExperimentRun:
                 individuals.append(individual)
             population.individuals = individuals
             population.next_robot_id = 1 + c.population.size + gen_num * c.offspring_size
+            if self.novelty is not None:
+                self.novelty.resume(self.store, generations)
             self.report(
                 f"resuming experiment '{c.name}' after generation {gen_num} "
                 f"({self._stored_count()} individuals stored)"
@@ -541,8 +588,10 @@ class ExperimentRun:
         while gen_num < c.population.generations - 1:
             gen_num += 1
             batch.generation = self.generation = gen_num
-            for each in batches.values():
+            batch.members = population.individuals  # companions may come from them too
+            for name, each in batches.items():
                 each.generation = gen_num
+                each.members = [member[name] for member in population.individuals]
             counter.start(gen_num, c.offspring_size * jobs)
             try:
                 population = await population.next_gen(gen_num)
@@ -627,10 +676,13 @@ class ExperimentRun:
         else:
             members = [ind.id for ind in population.individuals]
             fitnesses = [ind.fitness for ind in population.individuals]
+        records = []
+        if self.novelty is not None:
+            records = self.novelty.records(self.store.experiment_id, number, population.individuals)
         seconds = counter.stop()
         with self.interrupts.deferred():
             self.store.save_generation(
-                number, members, fitnesses, counter.evaluated, seconds, rows, missing
+                number, members, fitnesses, counter.evaluated, seconds, rows, missing, records
             )
         values = [f for f in fitnesses if f is not None]
         rate = counter.evaluated / seconds if seconds > 0 else 0.0

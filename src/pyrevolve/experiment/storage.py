@@ -8,10 +8,17 @@ YAML, parents, fitness, status, behavioural and morphological measures, timing),
 session of the run used: the start and every resume), ``individual_environment`` (an
 individual's evaluation in each environment of a run with ``simulation.environments``: its
 fitness there, status, phenotype as developed there, measures; the ``individual`` row's fitness
-is then the consolidated one) and, for an online run, ``online_life``, ``online_sample`` and
-``online_summary`` (`pyrevolve.online.store`). SQLite by default; any SQLAlchemy URL works
-(``postgresql+psycopg://...``). Each write is one transaction, so a process killed at any moment
-leaves either the whole row or none of it.
+is then the consolidated one), ``individual_scene`` (a run with ``simulation.scene``: one row
+per robot and object of each individual's scene evaluation, in each environment: where it
+came from, a robot's fitness and measures on its own samples, where it started and ended;
+committed with the individual's row or environment result), for quality diversity
+(`pyrevolve.quality_diversity`) ``qd_elite`` (each individual that entered the MAP-Elites
+archive: its cell, fitness and measures, the generation it entered in), ``qd_generation`` (each
+generation's QD-score, coverage, elites and best fitness, or the novelty archive) and
+``qd_archive`` (a CVT archive's centroids) and, for an online run, ``online_life``,
+``online_sample`` and ``online_summary`` (`pyrevolve.online.store`). SQLite by default; any
+SQLAlchemy URL works (``postgresql+psycopg://...``). Each write is one transaction, so a process
+killed at any moment leaves either the whole row or none of it.
 """
 
 from __future__ import annotations
@@ -48,14 +55,19 @@ from sqlalchemy.schema import CreateIndex
 
 from ..errors import RevolveError
 from ..software import SoftwareSession
+from .evaluation import SceneResult
 
 __all__ = [
     "JSON_SORT_KEYS",
     "MEASURE_COLUMNS",
+    "CentroidsRow",
+    "EliteRow",
     "EnvironmentResult",
     "ExperimentStore",
     "LifeRow",
+    "QDGenerationRow",
     "SampleRow",
+    "SceneResult",
     "SoftwareSession",
     "StoredIndividual",
     "SummaryRow",
@@ -151,6 +163,26 @@ class EnvironmentRow(_Base):
     seconds: Mapped[float] = mapped_column(Float, default=0.0)
 
 
+class SceneRow(_Base):
+    """One robot or object of an individual's scene evaluation (``simulation.scene``)."""
+
+    __tablename__ = "individual_scene"
+    __table_args__ = (UniqueConstraint("experiment_id", "individual_id", "environment", "slot"),)
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    environment: Mapped[str] = mapped_column(String(100), default="")  # "": one world
+    slot: Mapped[int] = mapped_column(Integer)  # 0: the individual, then companions, objects
+    name: Mapped[str] = mapped_column(String(200))
+    kind: Mapped[str] = mapped_column(String(20))
+    source: Mapped[str] = mapped_column(Text)
+    companion_id: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    fitness: Mapped[float | None] = mapped_column(Float, nullable=True)
+    behaviour: Mapped[dict[str, Any]] = mapped_column(JSON)
+    start: Mapped[list[float]] = mapped_column(JSON)
+    end: Mapped[list[float]] = mapped_column(JSON)
+
+
 class SoftwareRow(_Base):
     """One session of an experiment (its start or a resume) and the software it ran on."""
 
@@ -160,6 +192,49 @@ class SoftwareRow(_Base):
     started: Mapped[float] = mapped_column(Float)
     from_generation: Mapped[int] = mapped_column(Integer)
     versions: Mapped[dict[str, str]] = mapped_column(JSON)
+
+
+# quality diversity (`pyrevolve.quality_diversity` writes them; empty for other runs)
+
+
+class EliteRow(_Base):
+    """An individual entering the MAP-Elites archive as its cell's elite; a cell's elite is
+    the cell's latest row (by ``id``)."""
+
+    __tablename__ = "qd_elite"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    generation: Mapped[int] = mapped_column(Integer)
+    cell: Mapped[int] = mapped_column(Integer)
+    individual_id: Mapped[int] = mapped_column(Integer)
+    fitness: Mapped[float] = mapped_column(Float)
+    measures: Mapped[list[float]] = mapped_column(JSON)
+
+
+class QDGenerationRow(_Base):
+    """A generation of a quality-diversity run: the archive's QD-score, coverage, elites,
+    cells and best fitness (MAP-Elites), or the novelty archive's ids (novelty search)."""
+
+    __tablename__ = "qd_generation"
+    __table_args__ = (UniqueConstraint("experiment_id", "number"),)
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), index=True)
+    number: Mapped[int] = mapped_column(Integer)
+    qd_score: Mapped[float | None] = mapped_column(Float, nullable=True)
+    coverage: Mapped[float | None] = mapped_column(Float, nullable=True)
+    elites: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    cells: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    best: Mapped[float | None] = mapped_column(Float, nullable=True)
+    novelty_archive: Mapped[list[int] | None] = mapped_column(JSON, nullable=True)
+
+
+class CentroidsRow(_Base):
+    """A CVT archive's centroids, stored with generation 0 (a resume uses these)."""
+
+    __tablename__ = "qd_archive"
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    experiment_id: Mapped[int] = mapped_column(ForeignKey("experiment.id"), unique=True)
+    centroids: Mapped[list[list[float]]] = mapped_column(JSON)
 
 
 # an online run (`pyrevolve.online.store` writes them; empty for an offline run)
@@ -271,6 +346,54 @@ def _insert_all(session: Session, table: type[_Base], rows: list[dict[str, Any]]
     """``rows`` (column values) inserted in ``session``'s transaction, as one executemany."""
     if rows:
         session.execute(insert(table), rows)
+
+
+def _scene_row(
+    experiment_id: int, individual_id: int, environment: str, result: SceneResult
+) -> SceneRow:
+    return SceneRow(
+        experiment_id=experiment_id,
+        individual_id=individual_id,
+        environment=environment,
+        slot=result.slot,
+        name=result.name,
+        kind=result.kind,
+        source=result.source,
+        companion_id=result.individual,
+        fitness=result.fitness,
+        behaviour=result.behaviour,
+        start=list(result.start),
+        end=list(result.end),
+    )
+
+
+def _scene_result(row: SceneRow) -> SceneResult:
+    return SceneResult(
+        row.slot,
+        row.name,
+        row.kind,
+        row.source,
+        tuple(row.start),  # type: ignore[arg-type]
+        tuple(row.end),  # type: ignore[arg-type]
+        row.fitness,
+        dict(row.behaviour),
+        row.companion_id,
+    )
+
+
+def scene_results_of(
+    session: Session, experiment_id: int, individual_id: int | None = None
+) -> dict[tuple[int, str], list[SceneResult]]:
+    """Each scene evaluation's results in slot order, by (individual id, environment; "" in
+    a one-world run); only ``individual_id``'s when given."""
+    query = select(SceneRow).where(SceneRow.experiment_id == experiment_id)
+    if individual_id is not None:
+        query = query.where(SceneRow.individual_id == individual_id)
+    out: dict[tuple[int, str], list[SceneResult]] = {}
+    order = (SceneRow.individual_id, SceneRow.environment, SceneRow.slot)
+    for row in session.scalars(query.order_by(*order)):
+        out.setdefault((row.individual_id, row.environment), []).append(_scene_result(row))
+    return out
 
 
 def environment_results_of(session: Session, experiment_id: int) -> dict[int, dict[str, Any]]:
@@ -485,9 +608,13 @@ class ExperimentStore:
             )
             session.commit()
 
-    def save_individual(self, individual: StoredIndividual) -> None:
+    def save_individual(
+        self, individual: StoredIndividual, scene: Sequence[SceneResult] = ()
+    ) -> None:
+        """An individual's row, with its scene evaluation's rows (one transaction)."""
         with Session(self.engine) as session:
             session.add(IndividualRow(**self._individual_values(individual)))
+            self._add_scene(session, individual.id, "", scene)
             session.commit()
 
     def save_individuals(self, individuals: Sequence[StoredIndividual]) -> None:
@@ -496,6 +623,21 @@ class ExperimentStore:
         with Session(self.engine) as session:
             _insert_all(session, IndividualRow, [self._individual_values(i) for i in individuals])
             session.commit()
+
+    def _add_scene(
+        self, session: Session, individual_id: int, environment: str, scene: Sequence[SceneResult]
+    ) -> None:
+        session.add_all(
+            _scene_row(self.experiment_id, individual_id, environment, r) for r in scene
+        )
+
+    def scene_results(
+        self, individual_id: int | None = None
+    ) -> dict[tuple[int, str], list[SceneResult]]:
+        """The scene evaluations' results by (individual id, environment): every robot and
+        object in slot order (empty for a run without a scene)."""
+        with Session(self.engine) as session:
+            return scene_results_of(session, self.experiment_id, individual_id)
 
     def _individual_values(self, individual: StoredIndividual) -> dict[str, Any]:
         return {
@@ -520,10 +662,14 @@ class ExperimentStore:
         given = self.config.get("environments") or []
         return [e["name"] for e in given]
 
-    def save_environment_result(self, result: EnvironmentResult) -> None:
-        """One evaluation in one environment, committed at once (a resume reuses it)."""
+    def save_environment_result(
+        self, result: EnvironmentResult, scene: Sequence[SceneResult] = ()
+    ) -> None:
+        """One evaluation in one environment (with its scene's rows), committed at once (a
+        resume reuses it)."""
         with Session(self.engine) as session:
             session.add(EnvironmentRow(**_environment_values(self.experiment_id, result)))
+            self._add_scene(session, result.id, result.environment, scene)
             session.commit()
 
     def environment_result(self, individual_id: int, environment: str) -> EnvironmentResult | None:
@@ -560,10 +706,11 @@ class ExperimentStore:
         seconds: float,
         individuals: Sequence[StoredIndividual] = (),
         environment_results: Sequence[EnvironmentResult] = (),
+        records: Sequence[_Base] = (),
     ) -> None:
         """The generation's survivors and statistics, with (a run with environments) the
-        individuals it made and their evaluations not stored yet (rejected bodies), all in one
-        transaction."""
+        individuals it made and their evaluations not stored yet (rejected bodies) and (quality
+        diversity) its ``records`` (rows of the ``qd_*`` tables), all in one transaction."""
         values = [f for f in fitnesses if f is not None]
         with Session(self.engine) as session:
             _insert_all(session, IndividualRow, [self._individual_values(i) for i in individuals])
@@ -572,6 +719,7 @@ class ExperimentStore:
                 EnvironmentRow,
                 [_environment_values(self.experiment_id, r) for r in environment_results],
             )
+            session.add_all(records)
             session.add(
                 GenerationRow(
                     experiment_id=self.experiment_id,
@@ -607,7 +755,11 @@ class ExperimentStore:
             for table in (
                 IndividualRow,
                 EnvironmentRow,
+                SceneRow,
                 GenerationRow,
+                EliteRow,
+                QDGenerationRow,
+                CentroidsRow,
                 SoftwareRow,
                 LifeRow,
                 SampleRow,

@@ -8,6 +8,7 @@ the state of every other model bitwise. Simulated time is the only clock.
 from __future__ import annotations
 
 import copy
+import heapq
 import math
 import os
 import time as wallclock
@@ -25,15 +26,16 @@ from ..SDF.frames import model_placement, world_frame_graph
 from ..SDF.math import Pose, Quaternion, Vector3
 from ..SDF.parser import _describe, load_world, parse, parse_string
 from ..SDF.resolver import ModelPath
+from . import compiled_ticks
 from .compiler import (
     CompiledModel,
     add_light,
-    add_model,
     assign_friction_priorities,
     new_spec,
     remove_model,
     tune_compiled,
 )
+from .flat_compiler import add_model_fast
 from .plugins import ModelPlugin, plugin_class
 from .render import ClosesOnExit
 
@@ -82,6 +84,7 @@ _DIVERGENCE = (
     mujoco.mjtWarning.mjWARN_BADQACC,
 )
 _IDENTITY = Pose()
+_COMPILED_TICKS = True  # planned controller ticks step in `compiled_ticks` where it loads
 _CHECK_EVERY = 100  # steps between stability checks (a check costs about one microsecond)
 _CAPACITY = (mujoco.mjtWarning.mjWARN_CONTACTFULL, mujoco.mjtWarning.mjWARN_CNSTRFULL)
 # what `World._reindex` builds from the compiled model and the model records
@@ -90,6 +93,7 @@ _INDEX = (
     "_model_dofs",
     "_model_qpos",
     "_canonical_ids",
+    "_canonical_offsets",
     "_model_index",
     "_dof_owner",
     "_geom_model",
@@ -141,8 +145,38 @@ class ModelSummary:
 
 
 class _Callback:
+    __slots__ = ("fn", "next_time", "order", "period")
+
     def __init__(self, fn: Callable[[World], None], period: float, next_time: float):
         self.fn, self.period, self.next_time = fn, period, next_time
+        self.order = 0  # its place in `World._callbacks` when the due-heap was built
+
+
+class _TickTable:
+    """`compiled_ticks`' arrays for a set of planned ticks: periods, each controller's first
+    target and motor, and every motor's addresses, gain, limit and targets, flattened."""
+
+    __slots__ = ("arrays", "key", "period")
+
+    def __init__(
+        self, key: list[tuple[_Callback, object]], planned: list[compiled_ticks.PlannedTicks]
+    ):
+        self.key = key
+        self.period = np.array([callback.period for callback, _ in key])
+        rows = [ticks.targets for ticks in planned]
+        motors = [len(ticks.gain) for ticks in planned]
+        self.arrays = (
+            np.array([len(r) for r in rows], dtype=np.int64),  # ticks_end
+            np.cumsum([0, *(r.size for r in rows[:-1])], dtype=np.int64),  # target_start
+            np.cumsum([0, *motors], dtype=np.int64),  # motor_start
+            np.concatenate([t.qpos_address for t in planned]).astype(np.int64),
+            np.concatenate([t.ctrl_address for t in planned]).astype(np.int64),
+            np.concatenate([t.gain for t in planned]).astype(float),
+            np.concatenate([r.ravel() for r in rows]),
+            float(planned[0].limit),
+        )
+        if any(t.limit != planned[0].limit for t in planned):
+            raise SimulationError("compiled steps: controllers with different speed limits")
 
 
 class World(ClosesOnExit):
@@ -175,9 +209,10 @@ class World(ClosesOnExit):
         self.sdf = sdf_world
         self.timestep = timestep or sdf_world.physics.max_step_size
         self.real_time_factor = sdf_world.physics.real_time_factor
-        self.spec = new_spec(
+        self._spec = new_spec(
             timestep=self.timestep, gravity=sdf_world.gravity, scene=sdf_world.scene
         )
+        self._spec_shared = False
         self.spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_AUTORESET
         self._lights: dict[str, E.Light] = {}  # world lights: the file's and inserted ones
         for light in sdf_world.lights:
@@ -192,20 +227,94 @@ class World(ClosesOnExit):
                 raise SDFError(f"world '{sdf_world.name}': duplicate model name '{model.name}'")
             # relative_to another model or a world <frame>, and placement_frame, resolved
             self._records[model.name] = self._add_to_spec(model, frames.resolve(model.name))
+        self._compile_afresh(template=False)
+
+    def _compile_afresh(self, *, template: bool) -> None:
+        """Compile the spec into a new model, with every model at rest where it was put, at
+        time 0; start the models' plugins, or for a ``template`` leave them and the data to
+        be made when first needed."""
         assign_friction_priorities(self.spec)
         try:
             self.model: mujoco.MjModel = self.spec.compile()
         except ValueError as exc:
-            raise SimulationError(f"world '{sdf_world.name}' does not compile: {exc}") from None
+            raise SimulationError(f"world '{self.sdf.name}' does not compile: {exc}") from None
         tune_compiled(self.model)
-        self.data = mujoco.MjData(self.model)
+        self._data: mujoco.MjData | None = None
         self._init_runtime()
-        for record in self._records.values():
-            self._apply_initial_positions(record)
-        mujoco.mj_forward(self.model, self.data)
-        self._warning_counts = self._read_warnings()
+        if template:
+            self._pending = set(self._records)
+            return
+        self._set_up(mujoco.MjData(self.model))
         for name in self._records:
             self._start_plugins(name)
+
+    def _set_up(self, data: mujoco.MjData) -> None:
+        """Make ``data`` (new, or reset) this world's, in its initial state: every model at
+        rest where it was put, at time 0."""
+        self._data = data
+        for record in self._records.values():
+            self._apply_initial_positions(record)
+        mujoco.mj_forward(self.model, data)
+        self._warning_counts = self._read_warnings()
+
+    @property
+    def spec(self) -> mujoco.MjSpec:
+        """The world's `mujoco.MjSpec`: its models as added, before compiling. A fork shares
+        its source's until either of them asks for it (it is copied then), so that forks
+        which only run (evaluations) never copy it."""
+        if self._spec_shared:
+            self._spec = self._spec.copy()
+            self._spec_shared = False
+        return self._spec
+
+    @property
+    def data(self) -> mujoco.MjData:
+        """The simulation's state (MuJoCo's data); a template world makes it when first asked
+        for it (`extended`)."""
+        data = self._data
+        if data is None:
+            self._set_up(mujoco.MjData(self.model))
+            data = self._data
+            assert data is not None
+        return data
+
+    @data.setter
+    def data(self, data: mujoco.MjData) -> None:
+        self._data = data
+
+    def extended(self, model: E.Model, *, template: bool = False) -> World:
+        """A new world of this world's spec and ``model``, compiled afresh: every model at
+        rest where it was put, at time 0; ``model`` placed as a world file places its models.
+        For a world built from a world file this is ``World`` of that world with ``model``
+        added to its models, bit for bit, without putting the world's own models into a spec
+        again: an evaluation builds each new body's world from its experiment's world so.
+
+        A ``template`` is a world to fork (a body's world, which evaluations fork): its
+        plugins start when first needed (`plugins`, a step, a reset) and its MuJoCo data is
+        made when first asked for; until then its forks set up their own initial state, bit
+        for bit the state they would copy, and a robot's controller and a data allocation
+        (about 0.5 ms) are saved."""
+        if model.name in self._records or model.name in self._lights:
+            raise SimulationError(f"a model or light named '{model.name}' is already in the world")
+        world = World.__new__(World)
+        world.model_path = self.model_path
+        world.sdf = replace(self.sdf, models=(*self.sdf.models, model))
+        world.timestep, world.real_time_factor = self.timestep, self.real_time_factor
+        world._spec, world._spec_shared = self._spec.copy(), False
+        world._lights = dict(self._lights)
+        world._records = {
+            name: replace(record, actuators=list(record.actuators))
+            for name, record in self._records.items()
+        }
+        # where the world file's frame graph puts the model: only its own frame is needed,
+        # unless a placement_frame inside it says which of its frames the pose places
+        shallow = model
+        if not model.placement_frame:
+            shallow = replace(model, links=(), joints=(), models=(), frames=())
+        frames = world_frame_graph(replace(self.sdf, models=(*self.sdf.models, shallow)))
+        world._records[model.name] = world._add_to_spec(model, frames.resolve(model.name))
+        world._compile_afresh(template=template)
+        return world
 
     def _init_runtime(self, index: World | None = None) -> None:
         """The state a world has besides its model and data: clocks, callbacks, indices (those
@@ -217,9 +326,15 @@ class World(ClosesOnExit):
         self._kinematics_stale = False  # True when body poses are behind qpos
         self._contacts_stale = False  # True when data.contact is behind qpos
         self.instabilities: list[Instability] = []
-        self._callbacks: list[_Callback] = []
+        self._callbacks: list[_Callback] = []  # in the order due callbacks run
+        # (next_time, order, callback) of each callback, a heap: the step loop finds the next
+        # due callback without a pass over all of them (an arena holds one per robot); None
+        # when it must be rebuilt from `_callbacks` (`_schedule_changed`)
+        self._due: list[tuple[float, int, _Callback]] | None = None
+        self._ticks: _TickTable | None = None  # the last compiled steps' planned ticks
         self._renderer = None
         self._plugins: dict[str, list[ModelPlugin]] = {}
+        self._pending: set[str] = set()  # models whose plugins start when first needed
         if index is None:
             self._reindex()
         else:
@@ -258,14 +373,14 @@ class World(ClosesOnExit):
         world.model_path = self.model_path
         world.sdf, world.timestep = self.sdf, self.timestep
         world.real_time_factor = self.real_time_factor
-        world.spec = self.spec.copy()
+        world._spec, world._spec_shared = self._spec, True
+        self._spec_shared = True
         world.model = self.model if share_model else copy.copy(self.model)
+        fresh = data is None
         if data is None:
             data = mujoco.MjData(world.model)
-        elif data.model is not world.model or data is self.data:
+        elif data.model is not world.model or data is self._data:
             raise SimulationError("fork: the spare data must be another of the model it steps")
-        world.data = data
-        mujoco.mj_copyData(world.data, world.model, self.data)
         world._lights = dict(self._lights)
         world._records = {}
         for name, record in self._records.items():
@@ -278,9 +393,16 @@ class World(ClosesOnExit):
                 )
             world._records[name] = replace(record, actuators=list(record.actuators))
         world._init_runtime(index=self)
-        world._stale, world._kinematics_stale = self._stale, self._kinematics_stale
-        world._contacts_stale = self._contacts_stale
-        world._warning_counts = world._read_warnings()
+        if self._data is None:  # a template not set up: the fork sets up its initial state
+            if not fresh:
+                mujoco.mj_resetData(world.model, data)
+            world._set_up(data)
+        else:
+            world._data = data
+            mujoco.mj_copyData(data, world.model, self._data)
+            world._stale, world._kinematics_stale = self._stale, self._kinematics_stale
+            world._contacts_stale = self._contacts_stale
+            world._warning_counts = world._read_warnings()
         for name in world._records:
             world._start_plugins(name)
         return world
@@ -401,7 +523,7 @@ class World(ClosesOnExit):
 
     def _add_to_spec(self, model: E.Model, pose: Pose | None) -> CompiledModel:
         """Compile ``model`` into the spec and let its plugins add what they need."""
-        record = add_model(self.spec, model, pose=pose, model_path=self.model_path)
+        record = add_model_fast(self.spec, model, pose=pose, model_path=self.model_path)
         try:
             for _scope, plugin in record.plugins:
                 cls = plugin_class(plugin.filename)
@@ -411,6 +533,12 @@ class World(ClosesOnExit):
             remove_model(self.spec, record)
             raise
         return record
+
+    def _start_pending(self) -> None:
+        pending, self._pending = self._pending, set()
+        for name in self._records:
+            if name in pending:
+                self._start_plugins(name)
 
     def _start_plugins(self, name: str) -> None:
         record = self._records[name]
@@ -423,6 +551,8 @@ class World(ClosesOnExit):
     def plugins(self, name: str) -> list[ModelPlugin]:
         """The running plugins of model ``name`` (e.g. its robot controller)."""
         self.record(name)
+        if self._pending:
+            self._start_pending()
         return list(self._plugins.get(name, []))
 
     def delete_model(self, name: str) -> None:
@@ -431,6 +561,7 @@ class World(ClosesOnExit):
             self.delete_light(name)
             return
         record = self.record(name)
+        self._pending.discard(name)
         for plugin in self._plugins.pop(name, []):
             plugin.detach()
         remove_model(self.spec, record)
@@ -473,6 +604,11 @@ class World(ClosesOnExit):
         self._model_dofs: dict[str, np.ndarray] = {}
         self._model_qpos: dict[str, np.ndarray] = {}
         self._canonical_ids: dict[str, int] = {}
+        # each model's canonical-body-to-model-frame pose; None where it is the identity
+        self._canonical_offsets: dict[str, Pose | None] = {
+            name: None if record.canonical_to_model == _IDENTITY else record.canonical_to_model
+            for name, record in self._records.items()
+        }
         self._model_index: dict[str, int] = {}
         body_model = np.full(m.nbody, -1, dtype=np.intp)
         dof_owner = np.full(m.nv, -1)
@@ -522,6 +658,8 @@ class World(ClosesOnExit):
         """Advance ``n`` physics steps, running due callbacks (controllers, video frames)."""
         if n < 0:
             raise SimulationError(f"cannot step a negative number of steps ({n})")
+        if self._pending:
+            self._start_pending()
         remaining = n
         model = None
         while remaining > 0:  # in C between callbacks: a few µs of Python a chunk
@@ -530,18 +668,29 @@ class World(ClosesOnExit):
                 dt = model.opt.timestep
             data = self.data
             chunk = min(remaining, _CHECK_EVERY)
-            if self._callbacks:
+            due = self._due if self._due is not None else self._due_heap()
+            if due and _COMPILED_TICKS:
+                compiled = self._step_compiled(remaining, dt)
+                if compiled is not None:  # these steps ran compiled, with their planned ticks
+                    done, python_due = compiled
+                    self._stale = self._kinematics_stale = self._contacts_stale = True
+                    remaining -= done
+                    if python_due:  # the end of a chunk with Python's work: as below
+                        if data.warning.number.tolist() != self._warning_counts:
+                            self._check_stability()
+                        self._run_due_callbacks(dt)
+                    continue
+            if due:
                 # the steps until the nearest callback is due by `_run_due_callbacks`' test
                 # (within half a step): the clock's rounding drift then never delays a
                 # callback by a step, so when callbacks run does not depend on the chunks
-                nearest = min([c.next_time for c in self._callbacks])
-                chunk = min(chunk, max(1, math.ceil((nearest - data.time) / dt - 0.5)))
+                chunk = min(chunk, max(1, math.ceil((due[0][0] - data.time) / dt - 0.5)))
             mujoco.mj_step(model, data, nstep=chunk)
             self._stale = self._kinematics_stale = self._contacts_stale = True
             remaining -= chunk
             if data.warning.number.tolist() != self._warning_counts:
                 self._check_stability()
-            if self._callbacks:
+            if due:
                 self._run_due_callbacks(dt)
 
     def run_for(self, seconds: float, *, realtime: bool = False) -> int:
@@ -585,20 +734,105 @@ class World(ClosesOnExit):
             raise SimulationError(f"callback period must be positive, got {period}")
         callback = _Callback(fn, period, self.time + period)
         self._callbacks.append(callback)
-        return lambda: self._callbacks.remove(callback) if callback in self._callbacks else None
+        self._schedule_changed()
+
+        def remove() -> None:
+            if callback in self._callbacks:
+                self._callbacks.remove(callback)
+                self._schedule_changed()
+
+        return remove
+
+    def _step_compiled(self, remaining: int, dt: float) -> tuple[int, bool] | None:
+        """Up to ``remaining`` steps in `compiled_ticks`' loop, when callbacks with planned
+        ticks (`PlannedTicks`) are due before any other: (steps taken, whether it stopped at
+        a chunk's end that Python must finish), or None (then Python steps the next chunk)."""
+        run = compiled_ticks.kernel()
+        if run is None:
+            return None
+        planned: list[tuple[_Callback, compiled_ticks.PlannedTicks]] = []
+        python_next = math.inf
+        for callback in self._callbacks:
+            fn = callback.fn
+            planned_ticks = getattr(getattr(fn, "__self__", None), "planned_ticks", None)
+            ticks = planned_ticks(self, fn) if planned_ticks is not None else None
+            if ticks is None:
+                python_next = min(python_next, callback.next_time)
+            else:
+                planned.append((callback, ticks))
+        if not planned or python_next <= min(c.next_time for c, _ in planned):
+            return None  # Python is due first: nothing to gain
+        table = self._tick_table(planned)
+        next_time = np.array([c.next_time for c, _ in planned])
+        tick = np.array([t.first for _, t in planned], dtype=np.int64)
+        data = self.data
+        counts = np.array(self._warning_counts, dtype=data.warning.number.dtype)
+        done, time, status = run(
+            self.model._address, data._address, remaining, data.time, dt, _CHECK_EVERY,
+            data.warning.number, counts, data.qpos, data.ctrl, python_next, next_time,
+            table.period, tick, *table.arrays,
+        )  # fmt: skip
+        if time != data.time:  # an integrator that keeps time otherwise: never seen
+            raise SimulationError(f"compiled steps: the clock reads {data.time}, not {time}")
+        for (callback, ticks), due, row in zip(
+            planned, next_time.tolist(), tick.tolist(), strict=True
+        ):
+            callback.next_time = due
+            if row != ticks.first:
+                ticks.advance(row)
+        self._schedule_changed()
+        return done, status == compiled_ticks.PYTHON_DUE
+
+    def _tick_table(
+        self, planned: list[tuple[_Callback, compiled_ticks.PlannedTicks]]
+    ) -> _TickTable:
+        """The compiled loop's fixed arrays for these planned ticks (kept while the same
+        plans are due: a plan lasts up to 64 ticks)."""
+        key = [(callback, ticks) for callback, ticks in planned]
+        cached = self._ticks
+        if cached is not None and cached.key == key:
+            return cached
+        self._ticks = table = _TickTable(key, [ticks for _, ticks in planned])
+        return table
+
+    def _schedule_changed(self) -> None:
+        """Callbacks were added, removed, reordered or given other times: the due-heap is
+        rebuilt from `_callbacks` when next needed."""
+        self._due = None
+
+    def _due_heap(self) -> list[tuple[float, int, _Callback]]:
+        for order, callback in enumerate(self._callbacks):
+            callback.order = order
+        self._due = [(c.next_time, c.order, c) for c in self._callbacks]
+        heapq.heapify(self._due)
+        return self._due
 
     def _run_due_callbacks(self, dt: float) -> None:
+        """Run the callbacks due at this step (within half a step), in `_callbacks`' order,
+        each moved on to its next time first. A callback that a callback removes still runs
+        this once; one it adds runs from its own next time on."""
         now = self.data.time + 0.5 * dt
-        for callback in list(self._callbacks):
-            if callback.next_time <= now:
-                callback.next_time += callback.period * max(
-                    1, math.floor((now - callback.next_time) / callback.period) + 1
-                )
-                callback.fn(self)
+        due = self._due if self._due is not None else self._due_heap()
+        if not due or due[0][0] > now:
+            return
+        running = []
+        while due and due[0][0] <= now:
+            running.append(heapq.heappop(due))
+        if len(running) > 1:
+            running.sort(key=lambda entry: entry[1])
+        for _, order, callback in running:
+            callback.next_time += callback.period * max(
+                1, math.floor((now - callback.next_time) / callback.period) + 1
+            )
+            if self._due is due:  # not rebuilt meanwhile (then it holds the new time)
+                heapq.heappush(due, (callback.next_time, order, callback))
+            callback.fn(self)
 
     def reset(self, *, time: bool = True, models: bool = True) -> None:
         """Revolve's reset: ``models`` puts every model back where it was inserted (at rest),
         ``time`` sets the clock to zero (``rall`` = both)."""
+        if self._pending:
+            self._start_pending()
         saved_time = self.data.time
         self._realtime_anchor = None
         if models:
@@ -610,6 +844,7 @@ class World(ClosesOnExit):
             self.data.time = 0.0
             for callback in self._callbacks:
                 callback.next_time = callback.period
+            self._schedule_changed()
         mujoco.mj_forward(self.model, self.data)
         if models or time:
             for plugins in self._plugins.values():
@@ -720,6 +955,23 @@ class World(ClosesOnExit):
             return record.pose
         bid = self._canonical_ids[name]
         return model_frame_pose(record, self.data.xpos[bid], self.data.xquat[bid])
+
+    def model_poses(self, names: Sequence[str]) -> list[Pose]:
+        """`model_pose` of each of ``names``, read in one pass (an arena's pose samples)."""
+        self._kinematics()
+        records = [self.record(name) for name in names]
+        ids = [self._canonical_ids.get(name, 0) for name in names]
+        offsets = self._canonical_offsets
+        xpos, xquat = self.data.xpos[ids].tolist(), self.data.xquat[ids].tolist()
+        poses = []
+        for name, record, position, rotation in zip(names, records, xpos, xquat, strict=True):
+            if not record.canonical_body:
+                poses.append(record.pose)
+                continue
+            pose = Pose(Vector3(*position), Quaternion(*rotation))
+            offset = offsets[name]
+            poses.append(pose if offset is None else pose * offset)
+        return poses
 
     def link_velocity(self, model: str, link: str) -> tuple[Vector3, Vector3]:
         """(linear, angular) velocity of a link frame origin, in world coordinates."""
