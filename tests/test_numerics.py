@@ -11,7 +11,7 @@ import math
 import numpy as np
 import pytest
 
-from pyrevolve.numerics import dot, matmul, matvec, power, solve, weighted_sum
+from pyrevolve.numerics import OwnGlobalRandom, dot, matmul, matvec, power, solve, weighted_sum
 
 RNG = np.random.default_rng(12)
 
@@ -69,3 +69,29 @@ def test_power_is_the_c_librarys_pow() -> None:
     assert values.shape == (4, 7)
     assert all(values[i, j] == math.pow(2.718, exponents[i, j]) for i in range(4) for j in range(7))
     np.testing.assert_allclose(values, 2.718**exponents, rtol=1e-15)
+
+
+def test_each_own_global_random_draws_as_if_it_were_alone() -> None:
+    def alone(seed: int) -> list[float]:
+        np.random.seed(seed)
+        return [*np.random.random(2), np.random.standard_normal(), *np.random.random(2)]
+
+    expected = {1: alone(1), 2: alone(2)}
+    np.random.seed(99)
+    outside = np.random.random(3)
+    np.random.seed(99)
+    a, b = OwnGlobalRandom(), OwnGlobalRandom()
+    drawn: dict[int, list[float]] = {1: [], 2: []}
+    with a.turn():
+        np.random.seed(1)  # as cma's constructor seeds it
+    with b.turn():
+        np.random.seed(2)
+    for part in ("uniform", "normal", "uniform"):  # interleaved, as two learners on threads
+        for seed, own in ((1, a), (2, b)):
+            with own.turn():
+                if part == "normal":
+                    drawn[seed].append(np.random.standard_normal())
+                else:
+                    drawn[seed].extend(np.random.random(2))
+    assert drawn == expected
+    assert np.array_equal(np.random.random(3), outside)  # the turns left the global state be

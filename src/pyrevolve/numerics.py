@@ -111,3 +111,33 @@ def one_blas_thread() -> Iterator[None]:
 
     with _ONE_THREAD, threadpool_limits(limits=1, user_api="blas"):
         yield
+
+
+_GLOBAL_RANDOM = threading.RLock()
+
+
+class OwnGlobalRandom:
+    """A private state of numpy's global random generator, for a library that draws from it
+    (CMA-ES: ``cma`` seeds ``np.random`` and samples from it).
+
+    Within `turn` the global generator holds this object's state: it starts as the state the
+    block leaves (e.g. a seeding), and each later turn goes on from where the last one
+    stopped. Outside, the global state is what it was before the turn. Turns on several
+    threads take turns, so learners running at once on threads each draw the numbers they
+    draw alone in a process.
+    """
+
+    def __init__(self) -> None:
+        self.state: dict | None = None
+
+    @contextlib.contextmanager
+    def turn(self) -> Iterator[None]:
+        with _GLOBAL_RANDOM:
+            outside = np.random.get_state(legacy=False)
+            if self.state is not None:
+                np.random.set_state(self.state)
+            try:
+                yield
+            finally:
+                self.state = np.random.get_state(legacy=False)
+                np.random.set_state(outside)

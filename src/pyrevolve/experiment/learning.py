@@ -31,7 +31,7 @@ import mujoco.batch
 import numpy as np
 
 from ..evolution.robot_manager import RobotManager
-from ..numerics import matvec, one_blas_thread
+from ..numerics import OwnGlobalRandom, matvec, one_blas_thread
 from ..revolve_bot.brain.base import RV
 from ..revolve_bot.brain.cpg import BrainCPG
 from ..revolve_bot.controllers.brains import CPGBrain, cpg_output, stable_seed
@@ -367,15 +367,19 @@ def learn_cpg_weights(
     }
     if popsize is not None:
         options["popsize"] = popsize
-    with one_blas_thread():
+    own = OwnGlobalRandom()  # cma seeds and draws from np.random: its own state per learner
+    with own.turn(), one_blas_thread():
         es = cma.CMAEvolutionStrategy(x0, sigma, options)
     best_weights, best_fitness = x0, None
     initial = None
     evaluations = 0
     history: list[float | None] = []
     first = True
-    while not es.stop() and es.countevals < budget:
-        with one_blas_thread():
+    while True:
+        with own.turn():
+            if es.stop() or es.countevals >= budget:
+                break
+        with own.turn(), one_blas_thread():
             candidates = es.ask()
         weight_sets = [np.clip(np.asarray(c, dtype=float), 0.0, 1.0).tolist() for c in candidates]
         if first:
@@ -393,7 +397,7 @@ def learn_cpg_weights(
                 best_weights, best_fitness = weights, value
         finite = [v for v in values if v is not None]
         worst = min(finite) - 1.0 if finite else 0.0  # failures rank below every success
-        with one_blas_thread():
+        with own.turn(), one_blas_thread():
             es.tell(candidates, [-(v if v is not None else worst) for v in values])
         history.append(best_fitness)
     return LearningResult(
