@@ -25,6 +25,27 @@ def robots() -> list[str]:
     return [(ROOT / "experiments" / "examples" / "yaml" / n).read_text() for n in names]
 
 
+FOLDED = """id: folded
+body:
+  id: core
+  type: Core
+  children:
+    1:
+      id: b1
+      type: FixedBrick
+      children:
+        2:
+          id: b2
+          type: FixedBrick
+          children:
+            2:
+              id: b3
+              type: FixedBrick
+              children:
+                2: {id: b4, type: FixedBrick}
+"""  # a robot whose parts intersect
+
+
 def test_serial_and_process_evaluators_give_identical_results() -> None:
     jobs = robots()
     serial = SerialEvaluator().evaluate_many(jobs, SETTINGS)
@@ -60,26 +81,7 @@ def test_an_evaluation_is_a_pure_function_of_its_inputs() -> None:
 
 
 def test_intersecting_robots_are_rejected_before_simulation() -> None:
-    folded = """id: folded
-body:
-  id: core
-  type: Core
-  children:
-    1:
-      id: b1
-      type: FixedBrick
-      children:
-        2:
-          id: b2
-          type: FixedBrick
-          children:
-            2:
-              id: b3
-              type: FixedBrick
-              children:
-                2: {id: b4, type: FixedBrick}
-"""
-    result = evaluate(folded, SETTINGS)
+    result = evaluate(FOLDED, SETTINGS)
     assert result.status == "rejected" and result.fitness is None
 
 

@@ -98,6 +98,25 @@ def test_same_seed_same_experiment_serially_and_with_two_processes(tmp_path: Pat
     assert contents(tmp_path / "serial") == contents(tmp_path / "process")
 
 
+def test_evaluation_threads_give_the_serial_experiment_learning_included(tmp_path: Path) -> None:
+    def learning(output: Path, evaluator: str, workers: int | None = None) -> dict:
+        data = experiment(output, evaluator=evaluator, workers=workers, generations=2, size=4)
+        data["learning"] = {"type": "cmaes", "budget": 4, "popsize": 2}
+        data["simulation"]["evaluation_time"] = 1.0
+        return data
+
+    run(learning(tmp_path / "serial", "serial"))
+    run(learning(tmp_path / "thread", "thread", workers=2))
+    assert contents(tmp_path / "thread") == contents(tmp_path / "serial")
+    phenotypes = []
+    for folder in ("serial", "thread"):
+        store = open_store(tmp_path / folder)
+        phenotypes.append([(i.phenotype, i.message) for i in store.individuals()])
+        store.close()
+    assert phenotypes[0] == phenotypes[1]
+    assert any("learned over" in message for _, message in phenotypes[0])
+
+
 def test_dask_gives_the_same_experiment(tmp_path: Path) -> None:
     pytest.importorskip("dask.distributed")
     run(experiment(tmp_path / "process", evaluator="process", workers=2, generations=2))

@@ -178,7 +178,8 @@ def no_process_left(process: subprocess.Popen[str], timeout: float = 10) -> bool
 
 
 class Slow:
-    """``evaluate`` after ``seconds`` of sleep (picklable: workers import this module)."""
+    """``evaluate`` after ``seconds`` of sleep (picklable: workers import this module); with
+    ``SLOW_STARTED`` set, that file is created as the first such sleep begins."""
 
     def __init__(self, seconds: float):
         self.seconds = seconds
@@ -186,6 +187,8 @@ class Slow:
     def __call__(self, job: str, settings: Any) -> Any:
         from pyrevolve.experiment.evaluation import evaluate
 
+        if os.environ.get("SLOW_STARTED"):
+            Path(os.environ["SLOW_STARTED"]).touch()
         time.sleep(self.seconds)
         return evaluate(job, settings)
 

@@ -91,6 +91,32 @@ def test_ctrl_c_stops_the_run_at_once_and_the_same_command_resumes_it(
     assert status(output)[0] == "finished"
 
 
+def test_ctrl_c_leaves_a_run_on_evaluation_threads_without_waiting_for_them(
+    tmp_path: Path,
+) -> None:
+    output, busy = tmp_path / "out", tmp_path / "busy"
+    path = write_experiment(
+        tmp_path / "exp.yaml", experiment(output, evaluator="thread", workers=2)
+    )
+    # each evaluation sleeps 30 s first: a run that waited for its threads would outlast the
+    # 20 s the test gives it (a guard against a hang, not a speed limit)
+    process = start(evolve_command(path, slow=30.0), SLOW_STARTED=str(busy))
+    try:
+        wait_until(busy.exists, process)
+        process.send_signal(signal.SIGINT)
+        _, err = process.communicate(timeout=20)
+    finally:
+        if process.poll() is None:
+            kill_session(process)
+    assert process.returncode == 130, err
+    assert err.splitlines() == [
+        f"interrupted: experiment 'small' stopped in generation 0 with 0 individuals "
+        f"stored; `revolve evolve {shlex.quote(str(path))}` resumes it"
+    ]
+    assert status(output) == ("interrupted", 0)
+    assert no_process_left(process)
+
+
 def test_a_second_ctrl_c_exits_at_once_even_during_a_database_write(
     tmp_path: Path, reference: list[tuple]
 ) -> None:

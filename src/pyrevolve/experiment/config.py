@@ -28,7 +28,7 @@ __all__ = ["ExperimentConfig", "load_experiment"]
 GENOTYPES = ("direct_tree", "plasticoding", "cppnwin")
 MANAGEMENT = ("steady_state", "generational", "random")
 PARENT_SELECTION = ("tournament", "tournament_without_replacement", "random")
-EVALUATORS = ("serial", "process", "dask")
+EVALUATORS = ("serial", "thread", "process", "dask")
 
 
 class ExperimentError(RevolveError):
@@ -314,6 +314,12 @@ def _validate(config: ExperimentConfig) -> None:
             f"evaluator.type: unknown {e.type!r} (one of {', '.join(EVALUATORS)})",
         ),
         (
+            e.type != "thread" or config.online is None,
+            "evaluator.type: 'thread' is for offline evaluations; an online experiment's "
+            "repetitions are whole arenas, run on 'process' or 'dask' workers or one after "
+            "another with 'serial'",
+        ),
+        (
             e.workers is None or e.workers >= 1,
             f"evaluator.workers: must be at least 1, got {e.workers}",
         ),
@@ -340,6 +346,12 @@ def _validate(config: ExperimentConfig) -> None:
         raise ExperimentError("learning.init_samples: must be at least 1")
     if learning.device not in ("cpu", "warp"):
         raise ExperimentError(f"learning.device: unknown {learning.device!r} (cpu, warp)")
+    if learning.device == "warp" and learning.type != "none" and e.type == "thread":
+        raise ExperimentError(
+            "learning.device: 'warp' learns in one process at a time (its compiled models "
+            "and kernels are kept per process, not per thread): use evaluator.type 'process' "
+            "or 'serial' with it"
+        )
     if learning.device == "warp" and learning.type != "none" and not _warp_installed():
         raise ExperimentError(
             "learning.device: 'warp' needs the optional MuJoCo Warp package (mujoco-warp), "

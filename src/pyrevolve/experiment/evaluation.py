@@ -17,8 +17,8 @@ from __future__ import annotations
 import functools
 import hashlib
 import json
+import threading
 import time
-import warnings
 from collections import OrderedDict
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -29,6 +29,7 @@ from ..evolution.measures import BehaviouralMeasurements
 from ..evolution.robot_manager import RobotManager
 from ..SDF import elements as E
 from ..SDF.math import Vector3
+from ..util.shared_warnings import warnings_ignored
 
 if TYPE_CHECKING:
     import mujoco
@@ -156,11 +157,15 @@ class _BodyWorld:
     members: tuple[SceneMember, ...] = ()
     # the data of finished evaluations, for the next forks (`World.fork`'s ``data``)
     spare: list[mujoco.MjData] = field(default_factory=list)
+    # forks read the world's spec and data: one thread at a time (a thread evaluator's)
+    forking: threading.Lock = field(default_factory=threading.Lock, compare=False)
 
 
 _body_worlds: OrderedDict[
     tuple[str, bool, SimulationSettings, tuple[tuple[int, str], ...]], _BodyWorld
 ] = OrderedDict()
+_body_worlds_lock = threading.Lock()  # the cache is shared by a thread evaluator's threads
+_scoring = threading.Lock()  # the fitness functions draw from one module-wide generator
 
 
 def _body_world(
@@ -178,14 +183,19 @@ def _body_world(
         settings,
         drawn,
     )
-    cached = _body_worlds.get(key)
-    if cached is not None:
+    with _body_worlds_lock:
+        cached = _body_worlds.get(key)
+        if cached is not None:
+            _body_worlds.move_to_end(key)
+            return cached
+    # built outside the lock, so threads build different bodies at once; a body two threads
+    # built at once is kept once (both builds are the same world, bit for bit)
+    built = _BodyWorld(*_scene_world(robot, settings, drawn=drawn))
+    with _body_worlds_lock:
+        entry = _body_worlds.setdefault(key, built)
         _body_worlds.move_to_end(key)
-        return cached
-    entry = _BodyWorld(*_scene_world(robot, settings, drawn=drawn))
-    _body_worlds[key] = entry
-    while len(_body_worlds) > _BODY_WORLDS_KEPT:
-        _body_worlds.popitem(last=False)
+        while len(_body_worlds) > _BODY_WORLDS_KEPT:
+            _body_worlds.popitem(last=False)
     return entry
 
 
@@ -239,8 +249,7 @@ def _scene_world(
         models = [_without_visuals(m) for m in models]
     sdf_world = _parsed_world(str(Path(settings.world)), tuple(settings.model_path))
     sdf_world = with_terrain(sdf_world, settings.terrain)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
+    with warnings_ignored():  # e.g. brains without a controller: reported elsewhere
         world = World(
             replace(sdf_world, models=(*sdf_world.models, *models)),
             model_path=settings.model_path,
@@ -259,8 +268,7 @@ def _scene_members(
     from ..scenes import companions_of, scene_members
 
     world_folder = str(Path(settings.world).parent)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # e.g. brains without a controller
+    with warnings_ignored():  # e.g. brains without a controller
         return tuple(
             scene_members(
                 settings.scene,
@@ -332,13 +340,14 @@ def evaluate_robot(
         )
     robot.simulation_boundaries = analysis.bounding_box
     robots = [(ROBOT_MODEL, robot), *_companion_robots(body.members)]
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
-        world = body.world.fork(
-            plugins={ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]},
-            share_model=True,  # an evaluation only steps it
-            data=body.spare.pop() if body.spare else None,
-        )
+    with warnings_ignored():  # e.g. brains without a controller: reported elsewhere
+        plugin = plugin_with_brain(body.plugin, robot)
+        with body.forking:
+            world = body.world.fork(
+                plugins={ROBOT_MODEL: [plugin]},
+                share_model=True,  # an evaluation only steps it
+                data=body.spare.pop() if body.spare else None,
+            )
         managers = [
             (name, RobotManager(settings, bot, world.model_pose(name).position, world.time))
             for name, bot in robots
@@ -458,6 +467,7 @@ def _xyz(v: Vector3) -> tuple[float, float, float]:
 def score(manager: RobotManager, robot: RevolveBot, settings: SimulationSettings) -> float | None:
     """The fitness of a finished simulation (fitness functions that draw random numbers get
     a seed from the experiment seed and the robot's id)."""
-    fitness_functions.seed(_stable_seed(settings.seed, str(robot.id)))
-    value = fitness_functions.get(settings.fitness)(manager, robot)
+    with _scoring:
+        fitness_functions.seed(_stable_seed(settings.seed, str(robot.id)))
+        value = fitness_functions.get(settings.fitness)(manager, robot)
     return None if value is None else float(value)

@@ -1,4 +1,4 @@
-"""Evaluators: run many robot evaluations, serially or on worker processes.
+"""Evaluators: run many robot evaluations, serially, on threads or on worker processes.
 
 Every evaluator takes a list of jobs (robot YAML texts) and returns their `Evaluation`s in
 the same order. The process evaluator gives each worker one job at a time and watches it: a
@@ -302,13 +302,18 @@ class ProcessEvaluator(Evaluator):
 def make_evaluator(
     kind: str, *, workers: int | None = None, timeout: float = 600.0, **options: Any
 ) -> Evaluator:
-    """``serial``, ``process`` or ``dask`` (``address=`` a scheduler, none: a local cluster;
-    ``cluster_wait=`` seconds to wait for a lost cluster)."""
-    if kind == "serial":
+    """``serial``, ``thread``, ``process`` or ``dask`` (``address=`` a scheduler, none: a
+    local cluster; ``cluster_wait=`` seconds to wait for a lost cluster). ``serial`` and
+    ``thread`` cannot stop an evaluation: they take no ``timeout`` nor ``max_attempts``."""
+    if kind in ("serial", "thread"):
         options.pop("max_attempts", None)
         options.pop("address", None)
         options.pop("cluster_wait", None)
-        return SerialEvaluator(**options)
+        if kind == "serial":
+            return SerialEvaluator(**options)
+        from .thread_evaluator import ThreadEvaluator
+
+        return ThreadEvaluator(workers, **options)
     if kind == "process":
         options.pop("address", None)
         options.pop("cluster_wait", None)
@@ -319,4 +324,4 @@ def make_evaluator(
         return DaskEvaluator(
             options.pop("address", None), workers=workers, timeout=timeout, **options
         )
-    raise ValueError(f"unknown evaluator {kind!r} (serial, process, dask)")
+    raise ValueError(f"unknown evaluator {kind!r} (serial, thread, process, dask)")

@@ -73,15 +73,13 @@ def object_footprints(
 ) -> tuple[Footprint, ...]:
     """The planar boxes of the objects' collision geoms where they are placed (planes left
     out), from the objects compiled alone: what random placement keeps companions clear of."""
-    import warnings
-
     import numpy as np
 
     from ..simulation.world import World
+    from ..util.shared_warnings import warnings_ignored
 
     models = tuple(object_model(o, model_path) for o in objects)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
+    with warnings_ignored():  # shared by the threads of a thread evaluator
         world = World(E.World(name="objects", models=models), model_path=model_path)
     try:
         m, d = world.model, world.data

@@ -23,6 +23,7 @@ import json
 import math
 import os
 import tempfile
+import threading
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
@@ -402,7 +403,7 @@ def _cache_file(spec: TerrainSpec) -> tuple[Path, float, float]:
         field = heightfield(spec)
         assert field is not None
         image, low, span = _image(field)
-        part = f".{os.getpid()}.part"
+        part = f".{os.getpid()}.{threading.get_ident()}.part"  # one per worker and thread
         np.save(path.with_suffix(part + ".npy"), image)
         meta.with_suffix(part).write_text(json.dumps({"low": low, "span": span, **asdict(spec)}))
         os.replace(path.with_suffix(part + ".npy"), path)  # atomic: workers may race
