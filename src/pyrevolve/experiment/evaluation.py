@@ -29,7 +29,7 @@ from ..evolution.measures import BehaviouralMeasurements
 from ..evolution.robot_manager import RobotManager
 from ..SDF import elements as E
 from ..SDF.math import Vector3
-from ..util.shared_warnings import warnings_ignored
+from ..util.shared_state import warnings_ignored
 
 if TYPE_CHECKING:
     import mujoco

@@ -9,6 +9,12 @@ body's compiled world (`evaluation._body_world`: the threads share the cache), a
 results are those of the other evaluators bit for bit, since an evaluation is a pure
 function of its inputs.
 
+While a batch runs, the interpreter's switch interval (how long a thread that waits for the
+GIL lets the one holding it run Python before asking for it) is `SWITCH_INTERVAL`, 1 ms
+instead of Python's 5 ms: a thread building a new body's world runs Python for about 20 ms,
+and the other thread, whose physics chunk ended meanwhile, needs the GIL for only a controller
+tick or a pose sample before it steps again, so at 5 ms it stood still for most of a build.
+
 What it cannot do is stop one evaluation: a thread cannot be killed, so there is no
 per-evaluation ``timeout`` and no retry, and a robot that crashes MuJoCo takes the process
 with it (as with ``serial``). ``process`` and ``dask`` are for that.
@@ -18,14 +24,27 @@ from __future__ import annotations
 
 import os
 import queue
+import sys
 import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
+from ..util.shared_state import SharedChange
 from .evaluation import Evaluation, SimulationSettings, evaluate
 from .evaluators import EvaluateFunction, Evaluator, safe_evaluate
 
-__all__ = ["ThreadEvaluator"]
+__all__ = ["SWITCH_INTERVAL", "ThreadEvaluator"]
+
+SWITCH_INTERVAL = 0.001  # seconds (`sys.setswitchinterval`) while a batch runs
+
+
+def _shorten_switch_interval() -> float:
+    previous = sys.getswitchinterval()
+    sys.setswitchinterval(min(previous, SWITCH_INTERVAL))
+    return previous
+
+
+_short_switches = SharedChange(_shorten_switch_interval, sys.setswitchinterval)
 
 
 @dataclass
@@ -90,21 +109,32 @@ class ThreadEvaluator(Evaluator):
             thread.start()
             self._threads.append(thread)
         batch = _Batch()
-        for index, job in enumerate(jobs):
-            self._jobs.put((batch, index, job, settings))
         try:
-            for _ in jobs:
-                index, result = batch.done.get()
-                if isinstance(result, BaseException):
-                    raise result
-                results[index] = result
-                if progress is not None:
-                    progress(index, result)
+            with _short_switches():
+                for index, job in enumerate(jobs):
+                    self._jobs.put((batch, index, job, settings))
+                self._receive(batch, len(jobs), results, progress)
         except BaseException:
             batch.abandoned = True
             self._busy = True
             raise
         return [r for r in results if r is not None]
+
+    @staticmethod
+    def _receive(
+        batch: _Batch,
+        count: int,
+        results: list[Evaluation | None],
+        progress: Callable[[int, Evaluation], None] | None,
+    ) -> None:
+        """The batch's ``count`` evaluations into ``results``, ``progress`` called on each."""
+        for _ in range(count):
+            index, result = batch.done.get()
+            if isinstance(result, BaseException):
+                raise result
+            results[index] = result
+            if progress is not None:
+                progress(index, result)
 
     def close(self) -> None:
         """Stop the threads: at once when idle; after a batch that was left (Ctrl-C), the

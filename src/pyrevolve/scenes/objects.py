@@ -76,7 +76,7 @@ def object_footprints(
     import numpy as np
 
     from ..simulation.world import World
-    from ..util.shared_warnings import warnings_ignored
+    from ..util.shared_state import warnings_ignored
 
     models = tuple(object_model(o, model_path) for o in objects)
     with warnings_ignored():  # shared by the threads of a thread evaluator
