@@ -1,13 +1,12 @@
 """CMA-ES and Bayesian-optimisation "infancy" learning of a robot's CPG weights (the infancy
 of Revolve's triangle of life: a body's brain learns before its fitness counts).
 
-Every CMA generation is evaluated as `mujoco.batch.Batch`es of the robot's compiled model
-(the one `evaluate` forks), one per thread: a group's candidates step in lockstep, and at
-every brain tick their CPGs (one RK4 matrix each) and servo commands are computed together in
-numpy. The result is bitwise what `evaluate` gives for the same weights (the one-at-a-time
-path, ``batch=False``, is `evaluate`'s own: a fork of the world with its `RobotController`):
-same insertion height, CPG reset state, tick times (first tick at ``t = period``), servo rule,
-and pose samples with their ground-contact counts for the fitness.
+Every candidate of a generation (CMA-ES's, BO's hypercube, each UCB step) runs on the path
+of every evaluation: `evaluate_robot` forks the body's compiled world (built once, shared by
+all candidates) with the candidate's weights in the controller, whose planned CPG ticks step
+compiled (`simulation.compiled_ticks`) with the GIL released between pose samples; a
+generation's candidates run on ``nthread`` threads at once. So the fitness is `evaluate`'s
+for the same weights by construction, and learning is as fast as evaluations are.
 
 With ``device="warp"`` (``learning: {device: warp}``) a generation runs instead as one
 MuJoCo Warp batch of N worlds (`warp_batch`, imported only then): the same loop, ticks and
@@ -26,18 +25,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-import mujoco
-import mujoco.batch
 import numpy as np
 
 from ..evolution.robot_manager import RobotManager
-from ..numerics import OwnGlobalRandom, matvec, one_blas_thread
+from ..numerics import OwnGlobalRandom, one_blas_thread
 from ..revolve_bot.brain.base import RV
 from ..revolve_bot.brain.cpg import BrainCPG
-from ..revolve_bot.controllers.brains import CPGBrain, cpg_output, stable_seed
-from ..revolve_bot.controllers.robot_controller import MAX_SERVO_SPEED, RobotController
+from ..revolve_bot.controllers.brains import CPGBrain, stable_seed
+from ..revolve_bot.controllers.robot_controller import RobotController
 from ..revolve_bot.modules import RobotError
-from ..simulation.world import model_frame_pose
 from .evaluation import (
     ROBOT_MODEL,
     Evaluation,
@@ -61,12 +57,6 @@ __all__ = [
     "learn_cpg_weights_bo",
 ]
 
-_DIVERGENCE = [
-    int(mujoco.mjtWarning.mjWARN_BADQPOS),
-    int(mujoco.mjtWarning.mjWARN_BADQVEL),
-    int(mujoco.mjtWarning.mjWARN_BADQACC),
-]
-_CHECK_EVERY = 100  # steps between stability checks, as in World.step
 DEVICES = ("cpu", "warp")  # where a learning generation runs
 
 
@@ -80,6 +70,14 @@ class LearningResult:
     history: list[float | None] = field(default_factory=list)  # best so far, per generation
     seconds: float = 0.0  # wall-clock time
     initial_fitness: float | None = None
+
+
+def _loaded(robot_yaml: str) -> RevolveBot:
+    from ..revolve_bot import RevolveBot
+
+    robot = RevolveBot()
+    robot.load_yaml(robot_yaml)
+    return robot
 
 
 def callback_due(callback: list, due: float) -> bool:
@@ -119,6 +117,8 @@ class _Setup:
         if not brain.weights:
             raise RobotError(f"robot '{robot.id}': its CPG has no weights (no hinges) to learn")
         self.robot: RevolveBot = robot
+        self.robot_yaml = robot_yaml
+        self._robots: list[RevolveBot] = [robot]  # one per thread of `evaluate_batch`
         self.brain: BrainCPG = brain
         self.initial_weights = [float(w) for w in brain.weights]
         body = _body_world(robot, settings)
@@ -164,137 +164,63 @@ class _Setup:
         self.brain.weights = [float(w) for w in weights]
         return evaluate_robot(self.robot, self.settings, measures=False).fitness
 
-    # --- all together: Batches, one per thread -------------------------------------------------
+    # --- all together: the same forks, on threads ---------------------------------------------
     def evaluate_batch(
         self, weight_sets: Sequence[Sequence[float]], nthread: int | None = None
     ) -> list[float | None]:
-        """Every weight set's fitness. The candidates are split into one group per thread;
-        each thread steps its group as one single-threaded `mujoco.batch.Batch` (GIL released)
-        and computes the group's CPGs and servo commands together in numpy. The threads never
-        wait for each other: one Batch stepping all candidates on two threads had to meet
-        at every brain tick and pose sample, and scaled 1.4–1.6× where this scales ~1.9×."""
+        """Every weight set's fitness: each candidate is `evaluate_robot`'s fork of the body
+        world, as `evaluate_one` runs it (its controller's planned ticks stepped compiled, the
+        GIL released between pose samples), on ``nthread`` threads that take the next
+        candidate as they finish one, each with a copy of the robot of its own."""
         n = len(weight_sets)
         if n == 0:
             return []
         if self.rejected:
             return [None] * n
-        brains = [self.cpg(w) for w in weight_sets]
-        managers = [
-            RobotManager(self.settings, self.robot, self.start_position, self.start_time)
-            for _ in range(n)
-        ]
         if self.device == "warp":  # one MuJoCo Warp batch of all candidates
             from .warp_batch import run_group
 
+            brains = [self.cpg(w) for w in weight_sets]
+            managers = [
+                RobotManager(self.settings, self.robot, self.start_position, self.start_time)
+                for _ in range(n)
+            ]
             diverged = run_group(self, brains, managers)
             return [
                 None if diverged[i] else score(managers[i], self.robot, self.settings)
                 for i in range(n)
             ]
         threads = max(1, min(n, nthread if nthread is not None else os.cpu_count() or 1))
-        groups = [g.tolist() for g in np.array_split(np.arange(n), threads)]
-        failed = np.zeros(n, dtype=bool)
+        while len(self._robots) < threads:
+            self._robots.append(_loaded(self.robot_yaml))
+        values: list[float | None] = [None] * n
+        pending = list(range(n))[::-1]  # a stack: pop() gives the lowest index
         errors: list[BaseException] = []
 
-        def run(group: list[int]) -> None:
-            try:
-                failed[group] = self._run_group(
-                    [brains[i] for i in group], [managers[i] for i in group]
-                )
-            except BaseException as exc:  # re-raised in the calling thread
-                errors.append(exc)
+        def run(robot: RevolveBot) -> None:
+            while pending and not errors:
+                try:
+                    index = pending.pop()
+                except IndexError:  # another thread took the last one
+                    return
+                try:
+                    robot.brain.weights = [float(w) for w in weight_sets[index]]
+                    values[index] = evaluate_robot(robot, self.settings, measures=False).fitness
+                except BaseException as exc:  # re-raised in the calling thread
+                    errors.append(exc)
 
-        workers = [threading.Thread(target=run, args=(g,), daemon=True) for g in groups[1:]]
+        workers = [
+            threading.Thread(target=run, args=(robot,), daemon=True)
+            for robot in self._robots[1:threads]
+        ]
         for worker in workers:
             worker.start()
-        run(groups[0])
+        run(self._robots[0])
         for worker in workers:
             worker.join()
         if errors:
             raise errors[0]
-        return [
-            None if failed[i] else score(managers[i], self.robot, self.settings) for i in range(n)
-        ]
-
-    def _run_group(self, brains: list[CPGBrain], managers: list[RobotManager]) -> np.ndarray:
-        """Simulate one group in lockstep on this thread; returns which ones diverged."""
-        n = len(brains)
-        settings, ctl = self.settings, self.controller
-        model, data = self.world.model, self.world.data
-        period = ctl.period
-        steps = np.stack([b.rk4_matrix(period) for b in brains])  # (n, 2k, 2k)
-        state = np.stack([b.state for b in brains])  # (n, 2k)
-        scale = np.stack([b._scale for b in brains])  # sf·b per oscillator
-        bounds = np.array([b.bound for b in brains])[:, None]
-        motor_to_cpg = brains[0]._motor_to_cpg
-
-        batch = mujoco.batch.Batch(model, n, 1, persistent=True)
-        initial = np.empty(mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_INTEGRATION))
-        mujoco.mj_getState(model, data, initial, mujoco.mjtState.mjSTATE_INTEGRATION)
-        batch.state[:] = initial
-        qpos, qvel, ctrl = batch.bind("qpos"), batch.bind("qvel"), batch.bind("ctrl")
-        sim_time = batch.bind("time")
-        xpos, xquat, qacc = batch.bind("xpos"), batch.bind("xquat"), batch.bind("qacc")
-        ncon = batch.bind("ncon")
-        scratch = mujoco.MjData(model)  # one simulation's data, to read its contacts
-        counts = batch.warning[..., 1]  # mjWarningStat: (lastinfo, number)
-        start_counts = counts[:, _DIVERGENCE].copy()
-        record = self.record
-        body = (
-            mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, record.canonical_body)
-            if record.canonical_body
-            else -1
-        )
-        failed = np.zeros(n, dtype=bool)
-        sample_period = 1.0 / settings.pose_update_frequency
-        # [period, next time, kind] in World's callback order: the controller, then the sampler
-        callbacks = [
-            [period, self.start_time + period, 0],
-            [sample_period, self.start_time + sample_period, 1],
-        ]
-        dt = model.opt.timestep
-        remaining = round(self.duration() / dt)
-        ids = np.arange(n)
-        while remaining > 0:
-            now_time = float(sim_time[ids[0]])
-            nearest = min(c[1] for c in callbacks)
-            to_next = max(1, math.ceil((nearest - now_time) / dt - 1e-9))
-            chunk = min(remaining, to_next, _CHECK_EVERY)
-            batch.step(ids if len(ids) < n else None, chunk, mujoco.mjtStage.mjSTAGE_POS)
-            remaining -= chunk
-            failed |= (counts[:, _DIVERGENCE] > start_counts).any(axis=1)
-            failed |= ~np.isfinite(qpos).all(axis=1) | ~np.isfinite(qvel).all(axis=1)
-            failed |= ~np.isfinite(qacc).all(axis=1)
-            ids = np.flatnonzero(~failed)
-            if not len(ids):
-                break
-            t = float(sim_time[ids[0]])
-            due = t + 0.5 * dt
-            for callback in callbacks:
-                if not callback_due(callback, due):
-                    continue
-                kind = callback[2]
-                if kind == 0:  # brain tick: CPGBrain.update and RobotController.apply, n at once
-                    state = matvec(steps, state)
-                    sorted_out = cpg_output(state[:, 1::2], bounds, scale)
-                    out = sorted_out[:, motor_to_cpg]
-                    target = ctl._low + np.minimum(np.maximum(out, 1e-5), 0.99999) * ctl._span
-                    command = ctl._gain * (target - qpos[:, ctl._qpos])
-                    command = np.minimum(np.maximum(command, -MAX_SERVO_SPEED), MAX_SERVO_SPEED)
-                    ctrl[np.ix_(ids, ctl._ctrl)] = command[ids]
-                else:  # pose sample: mjSTAGE_POS made body poses and contacts current
-                    for i in ids:
-                        pose = (
-                            record.pose
-                            if body < 0
-                            else model_frame_pose(record, xpos[i, body], xquat[i, body])
-                        )
-                        contacts = 0  # `World.contact_count` on the simulation's own data
-                        if ncon[i]:
-                            data_i = batch.get_data(int(i), scratch)
-                            contacts = self.world.contact_count(self.name, data_i)
-                        managers[i].update(float(sim_time[i]), pose, contacts=contacts)
-        return failed
+        return values
 
     def evaluate(
         self, weight_sets: Sequence[Sequence[float]], *, batch: bool, nthread: int | None
@@ -320,9 +246,9 @@ def evaluate_weights_batch(
 ) -> list[float | None]:
     """Fitness of the robot with each CPG weight set (None: rejected or unstable).
 
-    ``batch=True`` runs them as `mujoco.batch.Batch`es, one per thread; ``batch=False`` one
-    `World` fork each.
-    Both give what `evaluate` gives for the robot with those weights. ``device="warp"``: one
+    Each is a `World` fork of the body world; ``batch=True`` runs them on ``nthread``
+    threads, ``batch=False`` one after the other on this one. Both give what `evaluate` gives
+    for the robot with those weights. ``device="warp"``: one
     MuJoCo Warp batch, which agrees with them within a tolerance.
     """
     setup = _Setup(robot_yaml, settings, device)
@@ -345,8 +271,8 @@ def learn_cpg_weights(
 
     ``budget`` is CMA's evaluation budget (whole generations: the last may pass it). The initial
     weights are evaluated too, in the first generation's batch, so the best never falls
-    below them. With ``batch`` a generation runs as one Batch per thread; otherwise one World
-    fork per candidate; with ``device="warp"`` as one MuJoCo Warp batch.
+    below them. With ``batch`` a generation's candidates (a World fork each) run on ``nthread``
+    threads; otherwise one after the other; with ``device="warp"`` as one MuJoCo Warp batch.
     """
     import cma
 

@@ -3,7 +3,7 @@
 `_Setup.evaluate_batch` hands a generation's candidates here when the learning device is
 ``warp``. They run as one MuJoCo Warp batch of ``nworld = N`` copies of the body's compiled
 model (the one `evaluate` forks), all started from its state, and the loop is the one of
-`_Setup._run_group`, step for step:
+`World.step` with the robot's `RobotController` and `evaluate`'s pose samples, step for step:
 
 * **Steps**: the same chunks (up to the next brain tick or pose sample, at most 100 steps),
   each one launch of a captured graph of `mujoco_warp.step` per step. Simulated time is
@@ -13,8 +13,8 @@ model (the one `evaluate` forks), all started from its state, and the loop is th
   RK4 step of its CPG (its own matrix, float64 as `CPGBrain`), the output function, and the
   servo rule of `RobotController.apply` (target on the joint range, clamp(p·(target − q),
   ±1 rad/s)) into ``ctrl``.
-* **Pose samples**: `mujoco_warp.fwd_position` (kinematics, collisions, constraints: what
-  ``mjSTAGE_POS`` makes current on the CPU path), a kernel that counts each world's contacts
+* **Pose samples**: `mujoco_warp.fwd_position` (kinematics, collisions, constraints: the
+  poses and contacts the CPU path's samples read), a kernel that counts each world's contacts
   between the robot and another model that the solver enforces (`World.contact_count`'s
   rule), then each candidate's `RobotManager` gets the canonical body's pose, as on the CPU
   path; `score` turns the managers into fitness.
@@ -352,7 +352,7 @@ def _get_kernels() -> dict[str, Any]:
 
 
 def run_group(setup: _Setup, brains: list[CPGBrain], managers: list[RobotManager]) -> np.ndarray:
-    """`_Setup._run_group` on MuJoCo Warp: simulate every candidate in one batch, feeding its
+    """A generation on MuJoCo Warp: simulate every candidate in one batch, feeding its
     manager; returns which ones diverged."""
     wp, mjw = _modules()
     kernels = _get_kernels()
