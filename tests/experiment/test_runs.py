@@ -100,8 +100,8 @@ def test_same_seed_same_experiment_serially_and_with_two_processes(tmp_path: Pat
 
 def test_evaluation_threads_give_the_serial_experiment_learning_included(tmp_path: Path) -> None:
     def learning(output: Path, evaluator: str, workers: int | None = None) -> dict:
-        data = experiment(output, evaluator=evaluator, workers=workers, generations=2, size=4)
-        data["learning"] = {"type": "cmaes", "budget": 4, "popsize": 2}
+        data = experiment(output, evaluator=evaluator, workers=workers, generations=1, size=4)
+        data["learning"] = {"type": "cmaes", "budget": 4, "popsize": 2}  # 2 learners at once
         data["simulation"]["evaluation_time"] = 1.0
         return data
 

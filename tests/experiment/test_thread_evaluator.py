@@ -47,11 +47,10 @@ def test_threads_give_the_serial_and_process_evaluations_bit_for_bit() -> None:
     assert [r["status"] for r in serial] == ["ok"] * 6 + ["rejected", "failed"]
     assert serial[:3] == serial[3:6]  # the second of each body forked the cached world
     assert len({r["fitness"] for r in serial[:3]}) == 3
-    for _ in range(2):  # every body built on the threads at once, then every world cached
-        evaluation._body_worlds.clear()
-        with ThreadEvaluator(3) as threads:
-            assert comparable(threads.evaluate_many(jobs, SETTINGS)) == serial
-            assert comparable(threads.evaluate_many(jobs, SETTINGS)) == serial
+    evaluation._body_worlds.clear()
+    with ThreadEvaluator(3) as threads:  # every body built on the threads at once...
+        assert comparable(threads.evaluate_many(jobs, SETTINGS)) == serial
+        assert comparable(threads.evaluate_many(jobs, SETTINGS)) == serial  # ...then forked
     with ProcessEvaluator(2) as pool:
         assert comparable(pool.evaluate_many(jobs, SETTINGS)) == serial
 

@@ -1,13 +1,13 @@
 """The thread evaluator: a batch of evaluations on threads of this process.
 
-MuJoCo's Python bindings release the GIL while ``mj_step`` runs, and an evaluation spends
-most of its time there (`World.step` steps in chunks between controller ticks and pose
-samples), so evaluations on two threads run side by side while each one's Python between its
-chunks takes its turn. Against worker processes nothing is pickled or started (no imports
-per worker, no forkserver), the process holds one copy of the imported modules and of each
-body's compiled world (`evaluation._body_world`: the threads share the cache), and the
-results are those of the other evaluators bit for bit, since an evaluation is a pure
-function of its inputs.
+MuJoCo's Python bindings release the GIL while ``mj_step`` runs, and so does the compiled
+loop that steps a CPG's planned ticks (`simulation.compiled_ticks`); an evaluation spends most
+of its time there (`World.step` leaves it only for pose samples and the like), so evaluations
+on two threads run side by side while each one's Python takes its turn. Against worker
+processes nothing is pickled or started (no imports per worker, no forkserver), the process
+holds one copy of the imported modules and of each body's compiled world
+(`evaluation._body_world`: the threads share the cache), and the results are those of the
+other evaluators bit for bit, since an evaluation is a pure function of its inputs.
 
 While a batch runs, the interpreter's switch interval (how long a thread that waits for the
 GIL lets the one holding it run Python before asking for it) is `SWITCH_INTERVAL`, 1 ms
