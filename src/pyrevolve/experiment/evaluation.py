@@ -16,8 +16,8 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import threading
 import time
-import warnings
 from collections import OrderedDict
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
@@ -28,6 +28,7 @@ from ..evolution.measures import BehaviouralMeasurements
 from ..evolution.robot_manager import RobotManager
 from ..SDF import elements as E
 from ..SDF.math import Vector3
+from ..util.shared_state import warnings_ignored
 
 if TYPE_CHECKING:
     import mujoco
@@ -151,8 +152,7 @@ def _world_without_robot(
     from ..simulation.terrains import with_terrain
     from ..simulation.world import World
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
+    with warnings_ignored():
         sdf_world = with_terrain(_parsed_world(path, model_path), terrain)
         return World(sdf_world, model_path=model_path, timestep=timestep)
 
@@ -179,11 +179,15 @@ class _BodyWorld:
     spare: list[mujoco.MjData] = field(default_factory=list)
     # the robot it was built from, until the next lookup: its plugin has that robot's brain
     built_for: list[RevolveBot] = field(default_factory=list)
+    # forks read the world's spec and data: one thread at a time (a thread evaluator's)
+    forking: threading.Lock = field(default_factory=threading.Lock, compare=False)
 
 
 _body_worlds: OrderedDict[
     tuple[str, bool, SimulationSettings, tuple[tuple[int, str], ...]], _BodyWorld
 ] = OrderedDict()
+_body_worlds_lock = threading.Lock()  # the cache is shared by a thread evaluator's threads
+_scoring = threading.Lock()  # the fitness functions draw from one module-wide generator
 
 
 def _body_world(
@@ -196,17 +200,22 @@ def _body_world(
     from ..revolve_bot.yaml_format import body_key
 
     key = (body_key(robot.body), robot.self_collide, settings, drawn)
-    cached = _body_worlds.get(key)
-    if cached is not None:
-        _body_worlds.move_to_end(key)
-        cached.built_for.clear()
-        return cached
-    entry = _BodyWorld(
+    with _body_worlds_lock:
+        cached = _body_worlds.get(key)
+        if cached is not None:
+            _body_worlds.move_to_end(key)
+            cached.built_for.clear()
+            return cached
+    # built outside the lock, so threads build different bodies at once; a body two threads
+    # built at once is kept once (both builds are the same world, bit for bit)
+    built = _BodyWorld(
         *_scene_world(robot, settings, drawn=drawn, template=True), built_for=[robot]
     )
-    _body_worlds[key] = entry
-    while len(_body_worlds) > _BODY_WORLDS_KEPT:
-        _body_worlds.popitem(last=False)
+    with _body_worlds_lock:
+        entry = _body_worlds.setdefault(key, built)
+        _body_worlds.move_to_end(key)
+        while len(_body_worlds) > _BODY_WORLDS_KEPT:
+            _body_worlds.popitem(last=False)
     return entry
 
 
@@ -265,8 +274,7 @@ def _scene_world(
         name=ROBOT_MODEL,
     )
     members = _scene_members(settings, box, drawn)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
+    with warnings_ignored():  # e.g. brains without a controller: reported elsewhere
         if not members:
             world = _experiment_world(settings).extended(model, template=template)
             return analysis, world, model.plugins[0], members
@@ -291,8 +299,7 @@ def _scene_members(
     from ..scenes import companions_of, scene_members
 
     world_folder = str(Path(settings.world).parent)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # e.g. brains without a controller
+    with warnings_ignored():  # e.g. brains without a controller
         return tuple(
             scene_members(
                 settings.scene,
@@ -364,13 +371,14 @@ def evaluate_robot(
     robots = [(ROBOT_MODEL, robot), *_companion_robots(body.members)]
     built_now = any(r is robot for r in body.built_for)  # from this very robot: its brain
     body.built_for.clear()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # e.g. brains without a controller: reported elsewhere
-        world = body.world.fork(
-            plugins=None if built_now else {ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]},
-            share_model=True,  # an evaluation only steps it
-            data=body.spare.pop() if body.spare else None,
-        )
+    with warnings_ignored():  # e.g. brains without a controller: reported elsewhere
+        plugins = None if built_now else {ROBOT_MODEL: [plugin_with_brain(body.plugin, robot)]}
+        with body.forking:
+            world = body.world.fork(
+                plugins=plugins,
+                share_model=True,  # an evaluation only steps it
+                data=body.spare.pop() if body.spare else None,
+            )
         managers = [
             (name, RobotManager(settings, bot, world.model_pose(name).position, world.time))
             for name, bot in robots
@@ -490,6 +498,7 @@ def _xyz(v: Vector3) -> tuple[float, float, float]:
 def score(manager: RobotManager, robot: RevolveBot, settings: SimulationSettings) -> float | None:
     """The fitness of a finished simulation (fitness functions that draw random numbers get
     a seed from the experiment seed and the robot's id)."""
-    fitness_functions.seed(_stable_seed(settings.seed, str(robot.id)))
-    value = fitness_functions.get(settings.fitness)(manager, robot)
+    with _scoring:
+        fitness_functions.seed(_stable_seed(settings.seed, str(robot.id)))
+        value = fitness_functions.get(settings.fitness)(manager, robot)
     return None if value is None else float(value)
