@@ -141,15 +141,40 @@ def _managers(setup: _Setup, runner, weight_sets: list[list[float]]) -> list[Rob
     return managers
 
 
+def _cpu_managers(
+    setup: _Setup, weight_sets: list[list[float]], monkeypatch: pytest.MonkeyPatch
+) -> list[RobotManager]:
+    """The robot manager of each weight set's evaluation on the CPU path (`evaluate_robot`'s
+    fork of the body world, as a learner evaluates a candidate)."""
+    from pyrevolve.experiment import evaluation
+
+    made: list[RobotManager] = []
+
+    class Recorded(RobotManager):
+        def __init__(self, *args: object, **kwargs: object) -> None:
+            super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+            made.append(self)
+
+    with monkeypatch.context() as patch:
+        patch.setattr(evaluation, "RobotManager", Recorded)
+        managers = []
+        for weights in weight_sets:
+            assert setup.evaluate_one(weights) is not None  # none diverged
+            managers.append(made[-1])
+    return managers
+
+
 @pytest.mark.warp
 @pytest.mark.filterwarnings("ignore::pyrevolve.experiment.warp_batch.WarpDeviceWarning")
-def test_warp_agrees_with_the_cpu_path_and_ranks_the_same(setup: _Setup) -> None:
+def test_warp_agrees_with_the_cpu_path_and_ranks_the_same(
+    setup: _Setup, monkeypatch: pytest.MonkeyPatch
+) -> None:
     from pyrevolve.experiment.warp_batch import run_group
 
     settings = replace(SETTINGS, evaluation_time=30.0)  # an experiment's evaluation
     long = _Setup(SPIDER, settings)
     weight_sets = _weights(8)
-    on_cpu = _managers(long, long._run_group, weight_sets)
+    on_cpu = _cpu_managers(long, weight_sets, monkeypatch)
     on_warp = _managers(long, lambda b, m: run_group(long, b, m), weight_sets)
     for cpu_manager, warp_manager in zip(on_cpu, on_warp, strict=True):
         assert list(warp_manager._times) == list(cpu_manager._times)  # the same sample times
