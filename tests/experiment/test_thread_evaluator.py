@@ -166,3 +166,26 @@ def test_experiment_files_take_the_thread_evaluator_for_offline_runs_only() -> N
         parse_experiment(
             {"evaluator": {"type": "thread"}, "learning": {"type": "cmaes", "device": "warp"}}
         )
+
+
+def test_learners_start_their_body_world_one_thread_at_a_time(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from pyrevolve.experiment.learning import _Setup
+    from pyrevolve.simulation.world import World
+
+    spider = (ROOT / "robots" / "revolve2" / "spider.yaml").read_text()
+    evaluation._body_worlds.clear()
+    held: list[bool] = []
+    plugins = World.plugins
+
+    def watched(world: World, name: str) -> list:
+        # the body world starts its plugins when first asked (a template): under its lock
+        bodies = [b for b in evaluation._body_worlds.values() if b.world is world]
+        held.extend(b.forking.locked() for b in bodies)
+        return plugins(world, name)
+
+    monkeypatch.setattr(World, "plugins", watched)
+    setups = [_Setup(spider, SETTINGS) for _ in range(2)]
+    assert held == [True, True]
+    assert setups[0].controller is setups[1].controller  # one controller: started once

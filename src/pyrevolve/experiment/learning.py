@@ -129,13 +129,17 @@ class _Setup:
         self.world: World = body.world  # never stepped: batches start from its state
         self.name = ROBOT_MODEL
         self.record: CompiledModel = self.world.record(self.name)
-        controllers = [p for p in self.world.plugins(self.name) if isinstance(p, RobotController)]
+        # the body world starts its plugins and makes its data when first asked: one thread
+        # at a time (learners of one body on a thread evaluator), as its forks are made
+        with body.forking:
+            plugins = self.world.plugins(self.name)
+            self.start_position = self.world.model_pose(self.name).position
+            self.start_time = self.world.time
+        controllers = [p for p in plugins if isinstance(p, RobotController)]
         if len(controllers) != 1:
             raise RobotError(f"robot '{robot.id}': no robot controller in its model")
         self.controller = controllers[0]  # its motors and joint ranges: the body's
         self.coordinates = self._coordinates()
-        self.start_position = self.world.model_pose(self.name).position
-        self.start_time = self.world.time
 
     def _coordinates(self) -> list[tuple[int, int]]:
         from ..simulation.plugins import plugin_class
