@@ -4,7 +4,6 @@ safe to run on threads (the shared body-world cache, warnings silenced by severa
 
 from __future__ import annotations
 
-import sys
 import threading
 import warnings
 from pathlib import Path
@@ -16,7 +15,7 @@ from pyrevolve.experiment import evaluation
 from pyrevolve.experiment.config import ExperimentError, parse_experiment
 from pyrevolve.experiment.evaluation import Evaluation, SimulationSettings
 from pyrevolve.experiment.evaluators import ProcessEvaluator, SerialEvaluator, make_evaluator
-from pyrevolve.experiment.thread_evaluator import SWITCH_INTERVAL, ThreadEvaluator
+from pyrevolve.experiment.thread_evaluator import ThreadEvaluator
 from pyrevolve.util.shared_state import warnings_ignored
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -56,25 +55,21 @@ def test_threads_give_the_serial_and_process_evaluations_bit_for_bit() -> None:
 
 
 def length(job: str, settings: SimulationSettings) -> Evaluation:
-    """Fitness = the job's length; the switch interval it ran under in ``message``."""
+    """Fitness = the job's length."""
     if job == "raise":
         raise RuntimeError("broken robot")
     if job == "exit":
         raise SystemExit(3)
-    return Evaluation(float(len(job)), "ok", message=str(sys.getswitchinterval()))
+    return Evaluation(float(len(job)), "ok")
 
 
 def test_results_come_to_the_callers_thread_in_any_order_and_return_in_job_order() -> None:
     jobs = ["a", "bbb", "raise", "cc", "dddd"]
     seen: list[tuple[int, int]] = []
-    before = sys.getswitchinterval()
     with make_evaluator("thread", workers=2, function=length, max_attempts=3) as threads:
         assert isinstance(threads, ThreadEvaluator) and threads.size == 2
         results = threads.evaluate_many(jobs, SETTINGS, lambda i, e: seen.append((i, _me())))
         assert [r.fitness for r in results] == [1.0, 3.0, None, 2.0, 4.0]
-        # the GIL changes hands within 1 ms while a batch runs; as it was after
-        assert {r.message for r in results if r.status == "ok"} == {str(SWITCH_INTERVAL)}
-        assert sys.getswitchinterval() == before
         assert results[2].status == "failed" and "broken robot" in results[2].message
         assert sorted(i for i, _ in seen) == list(range(5))
         assert {thread for _, thread in seen} == {_me()}  # progress: in the caller's thread

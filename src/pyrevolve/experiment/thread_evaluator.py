@@ -9,11 +9,8 @@ holds one copy of the imported modules and of each body's compiled world
 (`evaluation._body_world`: the threads share the cache), and the results are those of the
 other evaluators bit for bit, since an evaluation is a pure function of its inputs.
 
-While a batch runs, the interpreter's switch interval (how long a thread that waits for the
-GIL lets the one holding it run Python before asking for it) is `SWITCH_INTERVAL`, 1 ms
-instead of Python's 5 ms: a thread building a new body's world runs Python for about 20 ms,
-and the other thread, whose physics chunk ended meanwhile, needs the GIL for only a controller
-tick or a pose sample before it steps again, so at 5 ms it stood still for most of a build.
+The interpreter's switch interval stays as it is (5 ms): measured at 0.2 ms, the thread
+evaluator's throughput was the same within 1 % (`bench/RESULTS.md`).
 
 What it cannot do is stop one evaluation: a thread cannot be killed, so there is no
 per-evaluation ``timeout`` and no retry, and a robot that crashes MuJoCo takes the process
@@ -24,27 +21,14 @@ from __future__ import annotations
 
 import os
 import queue
-import sys
 import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
-from ..util.shared_state import SharedChange
 from .evaluation import Evaluation, SimulationSettings, evaluate
 from .evaluators import EvaluateFunction, Evaluator, safe_evaluate
 
-__all__ = ["SWITCH_INTERVAL", "ThreadEvaluator"]
-
-SWITCH_INTERVAL = 0.001  # seconds (`sys.setswitchinterval`) while a batch runs
-
-
-def _shorten_switch_interval() -> float:
-    previous = sys.getswitchinterval()
-    sys.setswitchinterval(min(previous, SWITCH_INTERVAL))
-    return previous
-
-
-_short_switches = SharedChange(_shorten_switch_interval, sys.setswitchinterval)
+__all__ = ["ThreadEvaluator"]
 
 
 @dataclass
@@ -109,11 +93,10 @@ class ThreadEvaluator(Evaluator):
             thread.start()
             self._threads.append(thread)
         batch = _Batch()
+        for index, job in enumerate(jobs):
+            self._jobs.put((batch, index, job, settings))
         try:
-            with _short_switches():
-                for index, job in enumerate(jobs):
-                    self._jobs.put((batch, index, job, settings))
-                self._receive(batch, len(jobs), results, progress)
+            self._receive(batch, len(jobs), results, progress)
         except BaseException:
             batch.abandoned = True
             self._busy = True
