@@ -747,9 +747,6 @@ class World(ClosesOnExit):
         """Up to ``remaining`` steps in `compiled_ticks`' loop, when callbacks with planned
         ticks (`PlannedTicks`) are due before any other: (steps taken, whether it stopped at
         a chunk's end that Python must finish), or None (then Python steps the next chunk)."""
-        run = compiled_ticks.kernel()
-        if run is None:
-            return None
         planned: list[tuple[_Callback, compiled_ticks.PlannedTicks]] = []
         python_next = math.inf
         for callback in self._callbacks:
@@ -762,6 +759,9 @@ class World(ClosesOnExit):
                 planned.append((callback, ticks))
         if not planned or python_next <= min(c.next_time for c, _ in planned):
             return None  # Python is due first: nothing to gain
+        run = compiled_ticks.kernel()  # numba is loaded only by a world with planned ticks
+        if run is None:
+            return None
         table = self._tick_table(planned)
         next_time = np.array([c.next_time for c, _ in planned])
         tick = np.array([t.first for _, t in planned], dtype=np.int64)
