@@ -27,7 +27,7 @@ from ..evolution import fitness as fitness_functions
 from ..evolution.measures import BehaviouralMeasurements
 from ..evolution.robot_manager import RobotManager
 from ..SDF import elements as E
-from ..SDF.math import Vector3
+from ..SDF.math import Pose, Vector3
 from ..util.shared_state import warnings_ignored
 
 if TYPE_CHECKING:
@@ -386,11 +386,13 @@ def evaluate_robot(
         named = [ROBOT_MODEL, *(m.name for m in body.members)] if settings.scene else []
         starts = {name: world.model_pose(name).position for name in named}
 
-        def sample(w: World) -> None:  # pose and ground contacts, as Revolve's managers got
-            for name, manager in managers:
-                manager.update(w.time, w.model_pose(name), contacts=w.contact_count(name))
+        def sample(now: float, poses: list[Pose], contacts: list[int] | None) -> None:
+            # pose and ground contacts, as Revolve's managers got them
+            for (_, manager), pose, count in zip(managers, poses, contacts or (), strict=True):
+                manager.update(now, pose, contacts=count)
 
-        world.add_callback(sample, 1.0 / settings.pose_update_frequency)
+        names = [name for name, _ in managers]
+        world.add_sampler(names, 1.0 / settings.pose_update_frequency, sample, contacts=True)
         world.run_for(settings.grace_time + settings.evaluation_time)
     position = world.model_pose(ROBOT_MODEL).position
     ends = {m.name: world.model_pose(m.name).position for m in body.members}

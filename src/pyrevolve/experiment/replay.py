@@ -27,6 +27,7 @@ if TYPE_CHECKING:
 
     from ..revolve_bot import RevolveBot
     from ..revolve_bot.analyzer import BodyAnalysis
+    from ..SDF.math import Pose
     from ..simulation.world import World
     from .reader import ExperimentReader
     from .storage import StoredIndividual
@@ -151,16 +152,16 @@ def walk_trajectory(
     window = settings.grace_time + settings.evaluation_time if seconds is None else seconds
     rows: list[tuple[float, float, float, float]] = []
 
-    def sample(w: World) -> None:
-        p = w.model_pose(ROBOT_MODEL).position
-        rows.append((w.time, p.x, p.y, p.z))
+    def sample(now: float, poses: list[Pose], contacts: object = None) -> None:
+        p = poses[0].position
+        rows.append((now, p.x, p.y, p.z))
 
     try:
-        sample(world)
-        world.add_callback(sample, 1.0 / settings.pose_update_frequency)
+        sample(world.time, world.model_poses([ROBOT_MODEL]))
+        world.add_sampler([ROBOT_MODEL], 1.0 / settings.pose_update_frequency, sample)
         world.run_for(window)
         if world.time > rows[-1][0] + 1e-9:  # and where it ended
-            sample(world)
+            sample(world.time, world.model_poses([ROBOT_MODEL]))
     finally:
         world.close()
     return np.array(rows, dtype=float).reshape(-1, 4)

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["PYTHON_DUE", "PlannedTicks", "available", "kernel"]
+__all__ = ["PYTHON_DUE", "PlannedTicks", "available", "contact_layout", "kernel"]
 
 
 @dataclass(slots=True, eq=False)
@@ -61,6 +61,16 @@ def kernel() -> Callable[..., tuple[int, float, int]] | None:
     except (ImportError, OSError, RuntimeError):
         return None
     return _tick_loop.run
+
+
+def contact_layout() -> tuple[int, int, int, int, int] | None:
+    """Where the compiled loop reads ``mjData``'s contacts (`_tick_loop.CONTACT_LAYOUT`), or
+    None where it cannot (then samples that count contacts run in Python)."""
+    if kernel() is None:
+        return None
+    from . import _tick_loop
+
+    return _tick_loop.CONTACT_LAYOUT
 
 
 def available() -> bool:

@@ -38,6 +38,7 @@ from .compiler import (
 from .flat_compiler import add_model_fast
 from .plugins import ModelPlugin, plugin_class
 from .render import ClosesOnExit
+from .samplers import PoseSampler, SampleBuffer, SampleFn
 
 __all__ = [
     "DEFAULT_WORLD_SDF",
@@ -165,17 +166,18 @@ class _TickTable:
         self.period = np.array([callback.period for callback, _ in key])
         rows = [ticks.targets for ticks in planned]
         motors = [len(ticks.gain) for ticks in planned]
+        limit = planned[0].limit if planned else 0.0  # (no ticks: only samplers)
         self.arrays = (
             np.array([len(r) for r in rows], dtype=np.int64),  # ticks_end
             np.cumsum([0, *(r.size for r in rows[:-1])], dtype=np.int64),  # target_start
             np.cumsum([0, *motors], dtype=np.int64),  # motor_start
-            np.concatenate([t.qpos_address for t in planned]).astype(np.int64),
-            np.concatenate([t.ctrl_address for t in planned]).astype(np.int64),
-            np.concatenate([t.gain for t in planned]).astype(float),
-            np.concatenate([r.ravel() for r in rows]),
-            float(planned[0].limit),
+            np.concatenate([[], *(t.qpos_address for t in planned)]).astype(np.int64),
+            np.concatenate([[], *(t.ctrl_address for t in planned)]).astype(np.int64),
+            np.concatenate([[], *(t.gain for t in planned)]).astype(float),
+            np.concatenate([[], *(r.ravel() for r in rows)]).astype(float),
+            float(limit),
         )
-        if any(t.limit != planned[0].limit for t in planned):
+        if any(t.limit != limit for t in planned):
             raise SimulationError("compiled steps: controllers with different speed limits")
 
 
@@ -332,6 +334,7 @@ class World(ClosesOnExit):
         # when it must be rebuilt from `_callbacks` (`_schedule_changed`)
         self._due: list[tuple[float, int, _Callback]] | None = None
         self._ticks: _TickTable | None = None  # the last compiled steps' planned ticks
+        self._samples: SampleBuffer | None = None  # and their samplers' rows
         self._renderer = None
         self._plugins: dict[str, list[ModelPlugin]] = {}
         self._pending: set[str] = set()  # models whose plugins start when first needed
@@ -743,34 +746,70 @@ class World(ClosesOnExit):
 
         return remove
 
+    def add_sampler(
+        self, names: Sequence[str], period: float, fn: SampleFn, *, contacts: bool = False
+    ) -> Callable[[], None]:
+        """Call ``fn(time, poses, contacts)`` every ``period`` seconds, as `add_callback`
+        would, with the poses of the models ``names`` (`model_poses`) and, with
+        ``contacts``, the `contact_count` of each (else None).
+
+        The compiled step loop takes these samples itself and hands them over when it stops,
+        in time order, before any other callback runs and before `step` returns (`samplers`):
+        ``fn`` must only record what it gets. Returns a function that removes the sampler.
+        """
+        for name in names:
+            self.record(name)  # raises: no such model
+        return self.add_callback(PoseSampler(names, fn, contacts=contacts), period)
+
     def _step_compiled(self, remaining: int, dt: float) -> tuple[int, bool] | None:
         """Up to ``remaining`` steps in `compiled_ticks`' loop, when callbacks with planned
         ticks (`PlannedTicks`) are due before any other: (steps taken, whether it stopped at
         a chunk's end that Python must finish), or None (then Python steps the next chunk)."""
         planned: list[tuple[_Callback, compiled_ticks.PlannedTicks]] = []
+        samplers: list[_Callback] = []
         python_next = math.inf
         for callback in self._callbacks:
             fn = callback.fn
+            # (flexes' contacts take a `forward`: `_detect_contacts`)
+            if type(fn) is PoseSampler and not (fn.contacts and self.model.nflex):
+                samplers.append(callback)
+                continue
             planned_ticks = getattr(getattr(fn, "__self__", None), "planned_ticks", None)
             ticks = planned_ticks(self, fn) if planned_ticks is not None else None
             if ticks is None:
                 python_next = min(python_next, callback.next_time)
             else:
                 planned.append((callback, ticks))
-        if not planned or python_next <= min(c.next_time for c, _ in planned):
+        if not planned and not samplers:
+            return None
+        compiled_next = min(c.next_time for c in (*(c for c, _ in planned), *samplers))
+        if python_next <= compiled_next:
             return None  # Python is due first: nothing to gain
         run = compiled_ticks.kernel()  # numba is loaded only by a world with planned ticks
         if run is None:
             return None
+        layout = compiled_ticks.contact_layout()
+        if layout is None and any(c.fn.contacts for c in samplers):
+            python_next = min(python_next, *(c.next_time for c in samplers if c.fn.contacts))
+            samplers = [c for c in samplers if not c.fn.contacts]
+            if python_next <= compiled_next or not (planned or samplers):
+                return None
         table = self._tick_table(planned)
+        buffer = self._sample_buffer(samplers)
         next_time = np.array([c.next_time for c, _ in planned])
         tick = np.array([t.first for _, t in planned], dtype=np.int64)
+        sample_next = np.array([c.next_time for c in samplers])
+        sample_row = np.zeros(len(samplers), dtype=np.int64)
         data = self.data
         counts = np.array(self._warning_counts, dtype=data.warning.number.dtype)
         done, time, status = run(
             self.model._address, data._address, remaining, data.time, dt, _CHECK_EVERY,
             data.warning.number, counts, data.qpos, data.ctrl, python_next, next_time,
             table.period, tick, *table.arrays,
+            sample_next, buffer.period, sample_row, np.full_like(sample_row, buffer.time.shape[1]),
+            buffer.contacts, buffer.body_start, buffer.bodies, buffer.body_model, data.xpos,
+            data.xquat, buffer.geom_model, buffer.counts, layout or (0, 0, 0, 0, 0),
+            buffer.time, buffer.pose, buffer.value,
         )  # fmt: skip
         if time != data.time:  # an integrator that keeps time otherwise: never seen
             raise SimulationError(f"compiled steps: the clock reads {data.time}, not {time}")
@@ -780,8 +819,23 @@ class World(ClosesOnExit):
             callback.next_time = due
             if row != ticks.first:
                 ticks.advance(row)
+        for callback, due in zip(samplers, sample_next.tolist(), strict=True):
+            callback.next_time = due
         self._schedule_changed()
+        rows = sample_row.tolist()
+        if any(rows):
+            buffer.deliver(self, rows, [self._callbacks.index(c) for c in samplers])
         return done, status == compiled_ticks.PYTHON_DUE
+
+    def _sample_buffer(self, samplers: list[_Callback]) -> SampleBuffer:
+        """The compiled loop's arrays for these samplers (kept while the same ones sample
+        the same compiled model)."""
+        key = [self.model, *samplers]
+        cached = self._samples
+        if cached is not None and cached.key == key:
+            return cached
+        self._samples = buffer = SampleBuffer(self, key, [(c.period, c.fn) for c in samplers])
+        return buffer
 
     def _tick_table(
         self, planned: list[tuple[_Callback, compiled_ticks.PlannedTicks]]
@@ -959,12 +1013,18 @@ class World(ClosesOnExit):
     def model_poses(self, names: Sequence[str]) -> list[Pose]:
         """`model_pose` of each of ``names``, read in one pass (an arena's pose samples)."""
         self._kinematics()
-        records = [self.record(name) for name in names]
         ids = [self._canonical_ids.get(name, 0) for name in names]
-        offsets = self._canonical_offsets
         xpos, xquat = self.data.xpos[ids].tolist(), self.data.xquat[ids].tolist()
+        return self._poses_from(names, zip(xpos, xquat, strict=True))
+
+    def _poses_from(
+        self, names: Sequence[str], bodies: Iterable[tuple[Sequence[float], Sequence[float]]]
+    ) -> list[Pose]:
+        """The model frames' poses of ``names`` from their canonical bodies' (xpos, xquat)."""
+        offsets = self._canonical_offsets
         poses = []
-        for name, record, position, rotation in zip(names, records, xpos, xquat, strict=True):
+        for name, (position, rotation) in zip(names, bodies, strict=True):
+            record = self.record(name)
             if not record.canonical_body:
                 poses.append(record.pose)
                 continue
