@@ -7,9 +7,10 @@ random robots, dropped in the birth clinic one per second) are brought to the mo
 robot is in, with births and culls switched off (their intervals 10⁶ s) so the population stays
 as it is. Then, on the same model from the same state:
 
-* **ours**: `Arena.step` for ``--seconds`` simulated seconds: the World with every robot's
-  controller, a pose sample of every robot at 5 Hz into its window and ``poses.csv``, the
-  rules' timers, ``fitness.csv``/``summary.csv`` every 5 s, and the stability checks;
+* **ours**: `Arena.run_for` ``--seconds`` simulated seconds (`Arena.run`'s loop, the passes
+  between rules in one stretch of the world): the World with every robot's controller, a
+  pose sample of every robot at 5 Hz into its window and ``poses.csv``, the rules' timers,
+  ``fitness.csv``/``summary.csv`` every 5 s, and the stability checks;
 * **bare**: ``mujoco.rollout`` replaying, step for step, the controls the second arena's
   controllers gave over the same stretch.
 
@@ -61,10 +62,8 @@ def filled_arena(n: int, timestep: float, folder: Path) -> Arena:
 
 
 def time_ours(arena: Arena, seconds: float) -> float:
-    passes = round(seconds * arena.settings.pose_update_frequency)
     started = time.process_time()
-    for _ in range(passes):
-        arena.step()
+    arena.run_for(seconds)  # the loop of `Arena.run`: quiet passes in stretches
     return time.process_time() - started
 
 

@@ -43,6 +43,7 @@ with scheme C's rules; `pyrevolve.online.meet.MeetArena` replaces the rules with
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
@@ -57,7 +58,7 @@ from ..genotype.random_streams import rng_for
 from ..revolve_bot.brain.cpg import BrainCPG
 from ..revolve_bot.brain.neural_network import BrainNN
 from ..revolve_bot.sdf_builder import BodyLayout
-from ..SDF.math import Vector3
+from ..SDF.math import Pose, Vector3
 from ..simulation.snapshot import capture_state, restore_state
 from . import reproduction
 from .records import HEADERS, CsvRecords, NullRecords
@@ -568,6 +569,59 @@ class Arena:
             row = _NumberedRows(poses, resident.id)  # poses.csv names robots as robots.csv
             resident.manager.update(now, pose, row)
 
+    def _quiet_passes(self, limit: float | None) -> int:
+        """How many of the next passes end with nothing to do but their pose samples: no
+        timer fires, no snapshot or time limit is due (a microsecond's margin: a pass that
+        close to one is left to `step`). Scheme C's rules act only when a timer fires."""
+        timers = self._timers
+        rules = ("insert",) if self.queue else ("log", "death", "birth")
+        active = [timers[rule] for rule in rules]
+        if not self.residents or self.result is not None or any(t.last is None for t in active):
+            return 0
+        margin = 1e-6
+        end = min(t.last + t.period for t in active)  # a timer fires past last + period
+        end = min(end, self._next_snapshot - 1e-9, math.inf if limit is None else limit - 1e-9)
+        length = self._pass_steps() * self.world.model.opt.timestep
+        return max(0, math.floor((end - margin - self.world.time) / length))
+
+    def _pass_steps(self) -> int:
+        """The steps of one pass (`World.run_for`'s for one pose sample's time)."""
+        return round((1.0 / self.settings.pose_update_frequency) / self.world.model.opt.timestep)
+
+    def _quiet_stretch(self, limit: float | None) -> str | None:
+        """The next quiet passes (`_quiet_passes`) in one stretch of the world, which takes
+        their pose samples in its compiled loop (`World.add_sampler`): the same samples,
+        rows and physics as pass after pass. A robot that diverges stops the stretch; its
+        pass ends as `step` ends it. Why the run ended, "" or None (nothing was quiet:
+        `step` runs the next pass)."""
+        passes = self._quiet_passes(limit)
+        if passes < 2:
+            return None
+        world, n = self.world, self._pass_steps()
+        seen = len(world.instabilities)
+        residents = list(self.residents.values())
+        poses = self.records.writer("poses")
+        rows = [_NumberedRows(poses, resident.id) for resident in residents]
+
+        def sample(now: float, found: list[Pose], contacts: object) -> None:
+            if len(world.instabilities) > seen:
+                return  # the pass where a robot diverged: `_pass_end` samples it
+            for resident, row, pose in zip(residents, rows, found, strict=True):
+                resident.manager.update(now, pose, row)
+
+        def diverged() -> bool:
+            return len(world.instabilities) > seen
+
+        remove = world.add_sampler(list(self.residents), n * world.model.opt.timestep, sample)
+        try:
+            taken = world.step(n * passes, until=diverged)
+        finally:
+            remove()
+        if taken == n * passes:
+            return ""
+        world.step(-taken % n)  # the rest of the pass where it diverged
+        return self._pass_end(limit)
+
     def _remove_diverged(self) -> None:
         """Robots whose physics diverged (the world has put them back at rest) leave the
         arena with cause ``diverged``; the others go on."""
@@ -621,8 +675,19 @@ class Arena:
         limit = max_time if max_time is not None else s.max_time
         reason = ""
         while not reason:
-            reason = self.step(limit)
+            quiet = self._quiet_stretch(limit)
+            reason = self.step(limit) if quiet is None else quiet
         return self.result  # type: ignore[return-value]
+
+    def run_for(self, seconds: float) -> str:
+        """`run`'s loop for ``seconds`` more simulated seconds, the run not ended there (a
+        benchmark or a viewer goes on from where it stops): why the run ended, or ""."""
+        end = self.world.time + seconds
+        reason = ""
+        while not reason and self.world.time < end - 1e-6:
+            quiet = self._quiet_stretch(end)
+            reason = self.step() if quiet is None else quiet
+        return reason
 
     def step(self, limit: float | None = None) -> str:
         """One pass of the loop: one pose sample's worth of simulated time, the samples and
@@ -633,8 +698,13 @@ class Arena:
         if self.resumed_from is None and not self.residents and not self.births:
             self._start()
             self.snapshot()  # the start is kept too: a replay can begin at t = 0
+        self.world.run_for(1.0 / self.settings.pose_update_frequency)
+        return self._pass_end(limit)
+
+    def _pass_end(self, limit: float | None) -> str:
+        """What `step` does at the end of its pass: diverged robots out, the samples, the
+        rules, a snapshot when due."""
         s = self.settings
-        self.world.run_for(1.0 / s.pose_update_frequency)
         self._remove_diverged()
         self._sample()
         now = self.world.time

@@ -98,6 +98,10 @@ class MeetArena(Arena):
         """A robot's battery now: its initial charge − age × parts (`RobotManager.charge`)."""
         return resident.manager.charge()
 
+    def _quiet_passes(self, limit: float | None) -> int:
+        """None: scheme B's rules may act at any pass (a lifespan is checked at each)."""
+        return 0
+
     def _rules(self, now: float) -> str:
         s = self.settings
         if self._insert_due(now):

@@ -657,8 +657,12 @@ class World(ClosesOnExit):
     def resume(self) -> None:
         self.paused = False
 
-    def step(self, n: int = 1) -> None:
-        """Advance ``n`` physics steps, running due callbacks (controllers, video frames)."""
+    def step(self, n: int = 1, *, until: Callable[[], bool] | None = None) -> int:
+        """Advance ``n`` physics steps, running due callbacks (controllers, video frames);
+        returns the number of steps taken. ``until``, asked after each stretch of steps that
+        ends with Python's work (callbacks, stability checks), stops it early when True: an
+        arena stops where a robot diverged. The steps left can be taken by another call, with
+        the same results as one call."""
         if n < 0:
             raise SimulationError(f"cannot step a negative number of steps ({n})")
         if self._pending:
@@ -682,6 +686,8 @@ class World(ClosesOnExit):
                         if data.warning.number.tolist() != self._warning_counts:
                             self._check_stability()
                         self._run_due_callbacks(dt)
+                        if until is not None and until():
+                            break
                     continue
             if due:
                 # the steps until the nearest callback is due by `_run_due_callbacks`' test
@@ -695,6 +701,9 @@ class World(ClosesOnExit):
                 self._check_stability()
             if due:
                 self._run_due_callbacks(dt)
+            if until is not None and until():
+                break
+        return n - remaining
 
     def run_for(self, seconds: float, *, realtime: bool = False) -> int:
         """Advance ``seconds`` of simulated time; returns the number of steps taken.
