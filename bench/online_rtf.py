@@ -6,7 +6,8 @@ As Revolve's ``benchmark2.py``: copies of one robot (spider) on a grid, 5 per ro
 in the online world (plane.world's 100 × 100 m ground). For each population size and timestep:
 
 * **ours**: what an arena does per simulated second: ``World.run_for`` with every robot's CPG
-  controller (8 Hz) and a pose sample of every robot into its `RobotManager` at 5 Hz;
+  controller (8 Hz) and a pose sample of every robot into its `RobotManager` at 5 Hz, taken by
+  the compiled loop (`World.add_sampler`) in stretches of 5 s, as an arena between its logs;
 * **bare**: ``mujoco.rollout`` on the same compiled model from the same initial state,
   replaying the very controls the robots' brains gave in a run of ours (the same walking
   physics, without our controllers and samples).
@@ -30,14 +31,16 @@ from mujoco import rollout
 from _common import best_of, machine_note, replayable_controls
 from pyrevolve.evolution.robot_manager import RobotManager
 from pyrevolve.revolve_bot import RevolveBot
-from pyrevolve.SDF.math import Vector3
+from pyrevolve.SDF.math import Pose, Vector3
 from pyrevolve.SDF.parser import parse_file
+from pyrevolve.simulation import compiled_ticks
 from pyrevolve.simulation.world import World
 
 ROOT = Path(__file__).resolve().parents[1]
 SPACING = 0.6
 PER_ROW = 5
 CONTROLLER_RATE = 8.0  # the robots' brains tick at 8 Hz (to_sdf_model's default)
+STRETCH = 5.0  # an arena's passes between two logs (every 5 s) run as one stretch
 
 
 def arena_world(n: int, timestep: float) -> World:
@@ -65,12 +68,16 @@ def ours(n: int, timestep: float, seconds: float) -> float:
     robot = type("Robot", (), {"id": 0, "size": staticmethod(lambda: 9)})()
     managers = [RobotManager(conf, robot, world.model_pose(m).position, 0.0) for m in names]
 
-    def run() -> None:
-        for _ in range(round(seconds * 5)):
-            world.run_for(0.2)
-            now = world.time
-            for name, manager in zip(names, managers, strict=True):
-                manager.update(now, world.model_pose(name))
+    def sample(now: float, poses: list[Pose], contacts: object) -> None:
+        for manager, pose in zip(managers, poses, strict=True):
+            manager.update(now, pose)
+
+    def run() -> None:  # as an arena between its rules: 5 s stretches (its log interval)
+        world.add_sampler(names, 0.2, sample)
+        left = seconds
+        while left > 1e-9:
+            world.run_for(min(STRETCH, left))
+            left -= STRETCH
 
     return best_of(run, repeat=1)
 
@@ -93,6 +100,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
     sizes = [int(v) for v in args.sizes.split(",")]
+    compiled_ticks.kernel()  # loaded (or compiled, once per machine) before any timing
     print(f"machine: {machine_note()}; mujoco {mujoco.__version__}; {args.seconds:g} s each")
     for timestep in (float(v) for v in args.timesteps.split(",")):
         print(f"\ntimestep {timestep * 1000:g} ms")
