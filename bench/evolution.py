@@ -302,6 +302,11 @@ def throughput(before: Path | None = None, rounds: int = ROUNDS) -> float:
     return statistics.mean(eval_seconds)
 
 
+LOOP = "compiled loop (mj_step, planned ticks, samples)"
+PREP = "compiled steps: each call's arrays, new CPG plans"
+MANAGERS = "(of the samples: RobotManager.update)"
+
+
 def breakdown(repeat: int = 3, jobs: list[str] | None = None) -> None:
     """``--breakdown``: mean µs per evaluation in each part, and its share of the evaluation
     (of 20 random-weight spiders unless ``jobs`` names the robots)."""
@@ -312,6 +317,8 @@ def breakdown(repeat: int = 3, jobs: list[str] | None = None) -> None:
     from pyrevolve.evolution.robot_manager import RobotManager
     from pyrevolve.experiment import evaluators
     from pyrevolve.revolve_bot.controllers.robot_controller import RobotController
+    from pyrevolve.simulation import compiled_ticks
+    from pyrevolve.simulation.samplers import SampleBuffer
 
     spent: collections.defaultdict[str, float] = collections.defaultdict(float)
     clock = time.perf_counter
@@ -328,14 +335,27 @@ def breakdown(repeat: int = 3, jobs: list[str] | None = None) -> None:
 
         setattr(owner, name, wrapper)
 
+    run = compiled_ticks.kernel()
+    if run is not None:  # the compiled loop: the engine with the planned ticks and samples
+
+        def compiled(*args: object) -> object:
+            start = clock()
+            try:
+                return run(*args)
+            finally:
+                spent[LOOP] += clock() - start
+
+        compiled_ticks.kernel = lambda: compiled  # type: ignore[assignment]
     parts = [
         (evaluation, "evaluate", "evaluate"),
         (mujoco, "mj_step", "mj_step (the engine)"),
         (World, "step", "World.step"),
+        (World, "_step_compiled", PREP),
+        (SampleBuffer, "deliver", "samples: handed over (poses, managers)"),
         (RobotController, "update", "controller ticks"),
         (World, "model_pose", "samples: model_pose"),
         (World, "contact_count", "samples: contact_count"),
-        (RobotManager, "update", "samples: RobotManager.update"),
+        (RobotManager, "update", MANAGERS),
         (RevolveBot, "load_yaml", "setup: load_yaml"),
         (evaluation, "_body_world", "setup: body world lookup"),
         (World, "fork", "setup: World.fork"),
@@ -365,10 +385,13 @@ def breakdown(repeat: int = 3, jobs: list[str] | None = None) -> None:
         for job in jobs:
             spent.clear()
             evaluation.evaluate(job, SETTINGS)
+            handed = spent["samples: handed over (poses, managers)"]  # inside PREP's call
             inside = [k for k in spent if k.startswith(("mj_step", "controller", "samples"))]
-            step = spent["World.step"] - sum(spent[k] for k in inside)
+            step = spent["World.step"] - sum(spent[k] for k in inside) + handed - spent[PREP]
             spent["stepping loop (World.step less the above)"] = step
-            spent["outside mj_step"] = spent["evaluate"] - spent["mj_step (the engine)"]
+            spent[PREP] -= spent[LOOP] + handed
+            engine = spent["mj_step (the engine)"] + spent[LOOP]
+            spent["outside the engine and the compiled loop"] = spent["evaluate"] - engine
             for key, value in spent.items():
                 rows[key].append(value)
     gc.callbacks.remove(collector)
