@@ -16,7 +16,7 @@ from pyrevolve.errors import SimulationError
 from pyrevolve.revolve_bot import RevolveBot
 from pyrevolve.revolve_bot.controllers import CPGBrain, NeuralNetworkBrain, RobotController
 from pyrevolve.SDF.math import Vector3
-from pyrevolve.simulation import World
+from pyrevolve.simulation import World, compiled_ticks
 from pyrevolve.simulation.snapshot import capture_state, restore_state
 
 SPIDER = Path(__file__).resolve().parents[2] / "experiments" / "examples" / "yaml" / "spider.yaml"
@@ -174,3 +174,32 @@ def test_a_fork_on_the_shared_model_and_spare_data_steps_as_a_fresh_fork() -> No
         template.fork(data=copy.copy(used.data))  # of the shared model, not of a copy
     with pytest.raises(SimulationError, match="spare data"):
         template.fork(share_model=True, data=template.data)
+
+
+def test_compiled_cpg_states_are_numpys_to_the_bit(monkeypatch: pytest.MonkeyPatch) -> None:
+    """`compiled_ticks.cpg_states` against the numpy loop it replaces, for CPGs of 1 to 64
+    hinges (numpy's pairwise sum: under 8 terms and up to 128), with values of every scale,
+    infinities and NaN; larger CPGs stay in numpy."""
+    compiled = compiled_ticks.cpg_states()
+    assert compiled is not None
+    rng = np.random.default_rng(5)
+    for n in [*range(2, 40), 64, 126, 127, 128]:
+        matrix = rng.normal(size=(n, n)) * rng.choice([1e-8, 1.0, 1e8], size=(n, n))
+        state = rng.normal(size=n)
+        if n % 7 == 0:
+            state[n // 2] = (np.inf, np.nan)[n % 2]
+        ticks = 5
+        expected = np.empty((ticks, n))
+        current = state
+        for tick in range(ticks):
+            current = np.add.reduce(np.multiply(matrix, current), -1, None, expected[tick])
+        got = np.empty((ticks, n))
+        compiled(matrix, state.copy(), got)
+        np.testing.assert_array_equal(got, expected)
+    assert compiled_ticks.CPG_STATES == 128
+    brain = random_cpg(rng, 3)  # and a brain's look-ahead without it: the numpy loop's
+    with_compiled = brain.look_ahead(40, 0.125)
+    monkeypatch.setattr(compiled_ticks, "cpg_states", lambda: None)
+    without = brain.look_ahead(40, 0.125)
+    for a, b in zip(with_compiled, without, strict=True):  # type: ignore[arg-type]
+        np.testing.assert_array_equal(a, b)

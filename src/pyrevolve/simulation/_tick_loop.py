@@ -242,3 +242,51 @@ def run(
                     ctrl[ctrl_address[j]] = command
                 tick[c] += 1
     return done, time, 0
+
+
+@numba.njit(cache=True, nogil=True)
+def _pairwise_sum(values: Any, n: int) -> float:
+    """``np.add.reduce`` of ``values[:n]`` (float64, contiguous, n ≤ 128) to the bit: numpy's
+    pairwise summation, with its eight accumulators. (Beyond 128 numpy sums in halves; a
+    recursive function here would not survive numba's cache, and no CPG is that large:
+    `cpg_states`' caller keeps those in numpy.)"""
+    if n < 8:
+        total = 0.0
+        for i in range(n):
+            total += values[i]
+        return total
+    r0, r1, r2, r3 = values[0], values[1], values[2], values[3]
+    r4, r5, r6, r7 = values[4], values[5], values[6], values[7]
+    i = 8
+    while i < n - n % 8:
+        r0 += values[i]
+        r1 += values[i + 1]
+        r2 += values[i + 2]
+        r3 += values[i + 3]
+        r4 += values[i + 4]
+        r5 += values[i + 5]
+        r6 += values[i + 6]
+        r7 += values[i + 7]
+        i += 8
+    total = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        total += values[i]
+        i += 1
+    return total
+
+
+@numba.njit(cache=True, nogil=True)
+def cpg_states(matrix: Any, state: Any, states: Any) -> None:
+    """``states[t] = matvec(matrix, states[t − 1])`` from ``state``, row after row, as
+    `CPGBrain.look_ahead`'s numpy loop (element-wise products, then each row's pairwise sum);
+    at most 128 states (`CPG_STATES`)."""
+    n = state.shape[0]
+    products = np.empty(n)
+    current = state.copy()
+    for tick in range(states.shape[0]):
+        for row in range(n):
+            for k in range(n):
+                products[k] = matrix[row, k] * current[k]
+            states[tick, row] = _pairwise_sum(products, n)
+        for k in range(n):
+            current[k] = states[tick, k]

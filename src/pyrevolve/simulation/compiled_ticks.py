@@ -27,7 +27,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["PYTHON_DUE", "PlannedTicks", "available", "contact_layout", "kernel"]
+__all__ = [
+    "CPG_STATES",
+    "PYTHON_DUE",
+    "PlannedTicks",
+    "available",
+    "contact_layout",
+    "cpg_states",
+    "kernel",
+]
 
 
 @dataclass(slots=True, eq=False)
@@ -47,6 +55,7 @@ class PlannedTicks:
     first: int = 0  # the next row, set by the controller each time it hands the ticks over
 
 
+CPG_STATES = 128  # the largest CPG state `cpg_states` takes (numpy's pairwise block)
 PYTHON_DUE = 1  # `run` stopped at a chunk's end that Python must finish (callbacks, warnings)
 
 
@@ -71,6 +80,17 @@ def contact_layout() -> tuple[int, int, int, int, int] | None:
     from . import _tick_loop
 
     return _tick_loop.CONTACT_LAYOUT
+
+
+def cpg_states() -> Callable[[np.ndarray, np.ndarray, np.ndarray], None] | None:
+    """`_tick_loop.cpg_states` (a CPG's next states, compiled, numpy's to the bit, for at
+    most `CPG_STATES` states), or None where the compiled loop does not load (then the brain
+    works them out in numpy)."""
+    if kernel() is None:
+        return None
+    from . import _tick_loop
+
+    return _tick_loop.cpg_states
 
 
 def available() -> bool:

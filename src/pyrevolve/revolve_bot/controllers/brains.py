@@ -17,6 +17,7 @@ import numpy as np
 from lxml import etree
 
 from ...numerics import matmul, matvec, power
+from ...simulation import compiled_ticks
 from ..brain.base import RV, clean_value
 from ..cpg_topology import coupled_pairs, hinge_order
 from ..modules import RobotError
@@ -221,12 +222,18 @@ class CPGBrain(RuntimeBrain):
             return None
         matrix = self.rk4_matrix(step)
         states = np.empty((ticks, len(self.state)))
-        products = np.empty_like(matrix)
-        multiply, add = np.multiply, np.add.reduce
-        state = self.state
-        for tick in range(ticks):  # `matvec`'s element-wise products and sums, into the row
-            multiply(matrix, state, out=products)
-            state = add(products, -1, None, states[tick])
+        compiled = (
+            compiled_ticks.cpg_states() if states.shape[1] <= compiled_ticks.CPG_STATES else None
+        )
+        if compiled is not None:  # the same products and sums, compiled (tested bitwise)
+            compiled(matrix, np.array(self.state, dtype=float), states)  # one signature
+        else:
+            products = np.empty_like(matrix)
+            multiply, add = np.multiply, np.add.reduce
+            state = self.state
+            for tick in range(ticks):  # `matvec`'s element-wise products and sums, into the row
+                multiply(matrix, state, out=products)
+                state = add(products, -1, None, states[tick])
         states.flags.writeable = False  # a state is never changed in place, only replaced
         outputs = cpg_output(states[:, self._read :: 2], self.bound, self._scale)
         return states, outputs[:, self._motor_to_cpg]
