@@ -102,6 +102,51 @@ class StealMeter:
         return f"{100 * self.fraction:.1f} % of CPU time stolen by other guests"
 
 
+class OtherLoad:
+    """How many cores other processes kept busy, on average, while the block ran: the busy CPU
+    time of /proc/stat less that of this process and its descendants (threads, workers, and
+    the children they reaped), over the wall time. On a shared machine a parallel timing is
+    only as good as this is small."""
+
+    def __init__(self) -> None:
+        self.cores = float("nan")
+
+    @staticmethod
+    def _sample() -> tuple[float, int, int]:
+        with open("/proc/stat") as stat:
+            f = [int(v) for v in stat.readline().split()[1:8]]
+        busy = f[0] + f[1] + f[2] + f[5] + f[6]  # user, nice, system, irq, softirq
+        parents: dict[int, int] = {}
+        times: dict[int, int] = {}
+        for entry in os.listdir("/proc"):
+            if entry.isdigit():
+                try:
+                    with open(f"/proc/{entry}/stat") as stat:
+                        fields = stat.read().rpartition(")")[2].split()
+                except OSError:  # gone meanwhile
+                    continue
+                parents[int(entry)] = int(fields[1])
+                times[int(entry)] = sum(int(v) for v in fields[11:15])  # u/s time, children's
+        ours, tree = 0, [os.getpid()]
+        while tree:
+            pid = tree.pop()
+            ours += times.get(pid, 0)
+            tree += [child for child, parent in parents.items() if parent == pid]
+        return time.monotonic(), busy, ours
+
+    def __enter__(self) -> OtherLoad:
+        self._start = self._sample()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        end = self._sample()
+        ticks = os.sysconf("SC_CLK_TCK")
+        wall = end[0] - self._start[0]
+        if wall > 0:
+            others = (end[1] - self._start[1]) - (end[2] - self._start[2])
+            self.cores = max(0.0, others / ticks / wall)
+
+
 def replayable_controls(world: Any, seconds: float, rate: float) -> tuple[Any, Any]:
     """Run ``world`` for ``seconds`` and return (its initial full-physics state, the control of
     every step), recorded at each of its controllers' ticks (``rate`` Hz): what
