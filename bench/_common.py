@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import statistics
 import time
 from collections.abc import Callable
 from typing import Any
@@ -145,6 +146,20 @@ class OtherLoad:
         if wall > 0:
             others = (end[1] - self._start[1]) - (end[2] - self._start[2])
             self.cores = max(0.0, others / ticks / wall)
+
+
+QUIET = 0.25  # cores: a round with less other load than this counts as quiet
+
+
+def ratio_line(label: str, top: list[float], bottom: list[float], others: list[float]) -> str:
+    """The median of the per-round ratios top / bottom, each round's, and the median over the
+    quiet rounds (`OtherLoad` below `QUIET` cores), which a shared machine may not give."""
+    ratios = [a / b for a, b in zip(top, bottom, strict=True)]
+    quiet = [r for r, load in zip(ratios, others, strict=True) if load < QUIET]
+    line = f"{label}: median {statistics.median(ratios):.3f} (rounds "
+    line += ", ".join(f"{r:.3f}" for r in ratios)
+    line += f"; quiet rounds: {len(quiet)}"
+    return line + (f", median {statistics.median(quiet):.3f})" if quiet else ")")
 
 
 def replayable_controls(world: Any, seconds: float, rate: float) -> tuple[Any, Any]:

@@ -5,7 +5,8 @@ of each), the same CMA-ES (same seed, so the same candidates) with its generatio
 ``--nthread`` threads ("batch") and one candidate at a time on one thread (`evaluate`'s own
 path). It prints the wall and CPU time of each run, the median of the per-round ratios (one
 at a time / batch: issue 23's "2 threads ≥ 1.9× one"), the CPU time stolen and the cores other
-processes kept busy in each round, and whether every run learned the same, bit for bit.
+processes kept busy in each round (and the medians over the quiet rounds, with under a
+quarter of a core busy elsewhere), and whether every run learned the same, bit for bit.
 
 With ``--before SRC`` (another source tree's ``src``, e.g. from ``git worktree add``), the
 rounds also run that tree's CMA-ES batch and both trees' BO (``--bo-budget`` simulations: the
@@ -20,7 +21,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import statistics
 import subprocess
 import sys
 import time
@@ -28,7 +28,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from _common import OtherLoad, StealMeter
+from _common import OtherLoad, StealMeter, ratio_line
 from pyrevolve.experiment.evaluation import SimulationSettings
 from pyrevolve.experiment.learning import learn_cpg_weights, learn_cpg_weights_bo
 
@@ -102,12 +102,6 @@ class OtherTree:
         self.process.wait(timeout=60)
 
 
-def median_ratio(label: str, top: list[float], bottom: list[float], note: str = "") -> None:
-    ratios = [a / b for a, b in zip(top, bottom, strict=True)]
-    rounds = ", ".join(f"{r:.3f}" for r in ratios)
-    print(f"{label}: median {statistics.median(ratios):.3f} (rounds {rounds}){note}")
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--budget", type=int, default=64)
@@ -164,17 +158,12 @@ def main() -> None:
     print(
         "  cores kept busy by other processes, per round: " + ", ".join(f"{c:.2f}" for c in others)
     )
-    median_ratio(
-        f"cmaes, one at a time / batch on {args.nthread} threads (wall)",
-        walls["cmaes one at a time"],
-        walls["cmaes batch"],
-        "; target ≥ 1.9 on 2 threads",
-    )
+    label = f"cmaes, one at a time / batch on {args.nthread} threads (wall; target ≥ 1.9 on 2)"
+    print(ratio_line(label, walls["cmaes one at a time"], walls["cmaes batch"], others))
     if args.before:
         for learner in ("cmaes batch", "bo"):
-            median_ratio(
-                f"{learner}, before / after (wall)", walls[f"{learner}, before"], walls[learner]
-            )
+            before, after = walls[f"{learner}, before"], walls[learner]
+            print(ratio_line(f"{learner}, before / after (wall)", before, after, others))
     for learner in ("cmaes", "bo"):
         learned = [
             r["learned"] for name, rs in measured.items() if name.startswith(learner) for r in rs

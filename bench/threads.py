@@ -7,8 +7,9 @@ twice: with each evaluator's body-world cache warm (every body seen before), and
 cache emptied before every evaluation (a population of all-different bodies, which builds
 every world: issue 23's case). It prints the rates (evaluations per wall-clock second), the
 medians of the per-round ratios (2 threads / 1 thread, 2 threads / 2 processes, 2 processes
-/ 1 process), the CPU time stolen and how many cores other processes kept busy in each round,
-and checks that every evaluator gave the same evaluations bit for bit, cache warm or off.
+/ 1 process; and over the quiet rounds, with under a quarter of a core busy elsewhere), the
+CPU time stolen and how many cores other processes kept busy in each round, and checks that
+every evaluator gave the same evaluations bit for bit, cache warm or off.
 
 Memory and start: each evaluator is made in a fresh process of its own and evaluates the
 batch twice; the wall time of each batch is printed (the first includes the evaluator's
@@ -33,7 +34,7 @@ from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
-from _common import OtherLoad, StealMeter, machine_note
+from _common import OtherLoad, StealMeter, machine_note, ratio_line
 from pyrevolve.experiment import evaluation
 from pyrevolve.experiment.evaluation import Evaluation, SimulationSettings, evaluate
 from pyrevolve.experiment.evaluators import Evaluator, ProcessEvaluator
@@ -111,12 +112,6 @@ def memory_of(kind: str, seconds: float) -> dict[str, float]:
     return json.loads(out.strip().splitlines()[-1])
 
 
-def print_ratio(label: str, top: list[float], bottom: list[float], target: str = "") -> None:
-    ratios = [a / b for a, b in zip(top, bottom, strict=True)]
-    rounds = ", ".join(f"{r:.3f}" for r in ratios)
-    print(f"  {label}: median {statistics.median(ratios):.3f} (rounds {rounds}){target}")
-
-
 def timed(evaluator: Evaluator, jobs: list[str], settings: SimulationSettings):
     """The evaluator's rate on the batch (evaluations per wall-clock second), and what it gave
     (less the time each took)."""
@@ -160,9 +155,12 @@ def throughput(rounds: int, seconds: float) -> None:
         print(f"{len(jobs)} bodies, {seconds:g} s evaluations, body-world cache {cache}:")
         for name, values in rates.items():
             print(f"  {name}: {', '.join(f'{v:.2f}' for v in values)} evaluations/s")
-        print_ratio("2 threads / 1 thread", rates["thread2"], rates["thread1"], "; target ≥ 1.9")
-        print_ratio("2 processes / 1 process", rates["process2"], rates["process1"], "; ≥ 1.9")
-        print_ratio("2 threads / 2 processes", rates["thread2"], rates["process2"])
+        for label, top, bottom in (
+            ("2 threads / 1 thread (target ≥ 1.9)", "thread2", "thread1"),
+            ("2 processes / 1 process (target ≥ 1.9)", "process2", "process1"),
+            ("2 threads / 2 processes", "thread2", "process2"),
+        ):
+            print("  " + ratio_line(label, rates[top], rates[bottom], others))
         print(f"  during the rounds: {steal}")
         print("  cores kept busy by other processes, per round: " + _listed(others))
     print(f"every evaluator's evaluations the same, cache warm and off, bit for bit: {same}")
@@ -176,7 +174,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--rounds", type=int, default=5, help="interleaved rounds (0: none)")
     parser.add_argument("--seconds", type=float, default=30.0, help="evaluation time")
-    parser.add_argument("--starts", type=int, default=3, help="fresh-process runs of each")
+    parser.add_argument(
+        "--starts", type=int, default=3, help="fresh-process runs of each (0: none)"
+    )
     parser.add_argument("--memory", help=argparse.SUPPRESS)  # a memory run's own process
     args = parser.parse_args()
     if args.memory:
@@ -185,6 +185,8 @@ def main() -> None:
     print(f"machine: {machine_note()}")
     if args.rounds:  # 0: only the memory and start-up part
         throughput(args.rounds, args.seconds)
+    if not args.starts:
+        return
     print(
         f"a new evaluator of 2 workers in a new process, the batch twice, {args.starts} times "
         "each, interleaved: memory after (all the evaluator's processes) and the wall time of "
