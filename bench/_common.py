@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import statistics
 import time
 from collections.abc import Callable
 from typing import Any
@@ -100,6 +101,65 @@ class StealMeter:
 
     def __str__(self) -> str:
         return f"{100 * self.fraction:.1f} % of CPU time stolen by other guests"
+
+
+class OtherLoad:
+    """How many cores other processes kept busy, on average, while the block ran: the busy CPU
+    time of /proc/stat less that of this process and its descendants (threads, workers, and
+    the children they reaped), over the wall time. On a shared machine a parallel timing is
+    only as good as this is small."""
+
+    def __init__(self) -> None:
+        self.cores = float("nan")
+
+    @staticmethod
+    def _sample() -> tuple[float, int, int]:
+        with open("/proc/stat") as stat:
+            f = [int(v) for v in stat.readline().split()[1:8]]
+        busy = f[0] + f[1] + f[2] + f[5] + f[6]  # user, nice, system, irq, softirq
+        parents: dict[int, int] = {}
+        times: dict[int, int] = {}
+        for entry in os.listdir("/proc"):
+            if entry.isdigit():
+                try:
+                    with open(f"/proc/{entry}/stat") as stat:
+                        fields = stat.read().rpartition(")")[2].split()
+                except OSError:  # gone meanwhile
+                    continue
+                parents[int(entry)] = int(fields[1])
+                times[int(entry)] = sum(int(v) for v in fields[11:15])  # u/s time, children's
+        ours, tree = 0, [os.getpid()]
+        while tree:
+            pid = tree.pop()
+            ours += times.get(pid, 0)
+            tree += [child for child, parent in parents.items() if parent == pid]
+        return time.monotonic(), busy, ours
+
+    def __enter__(self) -> OtherLoad:
+        self._start = self._sample()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        end = self._sample()
+        ticks = os.sysconf("SC_CLK_TCK")
+        wall = end[0] - self._start[0]
+        if wall > 0:
+            others = (end[1] - self._start[1]) - (end[2] - self._start[2])
+            self.cores = max(0.0, others / ticks / wall)
+
+
+QUIET = 0.25  # cores: a round with less other load than this counts as quiet
+
+
+def ratio_line(label: str, top: list[float], bottom: list[float], others: list[float]) -> str:
+    """The median of the per-round ratios top / bottom, each round's, and the median over the
+    quiet rounds (`OtherLoad` below `QUIET` cores), which a shared machine may not give."""
+    ratios = [a / b for a, b in zip(top, bottom, strict=True)]
+    quiet = [r for r, load in zip(ratios, others, strict=True) if load < QUIET]
+    line = f"{label}: median {statistics.median(ratios):.3f} (rounds "
+    line += ", ".join(f"{r:.3f}" for r in ratios)
+    line += f"; quiet rounds: {len(quiet)}"
+    return line + (f", median {statistics.median(quiet):.3f})" if quiet else ")")
 
 
 def replayable_controls(world: Any, seconds: float, rate: float) -> tuple[Any, Any]:
