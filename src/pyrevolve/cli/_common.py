@@ -378,6 +378,7 @@ def open_viewer(
     world: World, args: argparse.Namespace, title: str, out: TextIO | None = None
 ) -> LiveView:
     """The live viewer ``args`` ask for: the web viewer (``--web``) or a window."""
+    world.prepare_compiled_steps()  # before the viewer runs: a Ctrl-C then ends a plain loop
     if args.web:
         return open_web_viewer(world.model, world.data, args.host, args.port, title, out)
     from ..simulation.viewer import LiveViewer

@@ -93,6 +93,29 @@ def cpg_states() -> Callable[[np.ndarray, np.ndarray, np.ndarray], None] | None:
     return _tick_loop.cpg_states
 
 
+@functools.cache
 def available() -> bool:
-    """Whether `World.step` can run planned ticks compiled in this process."""
-    return kernel() is not None
+    """Whether `World.step` can run planned ticks compiled in this process. The first call
+    also makes the compiled code ready, by stepping a probe world with a sampler and
+    working out a CPG's states: numba loads it from its cache (or compiles it, once per
+    machine) now, not in an evaluation that a timeout watches or a step a client waits on."""
+    if kernel() is None:
+        return False
+    from . import _tick_loop
+    from .world import World
+
+    world = World(timestep=0.002)
+    try:
+        world.insert_model(_PROBE_MODEL)
+        world.add_sampler(["probe"], 0.004, lambda time, poses, contacts: None, contacts=True)
+        world.step(5)
+    finally:
+        world.close()
+    _tick_loop.cpg_states(np.eye(2), np.zeros(2), np.empty((1, 2)))
+    return True
+
+
+_PROBE_MODEL = """<sdf version="1.6"><model name="probe"><pose>0 0 0.1 0 0 0</pose>
+  <link name="box"><inertial><mass>1</mass></inertial><collision name="box">
+    <geometry><box><size>0.1 0.1 0.1</size></box></geometry></collision></link>
+</model></sdf>"""

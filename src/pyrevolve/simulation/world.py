@@ -705,6 +705,14 @@ class World(ClosesOnExit):
                 break
         return n - remaining
 
+    def prepare_compiled_steps(self) -> None:
+        """Make the compiled step loop ready now (`compiled_ticks.available`: numba loads or
+        compiles its code) when this world has model plugins whose ticks may be planned, so
+        that the first steps of a live view do not wait on it, nor a Ctrl-C land in numba's
+        compiler; a world without plugins loads nothing."""
+        if _COMPILED_TICKS and (self._plugins or self._pending):
+            compiled_ticks.available()
+
     def run_for(self, seconds: float, *, realtime: bool = False) -> int:
         """Advance ``seconds`` of simulated time; returns the number of steps taken.
 
