@@ -172,3 +172,180 @@ def test_failed_individuals_and_named_experiments(tmp_path: Path) -> None:
     assert [r["id"] for r in rows] == ["1"] and rows[0]["displacement"] == ""
     assert main(["export", str(tmp_path), "--name", "third"]) == 2
     assert main(["export", str(tmp_path / "nowhere")]) == 2
+
+
+# --- streaming: rows read a page at a time, merged by id ----------------------------------
+
+
+def _synthetic(tmp_path: Path, environments: bool = False) -> ExperimentStore:
+    """23 individuals with gaps in what each has: survivals in some generations (one in two
+    non-adjacent ones, some in none), a behaviour key only the 17th has, a morphology key that
+    collides with a behaviour key, and (with ``environments``) fitness in 0, 1 or 2 of them."""
+    from pyrevolve.experiment.storage import EnvironmentResult
+
+    config: dict[str, Any] = {"name": "synthetic"}
+    if environments:
+        config["environments"] = [{"name": "plane"}, {"name": "hill"}]
+    store = ExperimentStore(
+        f"sqlite:///{tmp_path / 'experiment.sqlite'}", "synthetic", seed=1, config=config
+    )
+    individuals = []
+    for i in range(1, 24):
+        behaviour: dict[str, Any] = {"velocity": i / 10, "displacement": {"x": i, "y": -i}}
+        if i == 17:
+            behaviour["late_key"] = "only here"
+        morphology = {"absolute_size": i % 7, "velocity": i}  # collides: morphology.velocity
+        status = "failed" if i % 9 == 0 else "ok"
+        fitness = None if status == "failed" else i / 100
+        individuals.append(
+            StoredIndividual(
+                i, i // 5, f"g{i}", f"id: robot{i}\n", (i - 2, i - 1) if i > 2 else (),
+                fitness, status, "", behaviour, morphology, float(i),
+            )
+        )  # fmt: skip
+    store.save_individuals(individuals)
+    members = {0: [3, 1, 2], 1: [3, 5, 8], 2: [8, 12], 3: [3, 20, 21], 4: [23]}
+    for number, survivors in members.items():
+        store.save_generation(number, survivors, [0.1] * len(survivors), 3, 1.0)
+    if environments:
+        for i in range(1, 24):
+            for environment in ("plane", "hill")[: i % 3]:
+                store.save_environment_result(
+                    EnvironmentResult(i, environment, i / 1000, "ok", "", "", {}, {}, 0.1)
+                )
+    return store
+
+
+def _reference_rows(store: ExperimentStore) -> list[dict[str, str]]:
+    """The CSV rows as the export wrote them when it held every individual in memory."""
+    survived: dict[int, list[int]] = {}
+    for generation in store.generations():
+        for member in generation.members:
+            survived.setdefault(member, []).append(generation.number)
+    results = store.environment_results()
+    rows = []
+    for ind in store.individuals():
+        row: dict[str, Any] = {
+            "id": ind.id, "generation": ind.generation,
+            "parents": ";".join(map(str, ind.parents)), "fitness": ind.fitness,
+            **{
+                f"fitness.{e}": getattr(results.get(ind.id, {}).get(e), "fitness", None)
+                for e in store.environments
+            },
+            "status": ind.status, "message": ind.message, "seconds": ind.seconds,
+            **flatten(ind.behaviour),
+            **{("morphology.velocity" if k == "velocity" else k): v
+               for k, v in ind.morphology.items()},
+            "survived_generations": ";".join(map(str, survived.get(ind.id, []))),
+        }  # fmt: skip
+        rows.append({k: "" if v is None else spelled(v) for k, v in row.items()})
+    return rows
+
+
+@pytest.mark.parametrize("environments", [False, True])
+def test_csv_pages_neither_drop_nor_repeat_a_row(tmp_path: Path, environments: bool) -> None:
+    from pyrevolve.experiment.export import csv_rows, export_csv
+
+    store = _synthetic(tmp_path, environments)
+    try:
+        expected = _reference_rows(store)
+        header, rows = csv_rows(store)
+        assert header[-1] == "survived_generations" and "late_key" in header
+        assert "morphology.velocity" in header and header.count("velocity") == 1
+        assert [{k: r.get(k, "") for k in header} for r in expected] == [
+            {k: r.get(k, "") for k in header} for r in rows
+        ]
+        assert [r["survived_generations"] for r in rows][:5] == ["0", "0", "0;1;3", "", "1"]
+        written = {}
+        for page in (1, 2, 3, 5, 22, 23, 24, 1000):  # every boundary, and one page for all
+            path = export_csv(store, tmp_path / f"page{page}.csv", page=page)
+            written[page] = path.read_bytes()
+            assert csv_rows(store, page=page) == (header, rows)
+        assert len(set(written.values())) == 1
+        with (tmp_path / "page1.csv").open(newline="") as handle:
+            assert [{k: v for k, v in r.items()} for r in csv.DictReader(handle)] == [
+                {k: r.get(k, "") for k in header} for r in expected
+            ]
+    finally:
+        store.close()
+
+
+def test_survivals_gathered_without_json_functions_match_the_database_s(tmp_path: Path) -> None:
+    from sqlalchemy.orm import Session
+
+    from pyrevolve.experiment.export import _survivals_gathered, _survivals_stream
+
+    store = _synthetic(tmp_path)
+    try:
+        with Session(store.engine) as session:
+            unnested = [tuple(r) for r in _survivals_stream(session, store.experiment_id, 2)]
+            gathered = list(_survivals_gathered(session, store.experiment_id, 2))
+        assert unnested == gathered and unnested[:4] == [(1, 0), (2, 0), (3, 0), (3, 1)]
+    finally:
+        store.close()
+
+
+def test_the_export_holds_no_individual_and_reads_one_snapshot(tmp_path: Path) -> None:
+    """The export never asks for every individual at once, and what a run adds while it
+    reads is not half in it."""
+    from pyrevolve.experiment.export import _snapshot, export_revolve
+
+    store = _synthetic(tmp_path)
+    try:
+
+        def refused() -> None:
+            raise AssertionError("the export read every individual at once")
+
+        store.individuals = refused  # type: ignore[method-assign]
+        export_csv_path = export(tmp_path, "csv")
+        assert len(list(csv.DictReader(export_csv_path.open()))) == 23
+        layout = export_revolve(store, tmp_path / "revolve", images=False, page=4)
+        fitness = (layout / "data_fullevolution" / "fitness.csv").read_text().splitlines()
+        assert [line.split(",")[0] for line in fitness] == [str(i) for i in range(1, 24)]
+        with _snapshot(store) as session:
+            from sqlalchemy import func, select
+
+            from pyrevolve.experiment.storage import IndividualRow
+
+            count = select(func.count()).select_from(IndividualRow)
+            assert session.scalar(count) == 23
+            store.save_individual(
+                StoredIndividual(24, 5, "g", "id: r\n", (), 1.0, "ok", "", {}, {}, 0.0)
+            )
+            assert session.scalar(count) == 23  # the snapshot's
+    finally:
+        store.close()
+
+
+def test_scene_rows_are_exported_beside_the_table(tmp_path: Path) -> None:
+    from pyrevolve.experiment.evaluation import SceneResult
+    from pyrevolve.experiment.export import SCENE_COLUMNS, export_csv, scene_path
+
+    store = _synthetic(tmp_path)
+    try:
+        assert not scene_path(export_csv(store, tmp_path / "plain.csv")).exists()
+        robot = SceneResult(0, "robot", "robot", "evaluated", (0.0, 0.0, 0.05), (0.1, 0.2, 0.03),
+                            0.25, {"velocity": 0.5, "displacement": {"x": 0.1}})  # fmt: skip
+        companion = SceneResult(1, "companion_1", "robot", "individual 3", (1.0, 0.0, 0.05),
+                                (1.0, 0.1, 0.03), None, {"contacts": 2}, 3)  # fmt: skip
+        ball = SceneResult(2, "ball", "object", "ball", (0.0, 0.9, 0.1), (0.0, 0.9, 0.1))
+        store.save_individual(
+            StoredIndividual(30, 6, "g", "id: r\n", (), 1.0, "ok", "", {}, {}, 0.0),
+            [ball, robot, companion],  # stored out of slot order
+        )
+        path = export_csv(store, tmp_path / "all.csv", page=2)
+        assert scene_path(path) == tmp_path / "all_scene.csv"
+        with scene_path(path).open(newline="") as handle:
+            reader = csv.DictReader(handle)
+            rows = list(reader)
+        assert reader.fieldnames == [
+            *SCENE_COLUMNS, "velocity", "displacement.x", "contacts"
+        ]  # fmt: skip
+        assert [r["slot"] for r in rows] == ["0", "1", "2"]
+        assert rows[0]["fitness"] == "0.25" and rows[0]["displacement.x"] == "0.1"
+        assert rows[1]["companion_id"] == "3" and rows[1]["contacts"] == "2"
+        assert rows[1]["fitness"] == "" and rows[2]["kind"] == "object"
+        assert (rows[0]["end.x"], rows[0]["end.y"], rows[0]["end.z"]) == ("0.1", "0.2", "0.03")
+        assert {r["id"] for r in rows} == {"30"}
+    finally:
+        store.close()

@@ -11,7 +11,9 @@ EPILOG = """\
 revolve: DEST/data_fullevolution/{fitness.csv, phenotypes/, genotypes/, descriptors/,
 failed_eval_robots/} and DEST/selectedpop_{gen}/{body,brain}_{id}.png
 (default DEST: OUTPUT_DIR/revolve)
-csv: one row per individual (default DEST: OUTPUT_DIR/individuals.csv)"""
+csv: one row per individual (default DEST: OUTPUT_DIR/individuals.csv), and for a
+run with a scene one row per robot and object of each scene evaluation in DEST's
+NAME_scene.csv (individuals_scene.csv)"""
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:

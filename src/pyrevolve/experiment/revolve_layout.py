@@ -125,8 +125,11 @@ class RevolveLayout:
         _replace(path, key_value_lines(behaviour))
 
     def write_fitness(self, rows: Iterable[tuple[Any, Any]]) -> None:
-        """The whole fitness.csv at once."""
-        _replace(self.fitness_file, "".join(f"{i},{text(f)}\n" for i, f in rows))
+        """The whole fitness.csv, a line per row as ``rows`` yields them (the file appears
+        when they are all written)."""
+        with atomic_path(self.fitness_file) as partial, partial.open("w") as handle:
+            for i, f in rows:
+                handle.write(f"{i},{text(f)}\n")
 
     def append_fitness(self, robot_id: Any, fitness: Any) -> None:
         """One line, written with a single call and flushed: a killed run leaves whole lines
