@@ -329,3 +329,54 @@ def test_repetitions_on_a_dask_cluster_give_the_same_experiment(
     run_in_process(data)
     assert records(tmp_path) == records(reference)
     assert database(tmp_path) == database(reference)
+
+
+@pytest.mark.parametrize("page", [1, 3, 1000])
+def test_the_online_report_s_streams_give_the_whole_run_s_figures(
+    reference: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, page: int
+) -> None:
+    """The report reads the dots and the logs a page at a time: at every page size its
+    figures are those drawn from every individual and life held at once, pixel for pixel."""
+    import io
+
+    from matplotlib.figure import Figure
+    from sqlalchemy import select
+    from sqlalchemy.orm import Session
+
+    from pyrevolve.experiment.report import open_store
+    from pyrevolve.experiment.storage import SummaryRow
+    from pyrevolve.online import store as online_store
+    from pyrevolve.online.plots import fitness_births_figure, population_figure
+
+    def png(figure: Figure) -> bytes:
+        out = io.BytesIO()
+        figure.savefig(out, format="png")
+        return out.getvalue()
+
+    store = open_store(reference)
+    try:
+        every = {i.id: i.fitness for i in store.individuals()}
+        lives = online_store.lives(store)
+        logs = online_store.fitness_by_log(store)
+        whole = png(fitness_births_figure(store.name, logs, lives, every))
+        with Session(store.engine) as session:  # the rows as the report once held them
+            summary_rows = list(
+                session.scalars(select(SummaryRow).order_by(SummaryRow.run, SummaryRow.time))
+            )
+            whole_population = png(population_figure(store.name, summary_rows))
+        monkeypatch.setattr(online_store, "_PAGE", page)
+        births, fitnesses = store.query(online_store.best_dots)
+        expected = [(life.birth, every[life.individual_id]) for life in lives]
+        assert list(zip(births.tolist(), fitnesses.tolist(), strict=True)) == [
+            (b, f) for b, f in expected if f is not None
+        ]
+        assert len(births) == len(lives) - sum(f is None for _, f in expected)
+        assert png(fitness_births_figure(store.name, logs, dots=(births, fitnesses))) == whole
+        rows = store.query(online_store.summaries)
+        assert [tuple(r) for r in rows] == database(reference)["online_summary"]
+        assert png(population_figure(store.name, rows)) == whole_population
+        counts = store.query(online_store.life_counts)
+        assert (counts.births, counts.runs) == (len(lives), [0, 1])
+        assert counts.deaths == sum(life.death_time is not None for life in lives)
+    finally:
+        store.close()

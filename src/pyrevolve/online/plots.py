@@ -26,11 +26,15 @@ def _by_run(rows: Sequence[Any], run: Any) -> dict[int, list[Any]]:
 def fitness_births_figure(
     name: str,
     logs: Sequence[tuple[int, float, int, float, float, int]],
-    lives: Sequence[Any],
-    best_of_life: dict[int, float | None],
+    lives: Sequence[Any] = (),
+    best_of_life: dict[int, float | None] | None = None,
+    *,
+    dots: tuple[Sequence[int], Sequence[float]] | None = None,
 ) -> Figure:
     """Per run: the best and mean fitness of the living robots at each log against the births
-    so far, and every robot's best fitness at its birth number (dots)."""
+    so far, and every robot's best fitness at its birth number (dots): from ``lives`` and
+    ``best_of_life`` (by individual id), or given as ``dots``, the births and the fitnesses
+    (`pyrevolve.online.store.best_dots`)."""
     figure = Figure(figsize=(7.5, 4.4), dpi=120)
     FigureCanvasAgg(figure)
     ax = figure.add_subplot()
@@ -40,22 +44,26 @@ def fitness_births_figure(
         births = [r[2] for r in rows]
         ax.plot(births, [r[3] for r in rows], "-", color=colour, label=f"run {run}: best living")
         ax.plot(births, [r[4] for r in rows], ":", color=colour, label=f"run {run}: mean living")
-    dots = [
-        (life.birth, best_of_life.get(life.individual_id))
-        for life in lives
-        if best_of_life.get(life.individual_id) is not None
-    ]
-    if dots:
+    if dots is None:
+        known = best_of_life or {}
+        pairs = [
+            (life.birth, known[life.individual_id])
+            for life in lives
+            if known.get(life.individual_id) is not None
+        ]
+        dots = ([b for b, _ in pairs], [f for _, f in pairs])
+    count = len(dots[0])
+    if count:
         # thousands of dots would make the dashboard's SVG megabytes: then they are one image
         ax.scatter(
-            [b for b, _ in dots], [f for _, f in dots], s=6, color="tab:gray", alpha=0.5,
-            label="each robot's best", zorder=0, rasterized=len(dots) > _VECTOR_DOTS,
+            dots[0], dots[1], s=6, color="tab:gray", alpha=0.5,
+            label="each robot's best", zorder=0, rasterized=count > _VECTOR_DOTS,
         )  # fmt: skip
     ax.set_xlabel("births")
     ax.set_ylabel("fitness (online_old_revolve)")
     ax.set_title(f"{name}: fitness against births")
     ax.grid(alpha=0.3)
-    if logs or dots:
+    if logs or count:
         ax.legend(fontsize=8)
     figure.tight_layout()
     return figure

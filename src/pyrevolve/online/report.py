@@ -13,6 +13,10 @@
   moving (when headless rendering works; else ``video_unavailable.txt``).
 
 Every file is written whole or not at all (`pyrevolve.experiment.safe_io.atomic_path`).
+
+What it shows is read as aggregates and streams (`pyrevolve.online.store`): the ten best, the
+counts of births and deaths, one row per log, and each robot's birth number and best fitness
+as two arrays for the dots, never every individual at once.
 """
 
 from __future__ import annotations
@@ -22,10 +26,11 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import RenderingUnavailable, RevolveError
+from ..experiment import aggregates
 from ..experiment.report import write_best_robot, write_best_table
 from ..experiment.safe_io import atomic_path, write_text_atomically
 from ..experiment.storage import ExperimentStore
-from .store import fitness_by_log, lives, summaries
+from .store import best_dots, fitness_by_log, life_counts, lives_of, summaries
 
 __all__ = ["arena_video", "write_online_report"]
 
@@ -35,31 +40,34 @@ def write_online_report(
 ) -> dict[str, Path]:
     from .plots import fitness_births_figure, population_figure
 
-    individuals = {i.id: i for i in store.individuals()}
-    scored = [i for i in individuals.values() if i.fitness is not None]
-    if not scored:
+    ranked = store.query(aggregates.ranked, 10)  # the ten fittest, fittest first
+    if not ranked:
         raise RevolveError(f"{output}: the online run has logged no fitness yet")
     files: dict[str, Path] = {}
-    life_rows = lives(store)
-    best_of_life = {i.id: i.fitness for i in individuals.values()}
-    figures = {
+    counts = store.query(life_counts)
+    figures = {  # drawn one at a time
         "fitness": (
             "fitness_births.png",
-            fitness_births_figure(store.name, fitness_by_log(store), life_rows, best_of_life),
+            lambda: fitness_births_figure(
+                store.name, fitness_by_log(store), dots=store.query(best_dots)
+            ),
         ),
-        "population": ("population.png", population_figure(store.name, summaries(store))),
+        "population": (
+            "population.png",
+            lambda: population_figure(store.name, store.query(summaries)),
+        ),
     }
-    for kind, (name, figure) in figures.items():
+    for kind, (name, draw) in figures.items():
         files[kind] = folder / name
+        figure = draw()
         with atomic_path(files[kind]) as partial:
             figure.savefig(partial, format="png")
-    ranked = sorted(scored, key=lambda i: (-i.fitness, i.id))
-    life_of = {life.individual_id: life for life in life_rows}
+    life_of = store.query(lives_of, [i.id for i in ranked])
     lines = [
         f"{'rank':>4} {'id':>8} {'run':>3} {'birth':>5} {'born (s)':>9} {'died (s)':>9} "
         f"{'how':>9} {'fitness':>10} {'modules':>7}  parents"
     ]
-    for rank, ind in enumerate(ranked[:10], start=1):
+    for rank, ind in enumerate(ranked, start=1):
         life = life_of.get(ind.id)
         died = "-" if life is None or life.death_time is None else f"{life.death_time:.1f}"
         lines.append(
@@ -73,25 +81,24 @@ def write_online_report(
     write_best_table(folder, sessions, lines, files)
     best = ranked[0]
     write_best_robot(folder, best.phenotype, files)
-    runs = sorted({life.run for life in life_rows})
     summary = {
         "experiment": store.name,
         "online": True,
-        "runs": runs,
-        "births": len(life_rows),
-        "deaths": sum(life.death_time is not None for life in life_rows),
+        "runs": counts.runs,
+        "births": counts.births,
+        "deaths": counts.deaths,
         "best_id": best.id,
         "best_fitness": best.fitness,
-        "individuals": len(individuals),
+        "individuals": store.query(aggregates.count_individuals),
         "software": [s.to_dict() for s in sessions],
     }
     files["summary"] = folder / "summary.json"
     write_text_atomically(files["summary"], json.dumps(summary, indent=2))
-    if video and runs:
+    if video and counts.runs:
         path = folder / "arena.mp4"
         try:
             with atomic_path(path) as partial:
-                arena_video(store.config, output, runs[0], partial, video_seconds)
+                arena_video(store.config, output, counts.runs[0], partial, video_seconds)
             files["video"] = path
         except RenderingUnavailable as exc:
             write_text_atomically(folder / "video_unavailable.txt", f"{exc}\n")

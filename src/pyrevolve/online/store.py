@@ -19,12 +19,17 @@ database of a resumed run equals that of one never stopped.
 
 from __future__ import annotations
 
+from array import array
+from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from sqlalchemy import delete, select, update
+import numpy as np
+from sqlalchemy import delete, func, select, update
 from sqlalchemy.orm import Session
 
 from ..evolution import measures
+from ..experiment.reader import OnlineSummary
 from ..experiment.storage import (
     ExperimentStore,
     IndividualRow,
@@ -41,13 +46,17 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ID_STRIDE",
+    "LifeCounts",
     "LifeRow",
     "OnlineRecorder",
     "SampleRow",
     "SummaryRow",
+    "best_dots",
     "database_id",
     "fitness_by_log",
+    "life_counts",
     "lives",
+    "lives_of",
     "summaries",
 ]
 
@@ -216,18 +225,26 @@ def fitness_by_log(store: ExperimentStore) -> list[tuple[int, float, int, float,
     return [tuple(r) for r in rows]
 
 
-def summaries(store: ExperimentStore) -> list[SummaryRow]:
-    with Session(store.engine) as session:
-        return list(
-            session.scalars(
-                select(SummaryRow)
-                .where(SummaryRow.experiment_id == store.experiment_id)
-                .order_by(SummaryRow.run, SummaryRow.time)
-            )
+def summaries(session: Session, experiment_id: int) -> list[OnlineSummary]:
+    """The population at every log, by run and time (an `ExperimentStore.query`): a tuple
+    per log, read a page at a time."""
+    query = (
+        select(
+            SummaryRow.run, SummaryRow.time, SummaryRow.robots, SummaryRow.parts,
+            SummaryRow.births, SummaryRow.deaths,
         )
+        .where(SummaryRow.experiment_id == experiment_id)
+        .order_by(SummaryRow.run, SummaryRow.time, SummaryRow.id)
+    )  # fmt: skip
+    return [
+        OnlineSummary._make(row)
+        for row in session.execute(query, execution_options={"yield_per": _PAGE})
+    ]
 
 
 def lives(store: ExperimentStore) -> list[LifeRow]:
+    """Every robot's life, by run and birth (all in memory: the report reads `life_counts`,
+    `lives_of` and `best_dots` instead)."""
     with Session(store.engine) as session:
         return list(
             session.scalars(
@@ -236,3 +253,54 @@ def lives(store: ExperimentStore) -> list[LifeRow]:
                 .order_by(LifeRow.run, LifeRow.birth)
             )
         )
+
+
+@dataclass(frozen=True)
+class LifeCounts:
+    """How many robots were born and died, and the runs they lived in."""
+
+    births: int
+    deaths: int
+    runs: list[int]
+
+
+def life_counts(session: Session, experiment_id: int) -> LifeCounts:
+    mine = LifeRow.experiment_id == experiment_id
+    births, deaths = session.execute(
+        select(func.count(), func.count(LifeRow.death_time)).where(mine)
+    ).one()
+    runs = session.scalars(select(LifeRow.run).where(mine).distinct().order_by(LifeRow.run))
+    return LifeCounts(births, deaths, list(runs))
+
+
+def lives_of(session: Session, experiment_id: int, ids: Sequence[int]) -> dict[int, LifeRow]:
+    """The lives of individuals ``ids``, by individual id."""
+    rows = session.scalars(
+        select(LifeRow).where(
+            LifeRow.experiment_id == experiment_id, LifeRow.individual_id.in_(sorted(set(ids)))
+        )
+    )
+    return {life.individual_id: life for life in rows}
+
+
+def best_dots(session: Session, experiment_id: int) -> tuple[np.ndarray, np.ndarray]:
+    """Each robot with a fitness, by run and birth: its birth number and the best fitness of
+    its life, as two arrays filled from a stream (8 bytes a robot each, no row kept)."""
+    query = (
+        select(LifeRow.birth, IndividualRow.fitness)
+        .join(
+            IndividualRow,
+            (IndividualRow.experiment_id == LifeRow.experiment_id)
+            & (IndividualRow.individual_id == LifeRow.individual_id),
+        )
+        .where(LifeRow.experiment_id == experiment_id, IndividualRow.fitness.is_not(None))
+        .order_by(LifeRow.run, LifeRow.birth, LifeRow.id)
+    )
+    births, fitnesses = array("q"), array("d")
+    for birth, fitness in session.execute(query, execution_options={"yield_per": _PAGE}):
+        births.append(birth)
+        fitnesses.append(fitness)
+    return np.frombuffer(births, dtype=np.int64), np.frombuffer(fitnesses, dtype=np.float64)
+
+
+_PAGE = 1000  # rows fetched at a time
