@@ -177,18 +177,19 @@ def test_failed_individuals_and_named_experiments(tmp_path: Path) -> None:
 # --- streaming: rows read a page at a time, merged by id ----------------------------------
 
 
-def _synthetic(tmp_path: Path, environments: bool = False) -> ExperimentStore:
+def _synthetic(
+    tmp_path: Path, environments: bool = False, url: str = "", name: str = "synthetic"
+) -> ExperimentStore:
     """23 individuals with gaps in what each has: survivals in some generations (one in two
     non-adjacent ones, some in none), a behaviour key only the 17th has, a morphology key that
     collides with a behaviour key, and (with ``environments``) fitness in 0, 1 or 2 of them."""
     from pyrevolve.experiment.storage import EnvironmentResult
 
-    config: dict[str, Any] = {"name": "synthetic"}
+    config: dict[str, Any] = {"name": name}
     if environments:
         config["environments"] = [{"name": "plane"}, {"name": "hill"}]
-    store = ExperimentStore(
-        f"sqlite:///{tmp_path / 'experiment.sqlite'}", "synthetic", seed=1, config=config
-    )
+    url = url or f"sqlite:///{tmp_path / 'experiment.sqlite'}"
+    store = ExperimentStore(url, name, seed=1, config=config)
     individuals = []
     for i in range(1, 24):
         behaviour: dict[str, Any] = {"velocity": i / 10, "displacement": {"x": i, "y": -i}}

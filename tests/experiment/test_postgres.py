@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from test_experiment_export import run_tiny
+from test_experiment_export import _reference_rows, _synthetic, run_tiny
 
 from pyrevolve.cli import main
 from pyrevolve.experiment.storage import ExperimentStore
@@ -75,3 +75,22 @@ def test_postgres_stores_the_same_experiment_as_sqlite(tmp_path: Path) -> None:
         again.close()
     finally:
         postgres.delete()  # other runs share the database
+
+
+def test_the_streamed_export_from_the_server_is_the_one_from_the_file(tmp_path: Path) -> None:
+    """The survivals unnested by PostgreSQL (json_array_elements_text), its REPEATABLE READ
+    snapshot and its server-side cursors give the table SQLite gives, at every page size."""
+    from pyrevolve.experiment.export import csv_rows
+
+    name = f"synthetic-{uuid.uuid4().hex[:12]}"
+    server = _synthetic(tmp_path, True, url=URL, name=name)
+    try:
+        local = _synthetic(tmp_path, True, name=name)
+        header, rows = csv_rows(local)
+        padded = [{k: r.get(k, "") for k in header} for r in rows]
+        assert [{k: r.get(k, "") for k in header} for r in _reference_rows(local)] == padded
+        local.close()
+        for page in (1, 4, 1000):
+            assert csv_rows(server, page=page) == (header, rows)
+    finally:
+        server.delete()
