@@ -335,8 +335,9 @@ def test_repetitions_on_a_dask_cluster_give_the_same_experiment(
 def test_the_online_report_s_streams_give_the_whole_run_s_figures(
     reference: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, page: int
 ) -> None:
-    """The report reads the dots and the logs a page at a time: at every page size its
-    figures are those drawn from every individual and life held at once, pixel for pixel."""
+    """The report reads the dots, the logs and the population rows a page at a time into
+    arrays: at every page size they hold every row once, and its figures are those drawn from
+    every individual, life and row held at once, byte for byte."""
     import io
 
     from matplotlib.figure import Figure
@@ -372,9 +373,25 @@ def test_the_online_report_s_streams_give_the_whole_run_s_figures(
         ]
         assert len(births) == len(lives) - sum(f is None for _, f in expected)
         assert png(fitness_births_figure(store.name, logs, dots=(births, fitnesses))) == whole
+        columns = store.query(online_store.log_columns)
+        assert sorted(columns) == [0, 1]
+        assert [
+            (run, births, best, mean)
+            for run, series in sorted(columns.items())
+            for births, best, mean in zip(*(c.tolist() for c in series), strict=True)
+        ] == [(r[0], r[2], r[3], r[4]) for r in logs]
+        drawn = fitness_births_figure(store.name, columns, dots=(births, fitnesses))
+        assert png(drawn) == whole
         rows = store.query(online_store.summaries)
         assert [tuple(r) for r in rows] == database(reference)["online_summary"]
         assert png(population_figure(store.name, rows)) == whole_population
+        summary_columns = store.query(online_store.summary_columns)
+        assert [
+            (run, *values)
+            for run, series in sorted(summary_columns.items())
+            for values in zip(*(c.tolist() for c in series), strict=True)
+        ] == [(r.run, r.time, r.robots, r.births, r.deaths) for r in rows]
+        assert png(population_figure(store.name, summary_columns)) == whole_population
         counts = store.query(online_store.life_counts)
         assert (counts.births, counts.runs) == (len(lives), [0, 1])
         assert counts.deaths == sum(life.death_time is not None for life in lives)

@@ -15,12 +15,13 @@
 Every file is written whole or not at all (`pyrevolve.experiment.safe_io.atomic_path`).
 
 What it shows is read as aggregates and streams (`pyrevolve.online.store`): the ten best, the
-counts of births and deaths, one row per log, and each robot's birth number and best fitness
-as two arrays for the dots, never every individual at once.
+counts of births and deaths, and the logs, the population rows and each robot's birth number
+and best fitness streamed into arrays (8 bytes a value), never every individual at once.
 """
 
 from __future__ import annotations
 
+import gc
 import json
 from pathlib import Path
 from typing import Any
@@ -30,7 +31,7 @@ from ..experiment import aggregates
 from ..experiment.report import write_best_robot, write_best_table
 from ..experiment.safe_io import atomic_path, write_text_atomically
 from ..experiment.storage import ExperimentStore
-from .store import best_dots, fitness_by_log, life_counts, lives_of, summaries
+from .store import best_dots, life_counts, lives_of, log_columns, summary_columns
 
 __all__ = ["arena_video", "write_online_report"]
 
@@ -49,12 +50,12 @@ def write_online_report(
         "fitness": (
             "fitness_births.png",
             lambda: fitness_births_figure(
-                store.name, fitness_by_log(store), dots=store.query(best_dots)
+                store.name, store.query(log_columns), dots=store.query(best_dots)
             ),
         ),
         "population": (
             "population.png",
-            lambda: population_figure(store.name, store.query(summaries)),
+            lambda: population_figure(store.name, store.query(summary_columns)),
         ),
     }
     for kind, (name, draw) in figures.items():
@@ -62,6 +63,9 @@ def write_online_report(
         figure = draw()
         with atomic_path(files[kind]) as partial:
             figure.savefig(partial, format="png")
+        figure.clear()  # its artists hold every log's and robot's point: gone before the next
+        del figure
+        gc.collect()
     life_of = store.query(lives_of, [i.id for i in ranked])
     lines = [
         f"{'rank':>4} {'id':>8} {'run':>3} {'birth':>5} {'born (s)':>9} {'died (s)':>9} "

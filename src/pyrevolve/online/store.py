@@ -20,9 +20,9 @@ database of a resumed run equals that of one never stopped.
 from __future__ import annotations
 
 from array import array
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 from sqlalchemy import delete, func, select, update
@@ -48,8 +48,10 @@ __all__ = [
     "ID_STRIDE",
     "LifeCounts",
     "LifeRow",
+    "LogColumns",
     "OnlineRecorder",
     "SampleRow",
+    "SummaryColumns",
     "SummaryRow",
     "best_dots",
     "database_id",
@@ -57,7 +59,9 @@ __all__ = [
     "life_counts",
     "lives",
     "lives_of",
+    "log_columns",
     "summaries",
+    "summary_columns",
 ]
 
 ID_STRIDE = 1_000_000
@@ -296,11 +300,72 @@ def best_dots(session: Session, experiment_id: int) -> tuple[np.ndarray, np.ndar
         .where(LifeRow.experiment_id == experiment_id, IndividualRow.fitness.is_not(None))
         .order_by(LifeRow.run, LifeRow.birth, LifeRow.id)
     )
-    births, fitnesses = array("q"), array("d")
-    for birth, fitness in session.execute(query, execution_options={"yield_per": _PAGE}):
-        births.append(birth)
-        fitnesses.append(fitness)
-    return np.frombuffer(births, dtype=np.int64), np.frombuffer(fitnesses, dtype=np.float64)
+    rows = session.execute(query, execution_options={"yield_per": _PAGE})
+    dots = _columns(((0, birth, fitness) for birth, fitness in rows), "qd")
+    births, fitnesses = dots.get(0, [np.zeros(0, np.int64), np.zeros(0, np.float64)])
+    return births, fitnesses
+
+
+class LogColumns(NamedTuple):
+    """One run's logs as columns: the births so far, the best and the mean fitness of the
+    living robots at each."""
+
+    births: Sequence[int]
+    best: Sequence[float]
+    mean: Sequence[float]
+
+
+class SummaryColumns(NamedTuple):
+    """One run's population at each log as columns."""
+
+    time: Sequence[float]
+    robots: Sequence[int]
+    births: Sequence[int]
+    deaths: Sequence[int]
+
+
+def log_columns(session: Session, experiment_id: int) -> dict[int, LogColumns]:
+    """`fitness_by_log` as columns per run (births, best, mean), filled from a stream."""
+    query = (
+        select(*online_log_columns())
+        .where(SampleRow.experiment_id == experiment_id)
+        .group_by(SampleRow.run, SampleRow.time)
+        .order_by(SampleRow.run, SampleRow.time)
+    )
+    rows = session.execute(query, execution_options={"yield_per": _PAGE})
+    columns = _columns(((r[0], r[2], r[3], r[4]) for r in rows), "qdd")
+    return {run: LogColumns(*values) for run, values in columns.items()}
+
+
+def summary_columns(session: Session, experiment_id: int) -> dict[int, SummaryColumns]:
+    """`summaries` as columns per run (time, robots, births, deaths), filled from a stream."""
+    query = (
+        select(SummaryRow.run, SummaryRow.time, SummaryRow.robots, SummaryRow.births,
+               SummaryRow.deaths)
+        .where(SummaryRow.experiment_id == experiment_id)
+        .order_by(SummaryRow.run, SummaryRow.time, SummaryRow.id)
+    )  # fmt: skip
+    rows = session.execute(query, execution_options={"yield_per": _PAGE})
+    return {run: SummaryColumns(*values) for run, values in _columns(rows, "dqqq").items()}
+
+
+_DTYPES = {"q": np.int64, "d": np.float64}
+
+
+def _columns(rows: Iterable[Any], kinds: str) -> dict[int, list[np.ndarray]]:
+    """Rows ``(run, value, ...)`` as one array per value (`array` type codes ``kinds``) per
+    run, in their order: 8 bytes a value, no row kept."""
+    out: dict[int, list[array[Any]]] = {}
+    for run, *values in rows:
+        columns = out.get(run)
+        if columns is None:
+            columns = out[run] = [array(kind) for kind in kinds]
+        for column, value in zip(columns, values, strict=True):
+            column.append(value)
+    return {
+        run: [np.frombuffer(c, dtype=_DTYPES[k]) for c, k in zip(columns, kinds, strict=True)]
+        for run, columns in out.items()
+    }
 
 
 _PAGE = 1000  # rows fetched at a time
