@@ -19,13 +19,24 @@ for each:
 * runs ``revolve report --no-video`` in a process of its own: wall time and peak resident
   memory (``resource.getrusage``), which must not grow from 10k to 100k.
 
-``--before SRC`` runs the same dashboard and report requests with another source tree (e.g.
-the last commit before this change, from ``git worktree add`` or ``git archive``) on the
-same databases; where that tree has no ``/api/table``, its table is ``/api/individuals``.
-Wall-clock seconds: other jobs on the machine slow both alike.
+* runs ``revolve export --format csv`` (and, up to ``--revolve-layout-max`` individuals,
+  ``--format revolve --no-images``) in a process of its own: wall time and peak memory.
+
+Then (part ``online``) it generates an online run of 10,000 and 100,000 births
+(`generate_online`: one arena, 30 living robots, a birth every 5 s and a log of every living
+robot at each birth) and times its ``revolve report --no-video`` and CSV export alike.
+
+A command's peak memory is its process's own ``VmHWM`` (see `revolve`). ``--before SRC``
+runs the same requests and commands with another source tree (e.g. the last commit before
+this change, from ``git worktree add`` or ``git archive``) on the same databases, right after,
+and says whether the report's and the exports' files are byte for byte the same; where that
+tree has no ``/api/table``, its table is ``/api/individuals``. ``--parts`` picks what is timed
+(dashboard and report go together). Wall-clock seconds: other jobs on the machine slow both
+alike.
 
     cd bench && python big_database.py [--sizes 10000 100000] [--before /tmp/before/src]
-    python big_database.py --generate 100000 --out /tmp/big [--environments 2]
+        [--parts dashboard report export online]
+    python big_database.py --generate 100000 --out /tmp/big [--environments 2 | --online]
 """
 
 from __future__ import annotations
@@ -127,6 +138,16 @@ def _evaluation(rng: random.Random, generation: int) -> tuple[str, float | None,
     return "ok", fitness, behaviour
 
 
+def _new_store(output: Path, config: ExperimentConfig) -> ExperimentStore:
+    """The experiment of ``config`` in ``output``, with a synthetic session recorded."""
+    output.mkdir(parents=True, exist_ok=True)
+    store = ExperimentStore(
+        config.database_url, config.name, seed=config.seed, config=config.to_dict()
+    )
+    store.record_software({"pyrevolve": "synthetic", "mujoco": "-", "python": "-"})
+    return store
+
+
 def generate(
     output: Path,
     individuals: int,
@@ -140,11 +161,7 @@ def generate(
     one-world run). Returns the database file."""
     generations = max(1, individuals // population)
     config = experiment_config(output, population, generations, environments)
-    output.mkdir(parents=True, exist_ok=True)
-    store = ExperimentStore(
-        config.database_url, config.name, seed=config.seed, config=config.to_dict()
-    )
-    store.record_software({"pyrevolve": "synthetic", "mujoco": "-", "python": "-"})
+    store = _new_store(output, config)
     names = store.environments
     rng = random.Random(seed)
     pool = robot_pool()
@@ -188,6 +205,118 @@ def generate(
             made,
             results,
         )
+    store.mark_finished()
+    store.close()
+    return output / "experiment.sqlite"
+
+
+def generate_online(
+    output: Path, individuals: int, *, living: int = 30, log_every: int = 1, seed: int = 1
+) -> Path:
+    """Write ``output/experiment.sqlite``: an online run (scheme C's records, through the
+    tables `pyrevolve.online.store` writes) of ``individuals`` births in one arena. A birth
+    every 5 simulated seconds keeps ``living`` robots: each new one replaces the least fit,
+    which dies ``culled``; every ``log_every`` births a log of every living robot's sample
+    and the population's summary. Robots (genotype, phenotype, measures) from the same pool as
+    `generate`; fitness is the best of a robot's samples, None for those never logged."""
+    from sqlalchemy import insert
+    from sqlalchemy.orm import Session
+
+    from pyrevolve.experiment.storage import IndividualRow, LifeRow, SampleRow, SummaryRow
+    from pyrevolve.online.store import database_id
+
+    config = parse_experiment(
+        {
+            "name": "big_online",
+            "seed": 11,
+            "output": str(output),
+            "genotype": "direct_tree",
+            "genotype_config": {"min_parts": 5, "max_parts": 30, "init_n_parts_mu": 14},
+            "simulation": {
+                "world": str(ROOT / "worlds" / "plane.world"),
+                "model_path": [str(ROOT / "models")],
+            },
+            "online": {"birth_limit": individuals, "population_limit": living},
+        }
+    )
+    store = _new_store(output, config)
+    mine = store.experiment_id
+    rng = random.Random(seed)
+    pool = robot_pool()
+    alive: dict[int, dict[str, Any]] = {}  # robot id -> its individual row's values (the
+    # rows are written when a robot dies, or at the end: as the arena's updates leave them)
+    born: list[dict[str, Any]] = []
+    lives: list[dict[str, Any]] = []
+    samples: list[dict[str, Any]] = []
+    summaries: list[dict[str, Any]] = []
+    life_of: dict[int, dict[str, Any]] = {}  # the living robots' lives
+    births = 0
+
+    def flush(session: Session) -> None:
+        for table, rows in ((IndividualRow, born), (LifeRow, lives), (SampleRow, samples)):
+            if rows:
+                session.execute(insert(table), rows)
+            rows.clear()
+        if summaries:
+            session.execute(insert(SummaryRow), summaries)
+            summaries.clear()
+
+    with Session(store.engine) as session:
+        for robot_id in range(1, individuals + 1):
+            t = 5.0 * robot_id
+            if len(alive) >= living:  # the least fit dies
+                dead = min(alive, key=lambda r: (alive[r]["fitness"] or -1.0, r))
+                row = alive.pop(dead)
+                row.update(status="dead", message="culled")
+                born.append(row)
+                lives.append({**life_of.pop(dead), "death_time": t, "cause": "culled"})
+            robot = pool[rng.randrange(len(pool))]
+            parents = sorted(rng.sample(sorted(alive), 2)) if len(alive) >= 2 else []
+            births += 1
+            individual_id = database_id(0, robot_id)
+            alive[robot_id] = {
+                "experiment_id": mine, "individual_id": individual_id, "generation": births,
+                "genotype": robot.genotype.replace("{id}", str(individual_id), 1),
+                "phenotype": robot.phenotype,
+                "parents": [database_id(0, p) for p in parents], "fitness": None,
+                "status": "alive", "message": "", "behaviour": {},
+                "morphology": robot.morphology, "seconds": 0.0,
+            }  # fmt: skip
+            life_of[robot_id] = (
+                {
+                    "experiment_id": mine, "run": 0, "individual_id": individual_id,
+                    "robot_id": robot_id, "birth": births, "birth_time": t,
+                    "death_time": None, "cause": None,
+                    "parents": [database_id(0, p) for p in parents],
+                }
+            )  # fmt: skip
+            if robot_id % log_every == 0:
+                for other, row in alive.items():
+                    fitness = 0.002 * (1 + births / 1000) ** 0.5 * rng.lognormvariate(0, 0.6)
+                    row["fitness"] = max(row["fitness"] or 0.0, fitness)
+                    samples.append(
+                        {
+                            "experiment_id": mine, "run": 0, "time": t, "births": births,
+                            "individual_id": row["individual_id"],
+                            "age": t - 5.0 * other, "fitness": fitness,
+                            "displacement": rng.random(), "vel": rng.random() * 0.05,
+                            "dvel": rng.random() * 0.05, "x": rng.gauss(0, 2),
+                            "y": rng.gauss(0, 2),
+                        }
+                    )  # fmt: skip
+                summaries.append(
+                    {
+                        "experiment_id": mine, "run": 0, "time": t, "robots": len(alive),
+                        "parts": 14 * len(alive), "births": births,
+                        "deaths": births - len(alive),
+                    }
+                )  # fmt: skip
+            if robot_id % 2000 == 0:
+                flush(session)
+        born.extend(alive.values())
+        lives.extend(life_of.values())
+        flush(session)
+        session.commit()
     store.mark_finished()
     store.close()
     return output / "experiment.sqlite"
@@ -296,28 +425,85 @@ def warm_requests(dashboard: _Dashboard, paged: bool, rounds: int = 5) -> dict[s
     return out
 
 
-_REPORT = (
-    "import resource, sys; from pyrevolve.cli import main; "
-    "code = main(['report', sys.argv[1], '--no-video']); "
-    "print(0, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, code)"
+_MAIN = (
+    "import resource, sys; from pyrevolve.cli import main; code = main(sys.argv[1:]); "
+    "hwm = next(l for l in open('/proc/self/status') if l.startswith('VmHWM:')).split()[1]; "
+    "print(0, hwm, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss, code)"
 )
 
 
-def report(folder: Path, source: Path | None) -> tuple[float, float]:
-    """``revolve report --no-video`` in a process of its own: (seconds from the process's
-    start to its end, peak RSS in MiB)."""
+def revolve(args: list[str], source: Path | None) -> tuple[float, float]:
+    """``revolve ARGS`` in a process of its own: (seconds from the process's start to its
+    end, its peak RSS in MiB). The peak is the process's own (``VmHWM``): Linux carries the
+    forking process's peak into a child's ``ru_maxrss`` across ``exec``, so that one reads
+    this benchmark's own size (several hundred MiB once it has generated a database) for a
+    command that stays below it."""
     _, env = _cli(source)
     started = time.perf_counter()
     done = subprocess.run(
-        [sys.executable, "-c", _REPORT, str(folder)],
-        env=env,
-        capture_output=True,
-        text=True,
-        check=True,
+        [sys.executable, "-c", _MAIN, *args], env=env, capture_output=True, text=True, check=True
     )
-    _, rss, code = done.stdout.split()[-3:]
+    _, hwm, _maxrss, code = done.stdout.split()[-4:]
     assert code == "0", done.stderr
-    return time.perf_counter() - started, int(rss) / 1024
+    return time.perf_counter() - started, int(hwm) / 1024
+
+
+def report(folder: Path, source: Path | None) -> tuple[float, float]:
+    """``revolve report --no-video`` in a process of its own (`revolve`)."""
+    return revolve(["report", str(folder), "--no-video"], source)
+
+
+def _digest(paths: list[Path]) -> dict[str, str]:
+    """Each file's (a folder's files') SHA-256, by its path below ``paths``' parent."""
+    import hashlib
+
+    out = {}
+    for path in paths:
+        files = sorted(p for p in path.rglob("*") if p.is_file()) if path.is_dir() else [path]
+        for file in files:
+            out[str(file.relative_to(path.parent))] = hashlib.sha256(file.read_bytes()).hexdigest()
+    return out
+
+
+def _before_after(label: str, run: Any, outputs: list[Path], before: Path | None) -> None:
+    """``run(source)`` (it returns (seconds, MiB)) with this tree, then with ``before``'s;
+    the second's outputs must be byte for byte the first's."""
+    seconds, rss = run(None)
+    line = f"  {label}: {seconds:.2f} s, peak RSS {rss:.0f} MiB"
+    if before is not None:
+        after = _digest(outputs)
+        shutil.rmtree(outputs[0]) if outputs[0].is_dir() else None
+        seconds, rss = run(before)
+        same = "the same files" if _digest(outputs) == after else "OTHER FILES"
+        line += f"; before: {seconds:.2f} s, peak RSS {rss:.0f} MiB ({same})"
+    print(line, flush=True)
+
+
+def _exports(folder: Path, before: Path | None, revolve_layout: bool) -> None:
+    """``revolve export --format csv`` (and ``revolve --no-images``) now and before."""
+    table = folder / "individuals.csv"
+    scene = folder / "individuals_scene.csv"
+    _before_after(
+        "revolve export --format csv",
+        lambda source: revolve(
+            ["export", str(folder), "--format", "csv", "-o", str(table)], source
+        ),
+        [table],
+        before,
+    )
+    scene.unlink(missing_ok=True)
+    if revolve_layout:
+        layout = folder / "revolve"
+        _before_after(
+            "revolve export --format revolve --no-images",
+            lambda source: revolve(
+                ["export", str(folder), "--no-images", "-o", str(layout)], source
+            ),
+            [layout],
+            before,
+        )
+        shutil.rmtree(layout)
+    table.unlink()
 
 
 def _measure(folder: Path, source: Path | None, paged: bool, label: str) -> None:
@@ -346,35 +532,80 @@ def _measure(folder: Path, source: Path | None, paged: bool, label: str) -> None
     print(f"  {label}revolve report --no-video: {seconds:.2f} s, peak RSS {rss:.0f} MiB")
 
 
+def _measure_online(folder: Path, before: Path | None) -> None:
+    """An online run's ``revolve report --no-video`` and CSV export, now and before."""
+    _before_after(
+        "revolve report --no-video (online)",
+        lambda source: report(folder, source),
+        [folder / "report"],
+        before,
+    )
+    _exports(folder, before, revolve_layout=False)
+
+
+PARTS = ("dashboard", "report", "export", "online")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[10_000, 100_000])
     parser.add_argument("--environments", type=int, default=None, help="only this many (0-3)")
     parser.add_argument("--before", type=Path, help="another source tree, timed alike")
     parser.add_argument("--generate", type=int, help="only write a database of N individuals")
+    parser.add_argument("--online", action="store_true", help="--generate: an online run's")
     parser.add_argument("--out", type=Path, help="where --generate writes it")
+    parser.add_argument(
+        "--parts", nargs="+", choices=PARTS, default=list(PARTS), help="what to time (all)"
+    )
+    parser.add_argument(
+        "--revolve-layout-max", type=int, default=10_000,
+        help="time the revolve-format export up to this many individuals (it writes 4 files "
+        "each)",
+    )  # fmt: skip
     args = parser.parse_args()
     if args.generate:
         started = time.perf_counter()
-        path = generate(args.out, args.generate, environments=args.environments or 0)
+        if args.online:
+            path = generate_online(args.out, args.generate)
+        else:
+            path = generate(args.out, args.generate, environments=args.environments or 0)
         print(f"{path}: {args.generate} individuals in {time.perf_counter() - started:.1f} s")
         return
     print(machine_note())
+    parts = set(args.parts)
     kinds = [0, 2] if args.environments is None else [args.environments]
     with tempfile.TemporaryDirectory() as tmp:
-        for environments in kinds:
+        if parts & {"dashboard", "report", "export"}:
+            for environments in kinds:
+                for size in args.sizes:
+                    folder = Path(tmp) / f"{size}-{environments}"
+                    started = time.perf_counter()
+                    path = generate(folder, size, environments=environments)
+                    megabytes = path.stat().st_size / 2**20
+                    print(
+                        f"{size} individuals, {environments or 'one'} environment(s): generated "
+                        f"in {time.perf_counter() - started:.1f} s ({megabytes:.0f} MiB)",
+                        flush=True,
+                    )
+                    if parts & {"dashboard", "report"}:
+                        _measure(folder, None, True, "")
+                        if args.before is not None:
+                            _measure(folder, args.before, False, "before: ")
+                    if "export" in parts:
+                        _exports(folder, args.before, size <= args.revolve_layout_max)
+                    shutil.rmtree(folder)
+        if "online" in parts:
             for size in args.sizes:
-                folder = Path(tmp) / f"{size}-{environments}"
+                folder = Path(tmp) / f"online-{size}"
                 started = time.perf_counter()
-                path = generate(folder, size, environments=environments)
+                path = generate_online(folder, size)
                 megabytes = path.stat().st_size / 2**20
                 print(
-                    f"{size} individuals, {environments or 'one'} environment(s): generated in "
-                    f"{time.perf_counter() - started:.1f} s ({megabytes:.0f} MiB)"
+                    f"{size} individuals, an online run (30 living, a log per birth): "
+                    f"generated in {time.perf_counter() - started:.1f} s ({megabytes:.0f} MiB)",
+                    flush=True,
                 )
-                _measure(folder, None, True, "")
-                if args.before is not None:
-                    _measure(folder, args.before, False, "before: ")
+                _measure_online(folder, args.before)
                 shutil.rmtree(folder)
 
 
