@@ -19,12 +19,17 @@ database of a resumed run equals that of one never stopped.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from array import array
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, NamedTuple
 
-from sqlalchemy import delete, select, update
+import numpy as np
+from sqlalchemy import delete, func, select, update
 from sqlalchemy.orm import Session
 
 from ..evolution import measures
+from ..experiment.reader import OnlineSummary
 from ..experiment.storage import (
     ExperimentStore,
     IndividualRow,
@@ -41,14 +46,22 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ID_STRIDE",
+    "LifeCounts",
     "LifeRow",
+    "LogColumns",
     "OnlineRecorder",
     "SampleRow",
+    "SummaryColumns",
     "SummaryRow",
+    "best_dots",
     "database_id",
     "fitness_by_log",
+    "life_counts",
     "lives",
+    "lives_of",
+    "log_columns",
     "summaries",
+    "summary_columns",
 ]
 
 ID_STRIDE = 1_000_000
@@ -216,18 +229,26 @@ def fitness_by_log(store: ExperimentStore) -> list[tuple[int, float, int, float,
     return [tuple(r) for r in rows]
 
 
-def summaries(store: ExperimentStore) -> list[SummaryRow]:
-    with Session(store.engine) as session:
-        return list(
-            session.scalars(
-                select(SummaryRow)
-                .where(SummaryRow.experiment_id == store.experiment_id)
-                .order_by(SummaryRow.run, SummaryRow.time)
-            )
+def summaries(session: Session, experiment_id: int) -> list[OnlineSummary]:
+    """The population at every log, by run and time (an `ExperimentStore.query`): a tuple
+    per log, read a page at a time."""
+    query = (
+        select(
+            SummaryRow.run, SummaryRow.time, SummaryRow.robots, SummaryRow.parts,
+            SummaryRow.births, SummaryRow.deaths,
         )
+        .where(SummaryRow.experiment_id == experiment_id)
+        .order_by(SummaryRow.run, SummaryRow.time, SummaryRow.id)
+    )  # fmt: skip
+    return [
+        OnlineSummary._make(row)
+        for row in session.execute(query, execution_options={"yield_per": _PAGE})
+    ]
 
 
 def lives(store: ExperimentStore) -> list[LifeRow]:
+    """Every robot's life, by run and birth (all in memory: the report reads `life_counts`,
+    `lives_of` and `best_dots` instead)."""
     with Session(store.engine) as session:
         return list(
             session.scalars(
@@ -236,3 +257,115 @@ def lives(store: ExperimentStore) -> list[LifeRow]:
                 .order_by(LifeRow.run, LifeRow.birth)
             )
         )
+
+
+@dataclass(frozen=True)
+class LifeCounts:
+    """How many robots were born and died, and the runs they lived in."""
+
+    births: int
+    deaths: int
+    runs: list[int]
+
+
+def life_counts(session: Session, experiment_id: int) -> LifeCounts:
+    mine = LifeRow.experiment_id == experiment_id
+    births, deaths = session.execute(
+        select(func.count(), func.count(LifeRow.death_time)).where(mine)
+    ).one()
+    runs = session.scalars(select(LifeRow.run).where(mine).distinct().order_by(LifeRow.run))
+    return LifeCounts(births, deaths, list(runs))
+
+
+def lives_of(session: Session, experiment_id: int, ids: Sequence[int]) -> dict[int, LifeRow]:
+    """The lives of individuals ``ids``, by individual id."""
+    rows = session.scalars(
+        select(LifeRow).where(
+            LifeRow.experiment_id == experiment_id, LifeRow.individual_id.in_(sorted(set(ids)))
+        )
+    )
+    return {life.individual_id: life for life in rows}
+
+
+def best_dots(session: Session, experiment_id: int) -> tuple[np.ndarray, np.ndarray]:
+    """Each robot with a fitness, by run and birth: its birth number and the best fitness of
+    its life, as two arrays filled from a stream (8 bytes a robot each, no row kept)."""
+    query = (
+        select(LifeRow.birth, IndividualRow.fitness)
+        .join(
+            IndividualRow,
+            (IndividualRow.experiment_id == LifeRow.experiment_id)
+            & (IndividualRow.individual_id == LifeRow.individual_id),
+        )
+        .where(LifeRow.experiment_id == experiment_id, IndividualRow.fitness.is_not(None))
+        .order_by(LifeRow.run, LifeRow.birth, LifeRow.id)
+    )
+    rows = session.execute(query, execution_options={"yield_per": _PAGE})
+    dots = _columns(((0, birth, fitness) for birth, fitness in rows), "qd")
+    births, fitnesses = dots.get(0, [np.zeros(0, np.int64), np.zeros(0, np.float64)])
+    return births, fitnesses
+
+
+class LogColumns(NamedTuple):
+    """One run's logs as columns: the births so far, the best and the mean fitness of the
+    living robots at each."""
+
+    births: Sequence[int]
+    best: Sequence[float]
+    mean: Sequence[float]
+
+
+class SummaryColumns(NamedTuple):
+    """One run's population at each log as columns."""
+
+    time: Sequence[float]
+    robots: Sequence[int]
+    births: Sequence[int]
+    deaths: Sequence[int]
+
+
+def log_columns(session: Session, experiment_id: int) -> dict[int, LogColumns]:
+    """`fitness_by_log` as columns per run (births, best, mean), filled from a stream."""
+    query = (
+        select(*online_log_columns())
+        .where(SampleRow.experiment_id == experiment_id)
+        .group_by(SampleRow.run, SampleRow.time)
+        .order_by(SampleRow.run, SampleRow.time)
+    )
+    rows = session.execute(query, execution_options={"yield_per": _PAGE})
+    columns = _columns(((r[0], r[2], r[3], r[4]) for r in rows), "qdd")
+    return {run: LogColumns(*values) for run, values in columns.items()}
+
+
+def summary_columns(session: Session, experiment_id: int) -> dict[int, SummaryColumns]:
+    """`summaries` as columns per run (time, robots, births, deaths), filled from a stream."""
+    query = (
+        select(SummaryRow.run, SummaryRow.time, SummaryRow.robots, SummaryRow.births,
+               SummaryRow.deaths)
+        .where(SummaryRow.experiment_id == experiment_id)
+        .order_by(SummaryRow.run, SummaryRow.time, SummaryRow.id)
+    )  # fmt: skip
+    rows = session.execute(query, execution_options={"yield_per": _PAGE})
+    return {run: SummaryColumns(*values) for run, values in _columns(rows, "dqqq").items()}
+
+
+_DTYPES = {"q": np.int64, "d": np.float64}
+
+
+def _columns(rows: Iterable[Any], kinds: str) -> dict[int, list[np.ndarray]]:
+    """Rows ``(run, value, ...)`` as one array per value (`array` type codes ``kinds``) per
+    run, in their order: 8 bytes a value, no row kept."""
+    out: dict[int, list[array[Any]]] = {}
+    for run, *values in rows:
+        columns = out.get(run)
+        if columns is None:
+            columns = out[run] = [array(kind) for kind in kinds]
+        for column, value in zip(columns, values, strict=True):
+            column.append(value)
+    return {
+        run: [np.frombuffer(c, dtype=_DTYPES[k]) for c, k in zip(columns, kinds, strict=True)]
+        for run, columns in out.items()
+    }
+
+
+_PAGE = 1000  # rows fetched at a time
