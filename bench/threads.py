@@ -9,7 +9,9 @@ every world: issue 23's case). It prints the rates (evaluations per wall-clock s
 medians of the per-round ratios (2 threads / 1 thread, 2 threads / 2 processes, 2 processes
 / 1 process; and over the quiet rounds, with under a quarter of a core busy elsewhere), the
 CPU time stolen and how many cores other processes kept busy in each round, and checks that
-every evaluator gave the same evaluations bit for bit, cache warm or off.
+every evaluator gave the same evaluations bit for bit, cache warm or off. With the cache warm each
+round also times the bare engine (``mujoco.rollout`` replaying 20 spiders' own controls,
+`evolution.BareRollout`) on 2 threads against 1: the most these two cores give any program.
 
 Memory and start: each evaluator is made in a fresh process of its own and evaluates the
 batch twice; the wall time of each batch is printed (the first includes the evaluator's
@@ -35,6 +37,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from _common import OtherLoad, StealMeter, machine_note, ratio_line
+from evolution import BareRollout, spiders
 from pyrevolve.experiment import evaluation
 from pyrevolve.experiment.evaluation import Evaluation, SimulationSettings, evaluate
 from pyrevolve.experiment.evaluators import Evaluator, ProcessEvaluator
@@ -125,6 +128,8 @@ def timed(evaluator: Evaluator, jobs: list[str], settings: SimulationSettings):
 def throughput(rounds: int, seconds: float) -> None:
     jobs = bodies()
     settings = replace(SETTINGS, evaluation_time=seconds)
+    spider_jobs = spiders()
+    engine = {n: BareRollout(spider_jobs, threads=n) for n in (1, 2)}
     configs = [("thread", 1), ("thread", 2), ("process", 1), ("process", 2)]
     reference: list[dict] | None = None  # the same with the cache warm and off
     same = True
@@ -136,6 +141,7 @@ def throughput(rounds: int, seconds: float) -> None:
         try:
             for evaluator in evaluators.values():  # workers started, caches warm
                 evaluator.evaluate_many(jobs, settings)
+            bare = {n: [] for n in (1, 2)} if cached else None  # the engine's own scaling
             with StealMeter() as steal:
                 for index in range(rounds):
                     order = list(evaluators.items())
@@ -147,6 +153,9 @@ def throughput(rounds: int, seconds: float) -> None:
                             rates[name].append(rate)
                             reference = reference or dicts
                             same &= dicts == reference
+                        if bare is not None:
+                            for threads, replay in engine.items():
+                                bare[threads].append(len(replay.models) / replay.run())
                     others.append(load.cores)
         finally:
             for evaluator in evaluators.values():
@@ -155,6 +164,13 @@ def throughput(rounds: int, seconds: float) -> None:
         print(f"{len(jobs)} bodies, {seconds:g} s evaluations, body-world cache {cache}:")
         for name, values in rates.items():
             print(f"  {name}: {', '.join(f'{v:.2f}' for v in values)} evaluations/s")
+        if bare is not None:
+            print(
+                "  " + ratio_line(
+                    "the bare engine on this machine (mujoco.rollout, 20 spiders' own controls)"
+                    ", 2 threads / 1", bare[2], bare[1], others,
+                )
+            )  # fmt: skip
         for label, top, bottom in (
             ("2 threads / 1 thread (target ≥ 1.9)", "thread2", "thread1"),
             ("2 processes / 1 process (target ≥ 1.9)", "process2", "process1"),
