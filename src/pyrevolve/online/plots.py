@@ -8,14 +8,44 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from .store import LogColumns, SummaryColumns
 
-__all__ = ["LogColumns", "SummaryColumns", "fitness_births_figure", "population_figure"]
+__all__ = [
+    "BINS",
+    "LogColumns",
+    "SummaryColumns",
+    "envelope",
+    "fitness_births_figure",
+    "population_figure",
+]
 
 _VECTOR_DOTS = 500  # more robots' dots than this are drawn as an image in an SVG
+BINS = 1500  # a line of more than 4 × BINS points is drawn from its envelope (`envelope`)
+
+
+def envelope(x: Sequence[float], y: Sequence[float], bins: int = BINS) -> tuple[Any, Any]:
+    """The points of a line that a figure draws: all of them up to ``4 · bins``; beyond, in
+    each of ``bins`` equal runs of points, the first, the last, the lowest and the highest,
+    in order. A figure is about 900 pixels wide, so the line looks the same, every peak and
+    dip kept, while matplotlib holds a fixed number of points however long the run was."""
+    n = len(y)
+    if n <= 4 * bins:
+        return x, y
+    xs, ys = np.asarray(x), np.asarray(y, dtype=float)
+    edges = np.linspace(0, n, bins + 1).astype(int)
+    keep = np.empty(4 * bins, dtype=np.int64)
+    for k in range(bins):
+        first, end = int(edges[k]), int(edges[k + 1])
+        part = ys[first:end]
+        keep[4 * k : 4 * k + 4] = (
+            first, first + int(np.argmin(part)), first + int(np.argmax(part)), end - 1
+        )  # fmt: skip
+    keep = np.unique(keep)  # sorted: the line's order
+    return xs[keep], ys[keep]
 
 
 def _by_run(rows: Sequence[Any], run: Any) -> dict[int, list[Any]]:
@@ -65,8 +95,9 @@ def fitness_births_figure(
     by_run = logs if isinstance(logs, Mapping) else _log_columns(logs)
     for run, series in sorted(by_run.items()):
         colour = colours[run % len(colours)]
-        ax.plot(series.births, series.best, "-", color=colour, label=f"run {run}: best living")
-        ax.plot(series.births, series.mean, ":", color=colour, label=f"run {run}: mean living")
+        best, mean = envelope(series.births, series.best), envelope(series.births, series.mean)
+        ax.plot(*best, "-", color=colour, label=f"run {run}: best living")
+        ax.plot(*mean, ":", color=colour, label=f"run {run}: mean living")
     if dots is None:
         known = best_of_life or {}
         pairs = [
@@ -102,12 +133,12 @@ def population_figure(name: str, summaries: Sequence[Any] | Mapping[int, Summary
     by_run = summaries if isinstance(summaries, Mapping) else _summary_columns(summaries)
     for run, series in sorted(by_run.items()):
         times = series.time
-        size.plot(times, series.robots, "-", drawstyle="steps-post", label=f"run {run}")
-        line = events.plot(
-            times, series.births, "-", drawstyle="steps-post", label=f"run {run}: births"
-        )[0]
+        robots = envelope(times, series.robots)
+        size.plot(*robots, "-", drawstyle="steps-post", label=f"run {run}")
+        births, deaths = envelope(times, series.births), envelope(times, series.deaths)
+        line = events.plot(*births, "-", drawstyle="steps-post", label=f"run {run}: births")[0]
         events.plot(
-            times, series.deaths, "--", drawstyle="steps-post",
+            *deaths, "--", drawstyle="steps-post",
             color=line.get_color(), label=f"run {run}: deaths",
         )  # fmt: skip
     size.set_ylabel("living robots")
