@@ -71,11 +71,13 @@ def _contact_layout() -> tuple[int, int, int, int, int] | None:
         contact = data.contact
         base = _address(contact.dist)  # dist is mjContact's first field
         energy = _address(data.energy)
-        words = (ctypes.c_size_t * 180).from_address(energy)  # pointers follow energy[2]
-        hits = [k for k in range(4, 180) if words[k] == base]  # 3: `arena`, where contacts start
-        if len(hits) != 1:
+        # mjData's pointers follow energy[2]: `buffer`, `arena` (where the contacts start,
+        # word 3), then the arrays, `contact` among them; read up to the first match only
+        words = (ctypes.c_size_t * 180).from_address(energy)
+        at = next((k for k in range(4, 180) if words[k] == base), None)
+        if at is None:
             return None
-        contact_at = energy + 8 * hits[0] - data._address
+        contact_at = energy + ctypes.sizeof(ctypes.c_size_t) * at - data._address
         geom_at, exclude_at = _address(contact.geom) - base, _address(contact.exclude) - base
         size = contact.geom.strides[0]
         geoms = [
