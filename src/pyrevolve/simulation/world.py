@@ -802,7 +802,7 @@ class World(ClosesOnExit):
         compiled_next = min(c.next_time for c in (*(c for c, _ in planned), *samplers))
         if python_next <= compiled_next:
             return None  # Python is due first: nothing to gain
-        run = compiled_ticks.kernel()  # numba is loaded only by a world with planned ticks
+        run = compiled_ticks.kernel()  # numba: loaded only by worlds with planned ticks or samplers
         if run is None:
             return None
         layout = compiled_ticks.contact_layout()
