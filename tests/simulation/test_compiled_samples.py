@@ -157,3 +157,23 @@ def test_a_sampler_of_a_deleted_model_fails_as_in_python(monkeypatch: pytest.Mon
     world.delete_model("spider")
     with pytest.raises(SimulationError, match="spider"):
         world.run_for(1.0)
+
+
+def test_a_world_without_ticks_or_samplers_never_loads_numba() -> None:
+    """`revolve view` of a plain world steps in Python: numba (and its LLVM) stay out of the
+    process, as at its exit (a fresh interpreter: this one may have loaded it already)."""
+    import subprocess
+    import sys
+
+    world, models = str(ROOT / "worlds" / "plane.world"), str(ROOT / "models")
+    code = (
+        "import sys\n"
+        "from pyrevolve.simulation import World\n"
+        f"w = World({world!r}, model_path=[{models!r}])\n"
+        "w.add_callback(lambda world: None, 0.01)\n"
+        "w.step(100)\n"
+        "w.run_for(0.5)\n"
+        "print('numba' in sys.modules, 'llvmlite' in sys.modules)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False"]
