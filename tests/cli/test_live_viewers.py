@@ -25,10 +25,9 @@ def headless() -> dict[str, str]:
     return env
 
 
-def start(*args: str, ready: str = "") -> tuple[subprocess.Popen[str], str, list[str]]:
-    """Start ``revolve ARGS`` and wait for its ``web viewer: URL`` line (and then for a line
-    starting with ``ready``, if given)."""
-    process = subprocess.Popen(
+def launch(*args: str) -> subprocess.Popen[str]:
+    """``revolve ARGS`` without a display, its output piped."""
+    return subprocess.Popen(
         [sys.executable, "-m", "pyrevolve.cli", *args],
         cwd=ROOT,
         env=headless(),
@@ -36,6 +35,12 @@ def start(*args: str, ready: str = "") -> tuple[subprocess.Popen[str], str, list
         stderr=subprocess.PIPE,
         text=True,
     )
+
+
+def start(*args: str, ready: str = "") -> tuple[subprocess.Popen[str], str, list[str]]:
+    """Start ``revolve ARGS`` and wait for its ``web viewer: URL`` line (and then for a line
+    starting with ``ready``, if given)."""
+    process = launch(*args)
     assert process.stdout is not None
     lines: list[str] = []
     deadline = time.monotonic() + 60
@@ -58,6 +63,19 @@ def interrupt(process: subprocess.Popen[str]) -> tuple[int, str]:
     process.send_signal(signal.SIGINT)
     _, err = process.communicate(timeout=20)
     return process.returncode, err
+
+
+@pytest.mark.parametrize("delay", [0.0, 0.02, 0.1])
+def test_a_ctrl_c_while_the_web_viewer_starts_ends_the_view_cleanly(delay: float) -> None:
+    """Ctrl-C as soon as MuJoCo's viewer prints its banner (its threads starting): the viewer
+    is closed and the view ends with status 0. Left serving, the viewer crashed the
+    interpreter's teardown (SIGSEGV) in most such runs."""
+    process = launch("robot", "view", str(SPIDER), "--web")
+    assert process.stdout is not None
+    first = process.stdout.readline()  # the banner (or the URL line), from the viewer's start
+    time.sleep(delay)
+    code, err = interrupt(process)
+    assert first and code == 0, err
 
 
 @pytest.mark.parametrize(

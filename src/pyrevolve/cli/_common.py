@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 import contextlib
 import math
+import signal
 import sys
+import threading
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -363,15 +365,52 @@ def open_web_viewer(
     from ..simulation.web_viewer import WebLiveViewer, is_loopback, tunnel_hint
 
     viewer = WebLiveViewer(model, data, host=host, port=port, title=title)
-    print(f"web viewer: {viewer.url}", file=out or sys.stdout, flush=True)
-    if is_loopback(viewer.host):
-        print(f"  {tunnel_hint(viewer.port)}", file=sys.stderr, flush=True)
-    else:
-        warning(
-            f"the web viewer listens on {viewer.host} without authentication: anyone who "
-            "can reach that address can watch"
-        )
+    try:
+        print(f"web viewer: {viewer.url}", file=out or sys.stdout, flush=True)
+        if is_loopback(viewer.host):
+            print(f"  {tunnel_hint(viewer.port)}", file=sys.stderr, flush=True)
+        else:
+            warning(
+                f"the web viewer listens on {viewer.host} without authentication: anyone who "
+                "can reach that address can watch"
+            )
+    except BaseException:  # a viewer left serving at exit crashes the interpreter's teardown
+        viewer.close()
+        raise
     return viewer
+
+
+@contextlib.contextmanager
+def sigint_deferred() -> Iterator[None]:
+    """A Ctrl-C during the block is delivered when the block ends (in the main thread;
+    elsewhere a no-op). Start a viewer in it, assigned to a name that the caller's
+    ``finally`` closes: a Ctrl-C while the viewer's threads start then still closes it (a
+    viewer left serving at the interpreter's exit crashes its teardown, SIGSEGV)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: caught.append(signum))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if caught:
+            signal.raise_signal(signal.SIGINT)  # to the handler the block found
+
+
+@contextlib.contextmanager
+def sigint_ignored() -> Iterator[None]:
+    """SIGINT ignored for the block (in the main thread; elsewhere a no-op): a second Ctrl-C
+    must not cut a viewer's shutdown short."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def open_viewer(
@@ -386,15 +425,23 @@ def open_viewer(
     return LiveViewer(world.model, world.data)
 
 
-def show_live(world: World, viewer: LiveView, frame: float = 1.0 / 60.0) -> None:
-    """Simulate ``world`` in real time, showing each frame, until the viewer closes or Ctrl-C;
-    closes both."""
+def show_live(
+    world: World, args: argparse.Namespace, title: str, frame: float = 1.0 / 60.0
+) -> None:
+    """Open the live viewer ``args`` ask for (`open_viewer`) and simulate ``world`` in real
+    time, showing each frame, until the viewer closes or Ctrl-C, at any moment, its start
+    included; closes both."""
+    viewer: LiveView | None = None
     try:
+        with sigint_deferred():
+            viewer = open_viewer(world, args, title)
         while viewer.is_running():
             world.run_for(frame, realtime=True)
             viewer.sync(world.model, world.data)
     except KeyboardInterrupt:
         pass
     finally:
-        viewer.close()
-        world.close()
+        with sigint_ignored():
+            if viewer is not None:
+                viewer.close()
+            world.close()

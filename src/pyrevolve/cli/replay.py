@@ -6,14 +6,20 @@ import argparse
 import contextlib
 import os
 import shlex
-import signal
 import sys
-import threading
-from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ._common import EXIT_ERROR, EXIT_OK, add_viewer_arguments, error, open_viewer, positive_float
+from ._common import (
+    EXIT_ERROR,
+    EXIT_OK,
+    add_viewer_arguments,
+    error,
+    open_viewer,
+    positive_float,
+    sigint_deferred,
+    sigint_ignored,
+)
 
 if TYPE_CHECKING:
     from ..experiment.replay import Replay
@@ -160,7 +166,8 @@ def _live(replay: Replay, args: argparse.Namespace) -> int:
         world = replay.world()
         viewer: LiveView | None = None
         try:
-            viewer = open_viewer(world, args, f"{replay.experiment}: individual {args.id}", out)
+            with sigint_deferred():  # a Ctrl-C while it starts: it is closed below
+                viewer = open_viewer(world, args, f"{replay.experiment}: individual {args.id}", out)
             shown = viewer
 
             def frame(w: World) -> bool:
@@ -171,21 +178,8 @@ def _live(replay: Replay, args: argparse.Namespace) -> int:
         except KeyboardInterrupt:
             pass  # Ctrl-C is how a live replay ends
         finally:
-            with _sigint_ignored():  # a second Ctrl-C must not cut the viewer's shutdown short
+            with sigint_ignored():  # a second Ctrl-C must not cut the viewer's shutdown short
                 if viewer is not None:
                     viewer.close()
                 world.close()
     return EXIT_OK
-
-
-@contextlib.contextmanager
-def _sigint_ignored() -> Iterator[None]:
-    """SIGINT ignored for the block (in the main thread; elsewhere a no-op)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)

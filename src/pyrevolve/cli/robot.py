@@ -24,7 +24,6 @@ from ._common import (
     error,
     fmt,
     non_negative_float,
-    open_viewer,
     parse_scene_argument,
     positive_float,
     show_live,
@@ -570,11 +569,10 @@ def run_view(args: argparse.Namespace) -> int:
     world = build_world(_world_name(args), [], args.model_path, args.timestep)
     try:
         world.insert_model(model)
-        viewer = open_viewer(world, args, title=f"revolve robot view {args.robot}")
     except BaseException:
         world.close()
         raise
-    show_live(world, viewer)
+    show_live(world, args, title=f"revolve robot view {args.robot}")
     return EXIT_OK
 
 

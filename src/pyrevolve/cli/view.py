@@ -14,7 +14,6 @@ from ._common import (
     add_world_arguments,
     build_world,
     error,
-    open_viewer,
     show_live,
 )
 
@@ -66,10 +65,5 @@ def run(args: argparse.Namespace) -> int:
         )
         return EXIT_ERROR
     world = build_world(args.world, args.insert, args.model_path, args.timestep)
-    try:
-        viewer = open_viewer(world, args, title=f"revolve view {args.world}")
-    except BaseException:
-        world.close()
-        raise
-    show_live(world, viewer)
+    show_live(world, args, title=f"revolve view {args.world}")
     return EXIT_OK

@@ -19,13 +19,14 @@ import contextlib
 import json
 import sys
 import time as wallclock
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
 from ..errors import RevolveError
 
 if TYPE_CHECKING:
+    from ..simulation.viewer import LiveView
     from ..simulation.world import World
     from .arena import Arena
 
@@ -110,30 +111,36 @@ def show_arena(
     viewer stops, Ctrl-C, or ``seconds`` simulated seconds; prints ``web viewer: URL`` on
     ``out``. Returns the simulated seconds shown. RenderingUnavailable if the viewer cannot
     start."""
-    from ..cli._common import open_web_viewer
+    from ..cli._common import open_web_viewer, sigint_deferred
 
     world = arena.world
-    viewer = open_web_viewer(world.model, world.data, host, port, title, out)
-    anchor = [wallclock.perf_counter(), world.time]
-
-    def frame(w: World) -> None:
-        viewer.sync(w.model, w.data)  # a birth or a death is a new model: the page reloads
-        ahead = (w.time - anchor[1]) - (wallclock.perf_counter() - anchor[0])
-        if ahead > 0:
-            wallclock.sleep(ahead)
-        elif ahead < -0.25:  # far behind (a birth's compile): keep pace from here
-            anchor[:] = [wallclock.perf_counter(), w.time]
-
     start = world.time
-    remove = world.add_callback(frame, FRAME)
+    viewer: LiveView | None = None
+    remove: Callable[[], None] | None = None
     try:
+        with sigint_deferred():  # a Ctrl-C while it starts comes here, and it is closed
+            viewer = open_web_viewer(world.model, world.data, host, port, title, out)
+        shown = viewer
+        anchor = [wallclock.perf_counter(), world.time]
+
+        def frame(w: World) -> None:
+            shown.sync(w.model, w.data)  # a birth or a death is a new model: the page reloads
+            ahead = (w.time - anchor[1]) - (wallclock.perf_counter() - anchor[0])
+            if ahead > 0:
+                wallclock.sleep(ahead)
+            elif ahead < -0.25:  # far behind (a birth's compile): keep pace from here
+                anchor[:] = [wallclock.perf_counter(), w.time]
+
+        remove = world.add_callback(frame, FRAME)
         while viewer.is_running() and (seconds is None or world.time < start + seconds - 1e-9):
             _advance(arena)
     except KeyboardInterrupt:
         pass  # Ctrl-C (or the dashboard's SIGTERM, see `main`) is how a live replay ends
     finally:
-        remove()
-        viewer.close()
+        if remove is not None:
+            remove()
+        if viewer is not None:
+            viewer.close()
     return world.time - start
 
 
