@@ -122,8 +122,8 @@ def _print(line: str) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from ..cli._common import sigint_deferred
     from ..simulation.world import World
-    from .simulator import SimulatorServer
 
     _print(f"MuJoCo multi-robot simulator (Revolve on MuJoCo {__version__})")
     host = args.host or "127.0.0.1"
@@ -140,7 +140,20 @@ def run(args: argparse.Namespace) -> int:
     except (RevolveError, OSError) as exc:
         print(f"error: {exc}", file=sys.stderr, flush=True)
         return 2
-    viewer = _open_gui(world, host, args.viewer_port) if args.gui else None
+    viewer: LiveView | None = None
+    try:
+        with sigint_deferred():  # a Ctrl-C while it starts: it is closed below
+            viewer = _open_gui(world, host, args.viewer_port) if args.gui else None
+        return _serve(args, world, host, viewer)
+    finally:  # a viewer left serving at exit crashes the interpreter's teardown
+        if viewer is not None:
+            viewer.close()
+
+
+def _serve(args: argparse.Namespace, world: World, host: str, viewer: LiveView | None) -> int:
+    """The simulator server on ``world`` until it stops; its exit status."""
+    from .simulator import SimulatorServer
+
     _show_learning(_print)
     try:
         limits = Limits(
