@@ -560,13 +560,15 @@ class Arena:
         return False
 
     def _sample(self) -> None:
-        now = self.world.time
-        poses = self.records.writer("poses")
-        residents = self.residents
-        for resident, pose in zip(
-            residents.values(), self.world.model_poses(list(residents)), strict=True
-        ):
-            row = _NumberedRows(poses, resident.id)  # poses.csv names robots as robots.csv
+        residents = list(self.residents.values())
+        poses = self.world.model_poses(list(self.residents))
+        self._record_samples(self.world.time, residents, poses)
+
+    def _record_samples(self, now: float, residents: list[Resident], poses: list[Pose]) -> None:
+        """Each robot's pose sample at ``now`` into its manager (window, ``poses.csv``)."""
+        writer = self.records.writer("poses")
+        for resident, pose in zip(residents, poses, strict=True):
+            row = _NumberedRows(writer, resident.id)  # poses.csv names robots as robots.csv
             resident.manager.update(now, pose, row)
 
     def _quiet_passes(self, limit: float | None) -> int:
@@ -600,17 +602,13 @@ class Arena:
         world, n = self.world, self._pass_steps()
         seen = len(world.instabilities)
         residents = list(self.residents.values())
-        poses = self.records.writer("poses")
-        rows = [_NumberedRows(poses, resident.id) for resident in residents]
-
-        def sample(now: float, found: list[Pose], contacts: object) -> None:
-            if len(world.instabilities) > seen:
-                return  # the pass where a robot diverged: `_pass_end` samples it
-            for resident, row, pose in zip(residents, rows, found, strict=True):
-                resident.manager.update(now, pose, row)
 
         def diverged() -> bool:
             return len(world.instabilities) > seen
+
+        def sample(now: float, found: list[Pose], contacts: object) -> None:
+            if not diverged():  # else the pass where a robot diverged: `_pass_end` samples it
+                self._record_samples(now, residents, found)
 
         remove = world.add_sampler(list(self.residents), n * world.model.opt.timestep, sample)
         try:

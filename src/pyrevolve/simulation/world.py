@@ -171,14 +171,19 @@ class _TickTable:
             np.array([len(r) for r in rows], dtype=np.int64),  # ticks_end
             np.cumsum([0, *(r.size for r in rows[:-1])], dtype=np.int64),  # target_start
             np.cumsum([0, *motors], dtype=np.int64),  # motor_start
-            np.concatenate([[], *(t.qpos_address for t in planned)]).astype(np.int64),
-            np.concatenate([[], *(t.ctrl_address for t in planned)]).astype(np.int64),
-            np.concatenate([[], *(t.gain for t in planned)]).astype(float),
-            np.concatenate([[], *(r.ravel() for r in rows)]).astype(float),
+            _joined([t.qpos_address for t in planned], np.int64),
+            _joined([t.ctrl_address for t in planned], np.int64),
+            _joined([t.gain for t in planned], np.float64),
+            _joined([r.ravel() for r in rows], np.float64),
             float(limit),
         )
         if any(t.limit != limit for t in planned):
             raise SimulationError("compiled steps: controllers with different speed limits")
+
+
+def _joined(parts: list[np.ndarray], dtype: type) -> np.ndarray:
+    """The parts end to end as one array of ``dtype`` (empty for no parts)."""
+    return np.concatenate(parts).astype(dtype, copy=False) if parts else np.empty(0, dtype)
 
 
 class World(ClosesOnExit):
